@@ -1,0 +1,24 @@
+//! Errors of the localizers crate.
+
+use thiserror::Error;
+
+/// What can go wrong when configuring or running a localizer.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum LocalizerError {
+    /// A parameter is outside its valid range.
+    #[error("invalid parameter `{name}`: expected {expected}, got {got}")]
+    InvalidParameter {
+        /// The parameter's name (Nav2 AMCL's where one exists, e.g. `alpha1`).
+        name: String,
+        /// What a valid value looks like.
+        expected: String,
+        /// The offending value.
+        got: String,
+    },
+    /// The map has no free cell to place particles in.
+    #[error("the map has no free cell")]
+    NoFreeSpace,
+    /// The filter state became invalid (NaN weights, all weights zero and unrecoverable).
+    #[error("filter diverged: {0}")]
+    Diverged(String),
+}

@@ -1,0 +1,8 @@
+//! The vocabulary every localizer shares: poses, controls, scans, maps and the trait.
+
+pub mod distance_field;
+pub mod error;
+pub mod grid_map;
+pub mod localizer;
+pub mod pose;
+pub mod scan;

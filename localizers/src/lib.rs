@@ -1,0 +1,13 @@
+//! Localizers that see only what a real robot's localizer sees: odometry poses, laser scans
+//! in `sensor_msgs/LaserScan` form with the sensor's mount pose, and the occupancy map they
+//! were given. This crate depends on none of the simulator's crates; that boundary is what
+//! keeps the suite's scores honest.
+
+pub mod core;
+
+pub use core::error::LocalizerError;
+pub use core::grid_map::{CellState, OccupancyGrid};
+pub use core::distance_field::DistanceField;
+pub use core::localizer::{Diagnostics, Estimate, Initialization, Localizer, WeightedPose};
+pub use core::pose::{OdometryControl, Pose2, normalize_angle};
+pub use core::scan::{LaserScan, SensorMount};
