@@ -5,9 +5,10 @@
 
 pub mod core;
 
+pub use core::distance_field::DistanceField;
 pub use core::error::LocalizerError;
 pub use core::grid_map::{CellState, OccupancyGrid};
-pub use core::distance_field::DistanceField;
 pub use core::localizer::{Diagnostics, Estimate, Initialization, Localizer, WeightedPose};
 pub use core::pose::{OdometryControl, Pose2, normalize_angle};
+pub use core::rng::{FilterRng, filter_rng, substream_seed};
 pub use core::scan::{LaserScan, SensorMount};

@@ -64,7 +64,11 @@ fn edt_1d(f: &[f64], out: &mut [f64], v: &mut [usize], z: &mut [f64]) {
         }
         let p = v[k];
         let d = q as f64 - p as f64;
-        *o = if f[p].is_infinite() { f64::INFINITY } else { d * d + f[p] };
+        *o = if f[p].is_infinite() {
+            f64::INFINITY
+        } else {
+            d * d + f[p]
+        };
     }
 }
 
@@ -78,7 +82,13 @@ impl DistanceField {
         let mut grid: Vec<f64> = map
             .cells()
             .iter()
-            .map(|c| if *c == CellState::Occupied { 0.0 } else { f64::INFINITY })
+            .map(|c| {
+                if *c == CellState::Occupied {
+                    0.0
+                } else {
+                    f64::INFINITY
+                }
+            })
             .collect();
         let (mut f, mut out) = (vec![0.0; n], vec![0.0; n]);
         let (mut v, mut z) = (vec![0usize; n], vec![0.0; n + 1]);
@@ -180,8 +190,14 @@ mod tests {
         let mut state = 12345u64;
         let cells = (0..w * h)
             .map(|_| {
-                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                if (state >> 33) % 17 == 0 { CellState::Occupied } else { CellState::Free }
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                if (state >> 33).is_multiple_of(17) {
+                    CellState::Occupied
+                } else {
+                    CellState::Free
+                }
             })
             .collect();
         let map = OccupancyGrid::new(w, h, 0.05, 0.0, 0.0, cells).unwrap();
@@ -202,6 +218,11 @@ mod tests {
         assert_eq!(df.distance_at(4.95, 0.05), 2.0);
         assert_eq!(df.distance_at(-1.0, 0.0), 2.0);
         let empty = OccupancyGrid::new(4, 4, 0.1, 0.0, 0.0, vec![CellState::Free; 16]).unwrap();
-        assert!(DistanceField::new(&empty, 2.0).distances().iter().all(|d| *d == 2.0));
+        assert!(
+            DistanceField::new(&empty, 2.0)
+                .distances()
+                .iter()
+                .all(|d| *d == 2.0)
+        );
     }
 }

@@ -62,7 +62,14 @@ impl OccupancyGrid {
                 got: format!("({origin_x}, {origin_y})"),
             });
         }
-        Ok(Self { width, height, resolution, origin_x, origin_y, cells })
+        Ok(Self {
+            width,
+            height,
+            resolution,
+            origin_x,
+            origin_y,
+            cells,
+        })
     }
 
     /// Number of columns.

@@ -76,9 +76,15 @@ mod tests {
 
     #[test]
     fn inverted_mount_runs_clockwise() {
-        let m = SensorMount { pose: Pose2::new(0.1, 0.0, 0.0), inverted: true };
+        let m = SensorMount {
+            pose: Pose2::new(0.1, 0.0, 0.0),
+            inverted: true,
+        };
         assert!((m.bearing_in_base(0.5) + 0.5).abs() < 1e-15);
-        let up = SensorMount { pose: Pose2::new(0.1, 0.0, 0.2), inverted: false };
+        let up = SensorMount {
+            pose: Pose2::new(0.1, 0.0, 0.2),
+            inverted: false,
+        };
         assert!((up.bearing_in_base(0.5) - 0.7).abs() < 1e-15);
     }
 
