@@ -4,6 +4,12 @@
 //! keeps the suite's scores honest.
 
 pub mod core;
+pub mod mixture;
+pub mod grid;
+pub mod models;
+pub mod pf;
+pub mod proposal;
+pub mod spec;
 
 pub use core::distance_field::DistanceField;
 pub use core::error::LocalizerError;
@@ -12,3 +18,7 @@ pub use core::localizer::{Diagnostics, Estimate, Initialization, Localizer, Weig
 pub use core::pose::{OdometryControl, Pose2, normalize_angle};
 pub use core::rng::{FilterRng, filter_rng, substream_seed};
 pub use core::scan::{LaserScan, SensorMount};
+pub use grid::{GridConfig, GridLocalizer};
+pub use spec::{
+    AmclConfig, InjectorKind, LaserModelType, LocalizerSpec, MclConfig, MixtureMclConfig, build,
+};

@@ -1,0 +1,141 @@
+//! The particle filter's own parameters (those of the sensor model live with the model).
+
+use crate::core::error::LocalizerError;
+use crate::models::motion_odometry::OdometryMotionParams;
+
+use super::cluster::ClusterParams;
+use super::kld::KldParams;
+
+/// Parameters of `test_range_measurement` as the filter runs it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RangeTestParams {
+    /// Reject a beam when p(short | z) exceeds this, in (0, 1].
+    pub chi_rej: f64,
+    /// Size of the representative sample of predicted particles (48 in the chapter).
+    pub sample_size: usize,
+}
+
+/// Filter parameters, Nav2 names where Nav2 has the notion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FilterConfig {
+    /// Particle count M without KLD; the upper bound with KLD (Nav2 `max_particles`).
+    pub max_particles: usize,
+    /// Lower bound with KLD (Nav2 `min_particles`); ignored without KLD.
+    pub min_particles: usize,
+    /// KLD-sampling for an adaptive particle count; `None` keeps M fixed (low-variance comb).
+    pub kld: Option<KldParams>,
+    /// Selective resampling: resample only when ESS < ratio * N. `None` resamples every update.
+    pub resample_ess_ratio: Option<f64>,
+    /// Odometry motion noise.
+    pub motion: OdometryMotionParams,
+    /// Tempering exponent kappa >= 1: weights are p(z | x)^(1/kappa).
+    pub kappa: f64,
+    /// Minimum translation since the last correction before correcting again, metres
+    /// (Nav2 `update_min_d`).
+    pub update_min_d: f64,
+    /// Minimum rotation since the last correction, radians (Nav2 `update_min_a`).
+    pub update_min_a: f64,
+    /// Dynamic-environment beam rejection; `None` turns it off.
+    pub range_test: Option<RangeTestParams>,
+    /// Weight and propagate with rayon (results are bit-identical to single-threaded).
+    pub parallel: bool,
+    /// Bins of the estimate's clustering.
+    pub cluster: ClusterParams,
+}
+
+impl Default for FilterConfig {
+    fn default() -> Self {
+        Self {
+            max_particles: 2000,
+            min_particles: 500,
+            kld: None,
+            resample_ess_ratio: None,
+            motion: OdometryMotionParams::default(),
+            kappa: 1.0,
+            update_min_d: 0.25,
+            update_min_a: 0.2,
+            range_test: None,
+            parallel: true,
+            cluster: ClusterParams::default(),
+        }
+    }
+}
+
+fn bad(name: &str, expected: &str, got: impl ToString) -> LocalizerError {
+    LocalizerError::InvalidParameter {
+        name: name.into(),
+        expected: expected.into(),
+        got: got.to_string(),
+    }
+}
+
+impl FilterConfig {
+    /// Refuses bad values, naming the parameter.
+    pub fn validate(&self) -> Result<(), LocalizerError> {
+        if self.max_particles == 0 {
+            return Err(bad("max_particles", "at least 1 particle", 0));
+        }
+        if let Some(k) = &self.kld {
+            k.validate()?;
+            if self.min_particles == 0 {
+                return Err(bad("min_particles", "at least 1 particle", 0));
+            }
+            if self.min_particles > self.max_particles {
+                return Err(bad(
+                    "min_particles",
+                    &format!("at most max_particles = {}", self.max_particles),
+                    self.min_particles,
+                ));
+            }
+        }
+        if let Some(r) = self.resample_ess_ratio
+            && !(r > 0.0 && r <= 1.0)
+        {
+            return Err(bad("resample_ess_ratio", "a ratio in (0, 1]", r));
+        }
+        self.motion.validate()?;
+        if !(self.kappa.is_finite() && self.kappa >= 1.0) {
+            return Err(bad("kappa", "a finite tempering exponent >= 1", self.kappa));
+        }
+        if !(self.update_min_d.is_finite() && self.update_min_d >= 0.0) {
+            return Err(bad(
+                "update_min_d",
+                "a finite distance >= 0 m",
+                self.update_min_d,
+            ));
+        }
+        if !(self.update_min_a.is_finite() && self.update_min_a >= 0.0) {
+            return Err(bad(
+                "update_min_a",
+                "a finite angle >= 0 rad",
+                self.update_min_a,
+            ));
+        }
+        if let Some(rt) = &self.range_test {
+            if !(rt.chi_rej > 0.0 && rt.chi_rej <= 1.0) {
+                return Err(bad("chi_rej", "a threshold in (0, 1]", rt.chi_rej));
+            }
+            if rt.sample_size == 0 {
+                return Err(bad("range_test_sample_size", "at least 1 particle", 0));
+            }
+        }
+        let c = &self.cluster;
+        if !(c.bin_xy.is_finite() && c.bin_xy > 0.0) {
+            return Err(bad("cluster_bin_xy", "a finite bin size > 0 m", c.bin_xy));
+        }
+        if !(c.bin_theta.is_finite() && c.bin_theta > 0.0) {
+            return Err(bad(
+                "cluster_bin_theta",
+                "a finite bin size > 0 rad",
+                c.bin_theta,
+            ));
+        }
+        Ok(())
+    }
+
+    /// The number of particles after initialization and the resampler's target (M, or
+    /// `max_particles` with KLD).
+    pub fn target_count(&self) -> usize {
+        self.max_particles
+    }
+}

@@ -1,0 +1,147 @@
+//! KLD-sampling (Fox 2003): draw particles until their number exceeds the bound that keeps
+//! the KL divergence between the sample-based and the true posterior below `pf_err` with
+//! probability `pf_z`, given the number k of histogram bins the samples occupy.
+//!
+//! `pf_z` is the *probability* 1 - delta (Nav2's default 0.99) and the bound uses its standard
+//! normal quantile z_{1-delta} = Phi^-1(pf_z) (2.326 for 0.99). Nav2 AMCL plugs the number
+//! 0.99 into the formula as if it were the quantile, which yields a smaller bound than its
+//! own documentation promises; we compute the quantile.
+
+use std::collections::HashSet;
+use std::hash::{BuildHasherDefault, Hasher};
+
+use crate::core::error::LocalizerError;
+use crate::core::pose::Pose2;
+use crate::core::rng::FilterRng;
+use crate::models::normal::normal_quantile;
+
+use super::resample::AliasTable;
+
+/// KLD-sampling parameters (Nav2 names).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KldParams {
+    /// Bound on the KL divergence, epsilon (Nav2 `pf_err`, default 0.05).
+    pub pf_err: f64,
+    /// Probability 1 - delta that the bound holds (Nav2 `pf_z`, default 0.99).
+    pub pf_z: f64,
+    /// Histogram bin edge in x and y, metres (Nav2 uses 0.5).
+    pub bin_xy: f64,
+    /// Histogram bin edge in heading, radians (Nav2 uses 10 degrees).
+    pub bin_theta: f64,
+}
+
+impl Default for KldParams {
+    fn default() -> Self {
+        Self {
+            pf_err: 0.05,
+            pf_z: 0.99,
+            bin_xy: 0.5,
+            bin_theta: 10f64.to_radians(),
+        }
+    }
+}
+
+impl KldParams {
+    /// Refuses bad values, naming them.
+    pub fn validate(&self) -> Result<(), LocalizerError> {
+        let bad = |n: &str, e: &str, v: f64| LocalizerError::InvalidParameter {
+            name: n.into(),
+            expected: e.into(),
+            got: v.to_string(),
+        };
+        if !(self.pf_err.is_finite() && self.pf_err > 0.0) {
+            return Err(bad("pf_err", "a finite value > 0", self.pf_err));
+        }
+        if !(self.pf_z > 0.0 && self.pf_z < 1.0) {
+            return Err(bad("pf_z", "a probability in (0, 1), e.g. 0.99", self.pf_z));
+        }
+        if !(self.bin_xy.is_finite() && self.bin_xy > 0.0) {
+            return Err(bad("kld_bin_xy", "a finite bin size > 0 m", self.bin_xy));
+        }
+        if !(self.bin_theta.is_finite() && self.bin_theta > 0.0) {
+            return Err(bad(
+                "kld_bin_theta",
+                "a finite bin size > 0 rad",
+                self.bin_theta,
+            ));
+        }
+        Ok(())
+    }
+
+    /// z_{1-delta} = Phi^-1(pf_z).
+    pub fn z_quantile(&self) -> f64 {
+        normal_quantile(self.pf_z).unwrap_or(f64::NAN)
+    }
+}
+
+/// Fox's bound for `k` occupied bins: the Wilson-Hilferty approximation of the chi-square
+/// quantile, n = (k-1)/(2 eps) * (1 - 2/(9(k-1)) + sqrt(2/(9(k-1))) z)^3. 0 for k <= 1.
+pub fn kld_bound(k: usize, pf_err: f64, z: f64) -> f64 {
+    if k <= 1 {
+        return 0.0;
+    }
+    let km1 = (k - 1) as f64;
+    let a = 2.0 / (9.0 * km1);
+    let x = 1.0 - a + a.sqrt() * z;
+    km1 / (2.0 * pf_err) * x * x * x
+}
+
+/// A deterministic hasher (FNV-1a) for bin keys: no random state, so runs replay exactly.
+#[derive(Default)]
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        let mut h = if self.0 == 0 {
+            0xcbf2_9ce4_8422_2325
+        } else {
+            self.0
+        };
+        for b in bytes {
+            h ^= *b as u64;
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        self.0 = h;
+    }
+}
+
+fn bin_of(p: &Pose2, params: &KldParams) -> (i32, i32, i32) {
+    (
+        (p.x / params.bin_xy).floor() as i32,
+        (p.y / params.bin_xy).floor() as i32,
+        (p.theta / params.bin_theta).floor() as i32,
+    )
+}
+
+/// KLD-sampling resampler: appends i.i.d. draws from (`poses`, `weights`) to `out` until
+/// their count reaches max(Fox's bound, `min_particles`), or `max_particles`. Returns the count.
+pub fn kld_resample(
+    poses: &[Pose2],
+    weights: &[f64],
+    params: &KldParams,
+    min_particles: usize,
+    max_particles: usize,
+    rng: &mut FilterRng,
+    out: &mut Vec<Pose2>,
+) -> usize {
+    if poses.is_empty() || max_particles == 0 {
+        return 0;
+    }
+    let z = params.z_quantile();
+    let table = AliasTable::new(weights);
+    let mut bins: HashSet<(i32, i32, i32), BuildHasherDefault<Fnv>> = HashSet::default();
+    let mut bound = 0.0f64;
+    let mut n = 0usize;
+    while n < max_particles && (n < min_particles || (n as f64) < bound) {
+        let p = poses[table.draw(rng)];
+        if bins.insert(bin_of(&p, params)) {
+            bound = kld_bound(bins.len(), params.pf_err, z);
+        }
+        out.push(p);
+        n += 1;
+    }
+    n
+}

@@ -1,0 +1,83 @@
+//! The filter as a [`Localizer`]: it forms its own odometry controls from consecutive
+//! odometry poses and, like Nav2, corrects only after the robot moved `update_min_d` or
+//! turned `update_min_a` since the last correction (the first update always corrects).
+
+use crate::core::error::LocalizerError;
+use crate::core::localizer::{Diagnostics, Estimate, Initialization, Localizer};
+use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
+use crate::core::scan::LaserScan;
+use crate::models::sensor_model::SensorModel;
+
+use super::filter::ParticleFilter;
+use super::recovery::Recovery;
+
+impl<S: SensorModel + 'static, R: Recovery + 'static> Localizer for ParticleFilter<S, R> {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn initialize(&mut self, init: &Initialization) -> Result<(), LocalizerError> {
+        match init {
+            Initialization::Global => {
+                self.initialize_global();
+                Ok(())
+            }
+            Initialization::Tracking { mean, covariance } => {
+                self.initialize_tracking(mean, covariance)
+            }
+        }
+    }
+
+    fn update(
+        &mut self,
+        odom_pose: &Pose2,
+        scan: &LaserScan,
+        want_particles: bool,
+    ) -> Result<Diagnostics, LocalizerError> {
+        if !self.initialized {
+            return Err(LocalizerError::Diverged("update before initialize".into()));
+        }
+        if !odom_pose.is_finite() {
+            return Err(LocalizerError::InvalidParameter {
+                name: "odom_pose".into(),
+                expected: "a finite pose".into(),
+                got: format!("{odom_pose:?}"),
+            });
+        }
+        let u = match self.last_odom {
+            None => OdometryControl::default(),
+            Some(prev) => {
+                let u = OdometryControl::between(&prev, odom_pose);
+                let turned = normalize_angle(odom_pose.theta - prev.theta).abs();
+                if u.trans < self.config.update_min_d && turned < self.config.update_min_a {
+                    // Not moved enough: no prediction, no correction; odometry accumulates.
+                    let mut d = Diagnostics {
+                        particle_count: self.particles().len(),
+                        corrected: false,
+                        ..Diagnostics::default()
+                    };
+                    if want_particles {
+                        d.particles = Some(
+                            self.particles()
+                                .iter()
+                                .zip(self.weights())
+                                .map(|(p, w)| crate::WeightedPose {
+                                    pose: *p,
+                                    weight: *w,
+                                })
+                                .collect(),
+                        );
+                    }
+                    return Ok(d);
+                }
+                u
+            }
+        };
+        self.last_odom = Some(*odom_pose);
+        self.step(&u, scan, want_particles)
+    }
+
+    fn estimate(&self) -> Option<Estimate> {
+        ParticleFilter::estimate(self)
+    }
+}
