@@ -238,6 +238,17 @@ pub enum LocalizerSpec {
     MixtureMcl(MixtureMclConfig),
 }
 
+impl LocalizerSpec {
+    /// The `type` tag of this spec (`mcl`, `amcl`, ...), also the built localizer's name.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            LocalizerSpec::Mcl(_) => "mcl",
+            LocalizerSpec::Amcl(_) => "amcl",
+            LocalizerSpec::MixtureMcl(_) => "mixture_mcl",
+        }
+    }
+}
+
 /// The shared part of both configs, borrowed field by field.
 struct Shared<'a> {
     filter: FilterConfig,

@@ -190,4 +190,8 @@ impl SensorModel for BeamModel {
     fn used_beams(&self, scan: &PreparedScan) -> usize {
         scan.scored_beams().count()
     }
+
+    fn memory_bytes(&self) -> usize {
+        std::mem::size_of_val(self.map.cells())
+    }
 }

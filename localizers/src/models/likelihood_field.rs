@@ -225,6 +225,10 @@ impl SensorModel for LikelihoodField {
         scan.endpoint_count()
     }
 
+    fn memory_bytes(&self) -> usize {
+        std::mem::size_of_val(self.table.values.as_slice())
+    }
+
     fn level(&self, log_likelihood: f64, scan: &PreparedScan) -> f64 {
         let k = self.used_beams(scan);
         if k == 0 {

@@ -33,6 +33,11 @@ pub trait SensorModel: Send + Sync {
     /// evidence for this model and the filter skips the correction).
     fn used_beams(&self, scan: &PreparedScan) -> usize;
 
+    /// Approximate heap bytes of the model's precomputed tables.
+    fn memory_bytes(&self) -> usize {
+        0
+    }
+
     /// The surprise detector's level statistic for a particle with `log_likelihood`: the
     /// per-beam geometric mean `exp(log q / K)` (the chapter's "raw product is unusable as a
     /// level"). Aggregations that are not products (Nav2's `1 + sum pz^3`) override it.

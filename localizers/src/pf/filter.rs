@@ -191,6 +191,16 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         Ok(())
     }
 
+    /// Approximate heap bytes: particle buffers plus the sensor model's tables.
+    pub fn memory_bytes(&self) -> usize {
+        let pose = std::mem::size_of::<Pose2>();
+        let f = std::mem::size_of::<f64>();
+        (self.poses.capacity() + self.prior.capacity() + self.next.capacity()) * pose
+            + (self.weights.capacity() + self.log_q.capacity() + self.log_w.capacity()) * f
+            + self.sensor.memory_bytes()
+            + self.free.len() * 8
+    }
+
     /// The dominant cluster of the current set (computed once per update, on demand).
     pub fn estimate(&self) -> Option<Estimate> {
         *self

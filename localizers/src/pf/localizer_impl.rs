@@ -80,4 +80,12 @@ impl<S: SensorModel + 'static, R: Recovery + 'static> Localizer for ParticleFilt
     fn estimate(&self) -> Option<Estimate> {
         ParticleFilter::estimate(self)
     }
+
+    fn initialize_particles(&mut self, poses: &[Pose2]) -> Result<(), LocalizerError> {
+        self.set_particles(poses.to_vec(), vec![1.0; poses.len()])
+    }
+
+    fn memory_bytes(&self) -> Option<usize> {
+        Some(ParticleFilter::memory_bytes(self))
+    }
 }
