@@ -1,0 +1,11 @@
+//! The 2D LiDAR: ray casts against everything physically present (walls, furniture, closed
+//! doors, people, robots), returned as a `sensor_msgs/LaserScan`, with a seeded noise model.
+
+mod cast;
+mod noise;
+mod scan;
+mod spec;
+
+pub use noise::gaussian;
+pub use scan::LaserScan;
+pub use spec::{LidarNoise, LidarSpec};

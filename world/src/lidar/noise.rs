@@ -1,0 +1,52 @@
+//! Applying the noise model to a true range. Deterministic given the RNG state: every beam
+//! draws exactly three numbers, whichever branch it takes, so switching one noise part on or
+//! off does not shift the random stream of the others.
+
+use rand::RngExt;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use super::spec::LidarNoise;
+
+/// A standard normal sample by the Box-Muller transform (portable: no platform-dependent
+/// library; two uniforms in, one normal out).
+pub fn gaussian(rng: &mut Xoshiro256PlusPlus) -> f64 {
+    let u1: f64 = 1.0 - rng.random::<f64>(); // (0, 1]: ln is finite
+    let u2: f64 = rng.random::<f64>();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// The measured range for a beam whose true first hit is `truth` (`None` = nothing within
+/// `range_max`). A noisy hit pushed to or beyond `range_max` reads as no return (`+inf`), one
+/// pushed below zero reads 0.
+pub(crate) fn measure(
+    truth: Option<f64>,
+    noise: &LidarNoise,
+    range_min: f64,
+    range_max: f64,
+    rng: &mut Xoshiro256PlusPlus,
+) -> f32 {
+    if noise.is_off() {
+        return truth.map_or(f32::INFINITY, |r| r as f32);
+    }
+    let u: f64 = rng.random::<f64>();
+    let z = gaussian(rng);
+    if u < noise.p_max {
+        return f32::INFINITY;
+    }
+    if u < noise.p_max + noise.p_rand {
+        // Reuse the mixture draw: given this branch, (u - p_max) / p_rand is uniform on [0, 1).
+        let v = (u - noise.p_max) / noise.p_rand;
+        return (range_min + v * (range_max - range_min)) as f32;
+    }
+    match truth {
+        None => f32::INFINITY,
+        Some(r) => {
+            let m = (r + noise.sigma_hit * z).max(0.0);
+            if m >= range_max {
+                f32::INFINITY
+            } else {
+                m as f32
+            }
+        }
+    }
+}

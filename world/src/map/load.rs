@@ -1,0 +1,51 @@
+//! Reading and writing map files, and the embedded Apartment.
+
+use std::path::Path;
+
+use super::spec::MapSpec;
+use crate::error::WorldError;
+
+/// The Apartment's map file, compiled into the crate (issue 2's exact geometry).
+const APARTMENT_YAML: &str = include_str!("../../maps/apartment.yaml");
+
+impl MapSpec {
+    /// Parses and validates a map document; `source` names it in errors (a path or a label).
+    pub fn from_yaml_str(text: &str, source: &str) -> Result<MapSpec, WorldError> {
+        let spec: MapSpec = serde_saphyr::from_str(text).map_err(|e| WorldError::Yaml {
+            file: source.to_string(),
+            what: "map file",
+            message: e.to_string(),
+        })?;
+        spec.validate(source)?;
+        Ok(spec)
+    }
+
+    /// Reads, parses and validates a map file.
+    pub fn from_yaml_file(path: impl AsRef<Path>) -> Result<MapSpec, WorldError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| WorldError::io(path, "read", e))?;
+        MapSpec::from_yaml_str(&text, &path.display().to_string())
+    }
+
+    /// The Apartment (issue 2): three bedrooms A | B | C over a corridor, a living room and a
+    /// kitchen with wet tiles; rooms A and C are mirror images about x = 6.
+    pub fn apartment() -> MapSpec {
+        // The embedded file is checked by the test suite; failing here is a build defect.
+        MapSpec::from_yaml_str(APARTMENT_YAML, "<embedded world/maps/apartment.yaml>")
+            .expect("the embedded Apartment map is valid")
+    }
+
+    /// The embedded Apartment file's text (for `locbench map show` or to start a new map).
+    pub fn apartment_yaml() -> &'static str {
+        APARTMENT_YAML
+    }
+
+    /// Serializes to YAML in the same format `from_yaml_str` reads.
+    pub fn to_yaml_string(&self) -> Result<String, WorldError> {
+        serde_saphyr::to_string(self).map_err(|e| WorldError::Yaml {
+            file: format!("<map {}>", self.name),
+            what: "map file (serializing)",
+            message: e.to_string(),
+        })
+    }
+}

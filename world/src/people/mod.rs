@@ -1,0 +1,5 @@
+//! People walking through the world.
+
+mod crowd;
+
+pub use crowd::Crowd;

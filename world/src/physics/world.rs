@@ -1,0 +1,264 @@
+//! `World`: the map's static solids and doors in a rapier2d `PhysicsWorld` (no gravity: the
+//! simulation is top-down), stepped at a fixed dt, plus the people who walk in it.
+
+use rapier2d::prelude::*;
+
+use super::colliders::{ColliderKind, obstacle_collider};
+use super::config::WorldConfig;
+use super::doors::DoorState;
+use crate::error::WorldError;
+use crate::geometry::Pose2;
+use crate::map::MapSpec;
+use crate::people::Crowd;
+
+/// The simulated world. Owns the rapier `PhysicsWorld`; robots insert their bodies through
+/// [`World::physics_mut`] and apply forces before each [`World::step`]. `Send`, so a runner can
+/// simulate independent seeds on different threads.
+pub struct World {
+    pub(crate) spec: MapSpec,
+    pub(crate) config: WorldConfig,
+    pub(crate) physics: PhysicsWorld,
+    pub(crate) time: f64,
+    pub(crate) steps: u64,
+    pub(crate) doors: Vec<DoorState>,
+    pub(crate) static_colliders: Vec<ColliderHandle>,
+    pub(crate) crowd: Crowd,
+}
+
+impl World {
+    /// Builds the world: one static collider per wall and box, one per door (disabled while the
+    /// door is open). Refuses an invalid spec or config.
+    pub fn new(spec: &MapSpec, config: WorldConfig) -> Result<World, WorldError> {
+        let source = format!("<map {}>", spec.name);
+        spec.validate(&source)?;
+        if !(config.dt.is_finite() && config.dt > 0.0) {
+            return Err(WorldError::invalid(
+                "<world config>",
+                "dt",
+                "a step > 0 seconds",
+                config.dt.to_string(),
+            ));
+        }
+        if config.solver_iterations == 0 {
+            return Err(WorldError::invalid(
+                "<world config>",
+                "solver_iterations",
+                "at least 1",
+                "0",
+            ));
+        }
+        let mut physics = PhysicsWorld::new();
+        physics.gravity = Vector::ZERO;
+        physics.integration_parameters.dt = config.dt as f32;
+        physics.integration_parameters.num_solver_iterations = config.solver_iterations;
+
+        let static_colliders = spec
+            .static_obstacles()
+            .iter()
+            .enumerate()
+            .map(|(i, o)| {
+                physics.insert_collider(obstacle_collider(o, ColliderKind::Static(i as u64)), None)
+            })
+            .collect();
+        let doors = spec
+            .doors
+            .iter()
+            .enumerate()
+            .map(|(i, d)| {
+                let mut c = obstacle_collider(
+                    &crate::geometry::Obstacle::from_rect(&d.rect),
+                    ColliderKind::Door(i as u64),
+                );
+                c.set_enabled(!d.open);
+                DoorState {
+                    id: d.id.clone(),
+                    collider: physics.insert_collider(c, None),
+                    open: d.open,
+                }
+            })
+            .collect();
+        // Put the static colliders into the broad phase now, so ray casts work before the first
+        // step. Safe here: there are no bodies yet whose island bookkeeping this could skip.
+        physics.detect_collisions(&(), &());
+        Ok(World {
+            spec: spec.clone(),
+            crowd: Crowd::new(config.seed),
+            config,
+            physics,
+            time: 0.0,
+            steps: 0,
+            doors,
+            static_colliders,
+        })
+    }
+
+    /// The Apartment with the default configuration.
+    pub fn apartment() -> World {
+        // The embedded map and the default config are valid (pinned by tests).
+        World::new(&MapSpec::apartment(), WorldConfig::default()).expect("the Apartment builds")
+    }
+
+    /// The map this world was built from (doors in their initial state).
+    pub fn spec(&self) -> &MapSpec {
+        &self.spec
+    }
+
+    /// The configuration this world was built with.
+    pub fn config(&self) -> &WorldConfig {
+        &self.config
+    }
+
+    /// The fixed physics step, seconds.
+    pub fn dt(&self) -> f64 {
+        self.config.dt
+    }
+
+    /// Simulated time since construction, seconds (`steps() * dt()`, without accumulated
+    /// rounding).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Number of steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Advances by one fixed step: people choose their velocities (social force), then rapier
+    /// integrates every body and resolves contacts.
+    pub fn step(&mut self) {
+        let dt = self.config.dt;
+        self.crowd
+            .pre_step(&mut self.physics, &self.spec, &self.doors, dt);
+        self.physics.step();
+        self.steps += 1;
+        self.time = self.steps as f64 * dt;
+        self.crowd.post_step(&self.physics, dt);
+    }
+
+    /// The rapier world, read-only.
+    pub fn physics(&self) -> &PhysicsWorld {
+        &self.physics
+    }
+
+    /// The rapier world, for inserting bodies and applying forces. Colliders without a parent
+    /// body inserted here reach the LiDAR after the next [`World::step`] (rapier's broad phase
+    /// is refreshed by the step); colliders attached to bodies are seen at once.
+    pub fn physics_mut(&mut self) -> &mut PhysicsWorld {
+        &mut self.physics
+    }
+
+    /// Floor friction coefficient at `(x, y)`: the first friction zone containing the point,
+    /// else the map's default.
+    pub fn friction_at(&self, x: f64, y: f64) -> f64 {
+        self.spec.friction_at(x, y)
+    }
+
+    /// Moves a body to `pose` and zeroes its velocities and accumulated forces (the kidnap).
+    pub fn teleport(&mut self, body: RigidBodyHandle, pose: Pose2) -> Result<(), WorldError> {
+        if !pose.is_finite() {
+            return Err(WorldError::invalid(
+                "<teleport>",
+                "pose",
+                "finite x, y, yaw",
+                format!("{pose:?}"),
+            ));
+        }
+        let rb = self
+            .physics
+            .bodies
+            .get_mut(body)
+            .ok_or_else(|| WorldError::Unsatisfiable {
+                what: "teleport".into(),
+                problem: format!("no rigid body {body:?} in this world"),
+            })?;
+        rb.set_position(pose.to_physics(), true);
+        rb.set_linvel(Vector::ZERO, true);
+        rb.set_angvel(0.0, true);
+        rb.reset_forces(true);
+        rb.reset_torques(true);
+        Ok(())
+    }
+
+    /// Pose of a body in the world frame.
+    pub fn body_pose(&self, body: RigidBodyHandle) -> Option<Pose2> {
+        self.physics
+            .bodies
+            .get(body)
+            .map(|rb| Pose2::from_physics(rb.position()))
+    }
+
+    /// The static colliders (walls, boxes, imported cells), in map order.
+    pub fn static_colliders(&self) -> &[ColliderHandle] {
+        &self.static_colliders
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn assert_send<T: Send>() {}
+
+    #[test]
+    fn world_is_send() {
+        assert_send::<World>();
+    }
+
+    #[test]
+    fn apartment_has_one_collider_per_solid() {
+        let w = World::apartment();
+        let spec = MapSpec::apartment();
+        assert_eq!(
+            w.static_colliders().len(),
+            spec.walls.len() + spec.boxes.len()
+        );
+        assert_eq!(
+            w.physics().colliders.len(),
+            spec.walls.len() + spec.boxes.len() + spec.doors.len()
+        );
+        assert_eq!(w.physics().gravity, Vector::ZERO);
+    }
+
+    #[test]
+    fn time_advances_by_dt() {
+        let mut w = World::apartment();
+        for _ in 0..200 {
+            w.step();
+        }
+        assert_eq!(w.steps(), 200);
+        assert!((w.time() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn friction_zone_and_default() {
+        let w = World::apartment();
+        assert_eq!(w.friction_at(9.0, 1.5), 0.2);
+        assert_eq!(w.friction_at(7.9, 1.5), 0.8);
+        assert_eq!(w.friction_at(3.0, 3.0), 0.8);
+    }
+
+    #[test]
+    fn teleport_moves_and_stops_a_body() {
+        let mut w = World::apartment();
+        let (h, _) = w.physics_mut().insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(2.0, 2.0))
+                .linvel(Vector::new(1.0, 0.0)),
+            ColliderBuilder::ball(0.2),
+        );
+        w.step();
+        w.teleport(h, Pose2::new(6.0, 4.75, 1.0)).unwrap();
+        let p = w.body_pose(h).unwrap();
+        assert!(
+            (p.x - 6.0).abs() < 1e-6 && (p.y - 4.75).abs() < 1e-6 && (p.yaw - 1.0).abs() < 1e-6
+        );
+        assert_eq!(w.physics().bodies[h].linvel(), Vector::ZERO);
+        w.step();
+        let p = w.body_pose(h).unwrap();
+        assert!(
+            (p.x - 6.0).abs() < 1e-6,
+            "a teleported body stays put: {p:?}"
+        );
+    }
+}
