@@ -1,0 +1,166 @@
+//! Typed errors for loading a robot description.
+//!
+//! Every variant names the source (a file path, or `<string>` / `<embedded rusty.urdf>`), the
+//! link or joint concerned, and what was expected, so `locbench robot inspect` can print it as is.
+
+use thiserror::Error;
+
+/// Why a URDF could not be turned into a [`crate::RobotModel`].
+#[derive(Debug, Error)]
+pub enum UrdfError {
+    /// The file could not be read.
+    #[error("{source_name}: cannot read the URDF file: {io}")]
+    Io {
+        /// The path that was opened.
+        source_name: String,
+        /// The operating-system error.
+        io: std::io::Error,
+    },
+    /// The text still contains xacro macros or substitutions.
+    #[error(
+        "{source_name}: line {line}: unexpanded xacro ({snippet:?}); this is a xacro file, \
+         not a plain URDF: expand it with xacro first (`xacro {source_name} > robot.urdf`)"
+    )]
+    UnexpandedXacro {
+        /// Where the text came from.
+        source_name: String,
+        /// 1-based line of the first xacro construct.
+        line: usize,
+        /// The offending text, e.g. `${namespace}base_link`.
+        snippet: String,
+    },
+    /// The XML is not a URDF that urdf-rs can parse.
+    #[error("{source_name}: not a parseable URDF: {message}")]
+    Parse {
+        /// Where the text came from.
+        source_name: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// The `<robot>` element has no `<link>`.
+    #[error("{source_name}: the robot has no <link> elements; expected at least a base link")]
+    NoLinks {
+        /// Where the text came from.
+        source_name: String,
+    },
+    /// Links and joints do not form a single tree.
+    #[error("{source_name}: the links do not form a tree: {detail}")]
+    NotATree {
+        /// Where the text came from.
+        source_name: String,
+        /// What is wrong (unknown link, two parents, several roots).
+        detail: String,
+    },
+    /// A link the options name does not exist.
+    #[error("{source_name}: no link named {name:?} (wanted as the {role}); links are: {known}")]
+    UnknownLink {
+        /// Where the text came from.
+        source_name: String,
+        /// The requested link name.
+        name: String,
+        /// What the link was wanted for ("base link", "laser link").
+        role: &'static str,
+        /// Comma-separated list of the file's links.
+        known: String,
+    },
+    /// No pair of wheel joints was found.
+    #[error(
+        "{source_name}: no drive joints: expected two continuous or revolute joints whose axis \
+         is the wheel axle (the base's y axis), one on each side; found {found}"
+    )]
+    NoDriveJoints {
+        /// Where the text came from.
+        source_name: String,
+        /// The candidates that were found (maybe fewer than two, maybe on one side).
+        found: String,
+    },
+    /// More than one pair of wheel-axle joints; the caller must name them.
+    #[error(
+        "{source_name}: ambiguous drive joints: {candidates} all turn about the wheel axle; \
+         name the two drive joints in the options (drive_joints: [left, right])"
+    )]
+    AmbiguousDriveJoints {
+        /// Where the text came from.
+        source_name: String,
+        /// The candidate joint names.
+        candidates: String,
+    },
+    /// A named drive joint is missing or cannot drive.
+    #[error("{source_name}: drive joint {joint:?}: {problem}")]
+    BadDriveJoint {
+        /// Where the text came from.
+        source_name: String,
+        /// The joint name.
+        joint: String,
+        /// What is wrong with it.
+        problem: String,
+    },
+    /// A wheel link has no cylinder or sphere to take the radius from.
+    #[error(
+        "{source_name}: wheel link {link:?} has no cylinder or sphere geometry (collision or \
+         visual), so its radius is unknown"
+    )]
+    NoWheelRadius {
+        /// Where the text came from.
+        source_name: String,
+        /// The wheel link.
+        link: String,
+    },
+    /// No link could be identified as the laser.
+    #[error(
+        "{source_name}: no laser link: none of the links is named like a laser ({tried}); \
+         name it in the options (laser_link)"
+    )]
+    NoLaserLink {
+        /// Where the text came from.
+        source_name: String,
+        /// The names that were looked for.
+        tried: String,
+    },
+    /// Several links look like a laser.
+    #[error(
+        "{source_name}: ambiguous laser link: {candidates}; name one in the options (laser_link)"
+    )]
+    AmbiguousLaserLink {
+        /// Where the text came from.
+        source_name: String,
+        /// The candidates.
+        candidates: String,
+    },
+    /// A link that must be rigidly attached to the base hangs on a moving joint.
+    #[error(
+        "{source_name}: link {link:?} is attached to the base through the moving joint \
+         {joint:?}; expected a chain of fixed joints"
+    )]
+    NotRigid {
+        /// Where the text came from.
+        source_name: String,
+        /// The link (laser, or a wheel joint's parent).
+        link: String,
+        /// The first non-fixed joint on the chain.
+        joint: String,
+    },
+    /// The base link gives no usable 2-D footprint.
+    #[error("{source_name}: base link {link:?}: {problem}")]
+    BadFootprint {
+        /// Where the text came from.
+        source_name: String,
+        /// The base link.
+        link: String,
+        /// What is wrong.
+        problem: String,
+    },
+    /// The robot's total mass or yaw inertia is not positive.
+    #[error(
+        "{source_name}: total mass {mass} kg, yaw inertia {yaw_inertia} kg m^2: expected both \
+         positive (give the base link an <inertial>)"
+    )]
+    NoMass {
+        /// Where the text came from.
+        source_name: String,
+        /// Sum of the links' masses, kg.
+        mass: f64,
+        /// Yaw inertia about the centre of mass, kg m^2.
+        yaw_inertia: f64,
+    },
+}
