@@ -1,0 +1,376 @@
+//! The sensor proposal: poses where the current scan could have been taken (Probabilistic
+//! Robotics' Mixture-MCL proposal `x ~ eta p(z | x, m)`, and the chapter's exercise 7).
+//!
+//! # Algorithm (per call; everything map-dependent is precomputed in [`FromSensor::new`])
+//! 1. **Anchor.** Take the scan's shortest local range minimum `r` at base-frame bearing `b`.
+//!    For a full-circle scan in a static world that beam points at the nearest obstacle, so the
+//!    sensor stands on the level set `EDT(S) = r` of the distance transform, and the beam's
+//!    direction in the map is the direction from `S` to its nearest obstacle. That fixes the
+//!    heading given the position and collapses the 3-D search to a 1-D curve.
+//! 2. **Coarse sweep of the band.** The free cells with `|EDT - (r + res/2)| <= band_cells *
+//!    res` (free cells are pre-sorted by EDT, so the band is a slice found by two binary
+//!    searches; the `res/2` is because EDT runs between cell centres while a beam stops at the
+//!    occupied cell's face) are swept, each with its precomputed nearest-obstacle direction
+//!    giving the heading `dir - b`, and scored on `coarse_beams` beams. The sweep is
+//!    exhaustive up to `coarse_budget` cells per anchor, an even stride from a random offset
+//!    beyond, so the truth's cell and its twins' cells are all visited rather than drawn
+//!    by luck.
+//! 3. **Fine stage.** The `fine_candidates` best get a small heading search (rotating about the
+//!    sensor) on `heading_beams` beams and a full score on `max_beams`; the `refine_top` best
+//!    are polished by a compass search.
+//! 4. **Keep by importance.** `n` poses are drawn from the fine pool with probability
+//!    proportional to `exp(score / kappa)` (a low-variance draw) and jittered.
+//!
+//! # Why this and not a branch-and-bound correlative matcher
+//! Both are exhaustive where it matters; they differ in what they enumerate. The anchor turns
+//! the search space into the band (a few thousand cells in an Apartment-sized map) with the
+//! heading known to within the beam spacing, so a sweep costs about `coarse_beams` lookups per
+//! cell and the whole call well under a millisecond, independent of how many poses are asked
+//! for. A branch-and-bound matcher (Olson 2009; Cartographer's fast correlative matcher)
+//! enumerates cells x headings, prunes with a max-pooled multi-resolution grid and finds the
+//! single global optimum exactly; over all headings at one degree that is hundreds of
+//! bounded root searches and tens of milliseconds per scan, it returns one answer where twin
+//! rooms need two (a top-k variant prunes less), and it buys exactness the filter does not
+//! need: the filter's own weighting finishes the job from any pose inside the likelihood
+//! field's basin. The bench `proposal` measures the cost per call and per injected pose.
+//!
+//! # Limits
+//! The anchor assumes the nearest obstacle is inside the field of view and in the map; the
+//! second anchor (the next local minimum) covers a person standing closer than any wall, and
+//! the filter's range test removes rejected beams before the scan gets here. Twin places (a
+//! translate symmetry of the map) give identical scores, so both are proposed; the draw keeps
+//! them in proportion to their scores.
+
+use rand::RngExt;
+
+use crate::core::error::LocalizerError;
+use crate::core::grid_map::{CellState, OccupancyGrid};
+use crate::core::pose::{Pose2, normalize_angle};
+use crate::core::rng::FilterRng;
+
+use super::base_scan::BaseScan;
+use super::config::FromSensorConfig;
+use super::feature_transform::FeatureTransform;
+use super::scorer::LikelihoodScorer;
+use crate::models::normal::sample_standard_normal as standard_normal;
+
+/// Precomputed tables of one map for proposing poses from scans.
+#[derive(Debug, Clone)]
+pub struct FromSensor {
+    config: FromSensorConfig,
+    width: usize,
+    resolution: f64,
+    origin_x: f64,
+    origin_y: f64,
+    features: FeatureTransform,
+    scorer: LikelihoodScorer,
+    /// Free cells sorted by distance to the nearest obstacle, then index.
+    band_index: Vec<BandCell>,
+}
+
+/// One free cell of the band index.
+#[derive(Debug, Clone, Copy)]
+struct BandCell {
+    /// Centre-to-centre distance to the nearest occupied cell, m.
+    dist: f32,
+    /// Cell index, `iy * width + ix`.
+    cell: u32,
+    /// Direction from the cell centre to the closest point of its nearest occupied cell, rad.
+    dir: f32,
+}
+
+/// What one call proposed.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ProposalBatch {
+    /// The proposed base poses in the map frame (empty when the scan has no usable anchor).
+    pub poses: Vec<Pose2>,
+    /// Each pose's likelihood-field score (summed log-likelihood on `max_beams` beams) before
+    /// jitter.
+    pub log_scores: Vec<f64>,
+    /// Candidates drawn and scored to make them.
+    pub candidates: usize,
+}
+
+/// One scored candidate.
+#[derive(Debug, Clone, Copy)]
+struct Candidate {
+    pose: Pose2,
+    score: f64,
+}
+
+impl FromSensor {
+    /// Precomputes the feature transform, the scoring table and the EDT-sorted free cells of
+    /// `map`. `laser_max_range` (m) is the sensor's maximum range, for the uniform `z_rand`
+    /// density of the scoring field.
+    pub fn new(
+        map: &OccupancyGrid,
+        laser_max_range: f64,
+        config: FromSensorConfig,
+    ) -> Result<Self, LocalizerError> {
+        config.validate()?;
+        if !(laser_max_range.is_finite() && laser_max_range > 0.0) {
+            return Err(LocalizerError::InvalidParameter {
+                name: "laser_max_range".into(),
+                expected: "a finite range > 0 m".into(),
+                got: laser_max_range.to_string(),
+            });
+        }
+        let features = FeatureTransform::new(map);
+        let scorer = LikelihoodScorer::new(
+            map,
+            config.z_hit,
+            config.z_rand,
+            config.sigma_hit,
+            config.laser_likelihood_max_dist,
+            laser_max_range,
+        );
+        let o = map.origin();
+        let (w, res) = (map.width(), map.resolution());
+        let mut band_index: Vec<BandCell> = map
+            .cells()
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| **c == CellState::Free)
+            .filter_map(|(i, _)| {
+                let q = features.nearest(i)?;
+                let sx = o.x + ((i % w) as f64 + 0.5) * res;
+                let sy = o.y + ((i / w) as f64 + 0.5) * res;
+                // The closest point of the occupied cell's square: a beam stops at the face.
+                let (qx, qy) = (o.x + (q % w) as f64 * res, o.y + (q / w) as f64 * res);
+                let px = sx.clamp(qx, qx + res);
+                let py = sy.clamp(qy, qy + res);
+                Some(BandCell {
+                    dist: features.distance(i) as f32,
+                    cell: i as u32,
+                    dir: (py - sy).atan2(px - sx) as f32,
+                })
+            })
+            .collect();
+        if band_index.is_empty() {
+            return Err(LocalizerError::NoFreeSpace);
+        }
+        band_index.sort_by(|a, b| a.dist.total_cmp(&b.dist).then(a.cell.cmp(&b.cell)));
+        Ok(Self {
+            config,
+            width: map.width(),
+            resolution: map.resolution(),
+            origin_x: o.x,
+            origin_y: o.y,
+            features,
+            scorer,
+            band_index,
+        })
+    }
+
+    /// The configuration in force.
+    pub fn config(&self) -> &FromSensorConfig {
+        &self.config
+    }
+
+    /// The scoring table (for callers that want to rank poses the same way).
+    pub fn scorer(&self) -> &LikelihoodScorer {
+        &self.scorer
+    }
+
+    /// Approximate heap size of the precomputed tables in bytes.
+    pub fn memory_bytes(&self) -> usize {
+        self.features.memory_bytes()
+            + self.scorer.memory_bytes()
+            + self.band_index.len() * std::mem::size_of::<BandCell>()
+    }
+
+    /// The slice of `band_index` whose distance is within the band around `range`.
+    fn band(&self, range: f64) -> &[BandCell] {
+        let centre = range + 0.5 * self.resolution;
+        let half = self.config.band_cells * self.resolution;
+        let (lo, hi) = ((centre - half) as f32, (centre + half) as f32);
+        let a = self.band_index.partition_point(|e| e.dist < lo);
+        let b = self.band_index.partition_point(|e| e.dist <= hi);
+        &self.band_index[a..b.max(a)]
+    }
+
+    /// Proposes `n` base poses for `scan` (already in the base frame). Returns an empty batch
+    /// when `n` is 0 or the scan has no return whose range matches any free cell's distance to
+    /// an obstacle; the caller then falls back to its uniform injector.
+    pub fn propose(&self, scan: &BaseScan, n: usize, rng: &mut FilterRng) -> ProposalBatch {
+        if n == 0 || scan.beams.is_empty() {
+            return ProposalBatch::default();
+        }
+        let cfg = &self.config;
+        let anchors: Vec<(usize, &[BandCell])> = scan
+            .local_minima(2, cfg.anchor_beams)
+            .into_iter()
+            .map(|a| (a, self.band(scan.beams[a].range)))
+            .filter(|(_, band)| !band.is_empty())
+            .collect();
+        if anchors.is_empty() {
+            return ProposalBatch::default();
+        }
+        let coarse_beams = scan.evenly_spaced(cfg.coarse_beams);
+        let heading_beams = scan.evenly_spaced(cfg.heading_beams);
+        let score_beams = scan.evenly_spaced(cfg.max_beams);
+        // Coarse sweep: (score, anchor slot, band cell) for every visited cell.
+        let mut coarse: Vec<(f64, usize, BandCell)> = Vec::new();
+        for (slot, &(a, band)) in anchors.iter().enumerate() {
+            let bearing = scan.beams[a].bearing;
+            let visit = |c: BandCell, out: &mut Vec<(f64, usize, BandCell)>| {
+                let pose = self.anchored_pose(scan, c, c.dir as f64 - bearing);
+                out.push((self.scorer.score(&pose, scan, &coarse_beams), slot, c));
+            };
+            if band.len() <= cfg.coarse_budget {
+                band.iter().for_each(|&c| visit(c, &mut coarse));
+            } else {
+                let stride = band.len() as f64 / cfg.coarse_budget as f64;
+                let offset = rng.random::<f64>() * stride;
+                for k in 0..cfg.coarse_budget {
+                    let i = ((offset + k as f64 * stride) as usize).min(band.len() - 1);
+                    visit(band[i], &mut coarse);
+                }
+            }
+        }
+        let swept = coarse.len();
+        let keep = cfg.fine_candidates.min(swept).max(1);
+        let by_score = |a: &(f64, usize, BandCell), b: &(f64, usize, BandCell)| {
+            b.0.total_cmp(&a.0)
+                .then(a.1.cmp(&b.1))
+                .then(a.2.cell.cmp(&b.2.cell))
+        };
+        if keep < swept {
+            coarse.select_nth_unstable_by(keep - 1, by_score);
+            coarse.truncate(keep);
+        }
+        coarse.sort_by(by_score);
+        // Fine stage: heading search about the sensor, then the full score.
+        let mut pool: Vec<Candidate> = coarse
+            .iter()
+            .map(|&(_, slot, c)| {
+                let bearing = scan.beams[anchors[slot].0].bearing;
+                let pose = self.best_heading(scan, c, c.dir as f64 - bearing, &heading_beams);
+                let score = self.scorer.score(&pose, scan, &score_beams);
+                Candidate { pose, score }
+            })
+            .collect();
+        self.refine_best(&mut pool, scan, &score_beams);
+        let picked = importance_draw(&pool, n, cfg.kappa, rng);
+        let mut batch = ProposalBatch {
+            poses: Vec::with_capacity(n),
+            log_scores: Vec::with_capacity(n),
+            candidates: swept,
+        };
+        for i in picked {
+            let c = pool[i];
+            let pose = Pose2::new(
+                c.pose.x + cfg.jitter_xy * standard_normal(rng),
+                c.pose.y + cfg.jitter_xy * standard_normal(rng),
+                normalize_angle(c.pose.theta + cfg.jitter_theta * standard_normal(rng)),
+            );
+            batch.poses.push(pose);
+            batch.log_scores.push(c.score);
+        }
+        batch
+    }
+
+    /// The base pose with heading `theta` whose sensor sits at the centre of band cell `c`.
+    #[inline]
+    fn anchored_pose(&self, scan: &BaseScan, c: BandCell, theta: f64) -> Pose2 {
+        let cell = c.cell as usize;
+        let sx = self.origin_x + ((cell % self.width) as f64 + 0.5) * self.resolution;
+        let sy = self.origin_y + ((cell / self.width) as f64 + 0.5) * self.resolution;
+        let (s, co) = theta.sin_cos();
+        Pose2::new(
+            sx - (co * scan.origin_x - s * scan.origin_y),
+            sy - (s * scan.origin_x + co * scan.origin_y),
+            normalize_angle(theta),
+        )
+    }
+
+    /// The best of the headings `theta0 + k * heading_step`, `|k| <= heading_steps`, with the
+    /// sensor kept at cell `c`, scored on `beams`.
+    fn best_heading(&self, scan: &BaseScan, c: BandCell, theta0: f64, beams: &[usize]) -> Pose2 {
+        let k = self.config.heading_steps as i64;
+        let mut best = self.anchored_pose(scan, c, theta0);
+        let mut best_score = f64::NEG_INFINITY;
+        for step in -k..=k {
+            let pose = self.anchored_pose(scan, c, theta0 + step as f64 * self.config.heading_step);
+            let s = self.scorer.score(&pose, scan, beams);
+            if s > best_score {
+                best_score = s;
+                best = pose;
+            }
+        }
+        best
+    }
+
+    /// Polishes the `refine_top` best candidates of `pool` in place by a compass (pattern)
+    /// search over (x, y, theta): try one step each way per axis, move to the best improvement,
+    /// halve the steps when nothing improves. Mode-seeking on purpose: twin places then reach
+    /// the same score, so the importance draw keeps both.
+    fn refine_best(&self, pool: &mut [Candidate], scan: &BaseScan, beams: &[usize]) {
+        let top = self.config.refine_top.min(pool.len());
+        if top == 0 || self.config.refine_iterations == 0 {
+            return;
+        }
+        let mut order: Vec<usize> = (0..pool.len()).collect();
+        order.sort_by(|&a, &b| pool[b].score.total_cmp(&pool[a].score).then(a.cmp(&b)));
+        for &i in &order[..top] {
+            let (mut step_xy, mut step_th) = (self.resolution, self.config.heading_step.max(1e-3));
+            let mut cur = pool[i];
+            for _ in 0..self.config.refine_iterations {
+                let moves = [
+                    (step_xy, 0.0, 0.0),
+                    (-step_xy, 0.0, 0.0),
+                    (0.0, step_xy, 0.0),
+                    (0.0, -step_xy, 0.0),
+                    (0.0, 0.0, step_th),
+                    (0.0, 0.0, -step_th),
+                ];
+                let mut best = cur;
+                for (dx, dy, dt) in moves {
+                    let pose = Pose2::new(
+                        cur.pose.x + dx,
+                        cur.pose.y + dy,
+                        normalize_angle(cur.pose.theta + dt),
+                    );
+                    let score = self.scorer.score(&pose, scan, beams);
+                    if score > best.score {
+                        best = Candidate { pose, score };
+                    }
+                }
+                if best.score > cur.score {
+                    cur = best;
+                } else {
+                    step_xy *= 0.5;
+                    step_th *= 0.5;
+                }
+            }
+            pool[i] = cur;
+        }
+    }
+}
+
+/// Indices of `n` pool entries drawn with probability proportional to `exp(score / kappa)` by
+/// a low-variance (systematic) draw: one uniform, `n` evenly spaced pointers.
+fn importance_draw(pool: &[Candidate], n: usize, kappa: f64, rng: &mut FilterRng) -> Vec<usize> {
+    let max = pool
+        .iter()
+        .map(|c| c.score)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let weights: Vec<f64> = pool
+        .iter()
+        .map(|c| ((c.score - max) / kappa).exp())
+        .collect();
+    let total: f64 = weights.iter().sum();
+    let step = total / n as f64;
+    let mut pointer = rng.random::<f64>() * step;
+    let mut out = Vec::with_capacity(n);
+    let (mut i, mut cumulative) = (0usize, weights[0]);
+    for _ in 0..n {
+        while pointer > cumulative && i + 1 < weights.len() {
+            i += 1;
+            cumulative += weights[i];
+        }
+        out.push(i);
+        pointer += step;
+    }
+    out
+}

@@ -1,0 +1,16 @@
+//! Poses proposed by the measurement: the FromSensor proposal that Mixture-MCL samples its
+//! sensor stream from and that Augmented MCL can inject from instead of the uniform.
+
+pub mod base_scan;
+pub mod config;
+pub mod feature_transform;
+pub mod from_sensor;
+pub mod injector;
+pub mod scorer;
+
+pub use base_scan::{BaseBeam, BaseScan};
+pub use config::FromSensorConfig;
+pub use feature_transform::FeatureTransform;
+pub use from_sensor::{FromSensor, ProposalBatch};
+pub use injector::FromSensorInjector;
+pub use scorer::LikelihoodScorer;
