@@ -4,3 +4,4 @@ mod occupancy;
 mod rasterize;
 
 pub use occupancy::{FREE, OCCUPIED, OccupancyGrid, UNKNOWN};
+pub use rasterize::rasterize_obstacles;

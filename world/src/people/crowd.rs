@@ -1,34 +1,170 @@
-//! The crowd: every person in the world and their shared seeded RNG.
+//! The crowd: every person in a world, the clearance grid they plan on (rebuilt when a door
+//! changes), and the per-step steering that turns social forces into body velocities.
 
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
-use rapier2d::prelude::PhysicsWorld;
+use rapier2d::parry::shape::Ball;
+use rapier2d::prelude::*;
 
+use super::navgrid::NavGrid;
+use super::person::Person;
+use super::social_force::{Neighbour, acceleration};
+use super::spec::{PersonId, PersonState, SocialForceParams};
 use crate::map::MapSpec;
-use crate::physics::DoorStates;
+use crate::physics::{ColliderKind, DoorStates};
+
+/// Resolution of the people's planning grid, metres.
+pub(crate) const NAV_RESOLUTION: f64 = 0.1;
+/// People never walk faster than this multiple of their preferred speed (pedsim's vmax).
+const MAX_SPEED_FACTOR: f64 = 1.3;
+
+/// SplitMix64 finaliser: independent per-person streams from one crowd seed, so adding a person
+/// does not change the random choices of the others.
+pub(crate) fn mix_seed(seed: u64, id: u64) -> u64 {
+    let mut z = seed ^ id.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
 
 /// All people in a world.
 pub struct Crowd {
-    #[allow(dead_code)]
-    rng: Xoshiro256PlusPlus,
+    pub(crate) seed: u64,
+    pub(crate) next_id: u64,
+    pub(crate) people: Vec<Person>,
+    pub(crate) params: SocialForceParams,
+    /// The grid for one door state (the `open` flags in map order).
+    nav: Option<(Vec<bool>, NavGrid)>,
+    /// Placement RNG (start positions of crowds).
+    pub(crate) rng: Xoshiro256PlusPlus,
 }
 
 impl Crowd {
     /// An empty crowd whose random choices derive from `seed`.
     pub fn new(seed: u64) -> Self {
         Crowd {
-            rng: Xoshiro256PlusPlus::seed_from_u64(seed),
+            seed,
+            next_id: 0,
+            people: Vec::new(),
+            params: SocialForceParams::default(),
+            nav: None,
+            rng: Xoshiro256PlusPlus::seed_from_u64(mix_seed(seed, u64::MAX)),
         }
     }
 
-    pub(crate) fn pre_step(
-        &mut self,
-        _physics: &mut PhysicsWorld,
-        _spec: &MapSpec,
-        _doors: &DoorStates,
-        _dt: f64,
-    ) {
+    /// The planning grid for the current door state, rebuilt if a door changed since.
+    pub(crate) fn nav(&mut self, spec: &MapSpec, doors: &DoorStates) -> &NavGrid {
+        let key: Vec<bool> = doors.iter().map(|d| d.open).collect();
+        let stale = self.nav.as_ref().is_none_or(|(k, _)| *k != key);
+        if stale {
+            let obstacles =
+                spec.obstacles_with_doors(|id| doors.iter().find(|d| d.id == id).map(|d| d.open));
+            let grid = NavGrid::build(&obstacles, &spec.extent(), NAV_RESOLUTION);
+            let had_grid = self.nav.is_some();
+            self.nav = Some((key, grid));
+            if had_grid {
+                for p in &mut self.people {
+                    p.needs_plan = true; // a door changed: old paths may cross it
+                }
+            }
+        }
+        &self.nav.as_ref().expect("just built").1
     }
 
-    pub(crate) fn post_step(&mut self, _physics: &PhysicsWorld, _dt: f64) {}
+    /// Positions and velocities of everyone, in the order they were added.
+    pub(crate) fn states(&self, physics: &PhysicsWorld) -> Vec<PersonState> {
+        self.people
+            .iter()
+            .filter_map(|p| {
+                let rb = physics.bodies.get(p.body)?;
+                let (t, v) = (rb.translation(), rb.linvel());
+                Some(PersonState {
+                    id: p.id,
+                    x: t.x as f64,
+                    y: t.y as f64,
+                    radius: p.spec.radius,
+                    vx: v.x as f64,
+                    vy: v.y as f64,
+                    body: p.body,
+                })
+            })
+            .collect()
+    }
+
+    /// Sets every person's velocity for the coming physics step.
+    pub(crate) fn pre_step(
+        &mut self,
+        physics: &mut PhysicsWorld,
+        spec: &MapSpec,
+        doors: &DoorStates,
+        dt: f64,
+    ) {
+        if self.people.is_empty() {
+            return;
+        }
+        self.nav(spec, doors);
+        let states = self.states(physics);
+        let params = self.params;
+        let nav = &self.nav.as_ref().expect("built above").1;
+        let mut velocities = Vec::with_capacity(self.people.len());
+        for (person, me) in self.people.iter_mut().zip(&states) {
+            let pos = (me.x, me.y);
+            let desired = person.desired_velocity(nav, pos, dt);
+            let neighbours: Vec<Neighbour> = states
+                .iter()
+                .filter(|o| o.id != me.id && (o.x - me.x).hypot(o.y - me.y) < 3.0)
+                .map(|o| Neighbour {
+                    x: o.x,
+                    y: o.y,
+                    radius: o.radius,
+                })
+                .collect();
+            let obstacles = obstacle_points(physics, pos, params.obstacle_range);
+            let a = acceleration(
+                &params,
+                pos,
+                (me.vx, me.vy),
+                me.radius,
+                desired,
+                &neighbours,
+                &obstacles,
+            );
+            let (mut vx, mut vy) = (me.vx + a.0 * dt, me.vy + a.1 * dt);
+            let vmax = MAX_SPEED_FACTOR * person.spec.speed;
+            let v = vx.hypot(vy);
+            if v > vmax {
+                vx *= vmax / v;
+                vy *= vmax / v;
+            }
+            velocities.push((person.body, vx, vy));
+        }
+        for (body, vx, vy) in velocities {
+            if let Some(rb) = physics.bodies.get_mut(body) {
+                rb.set_linvel(Vector::new(vx as f32, vy as f32), true);
+            }
+        }
+    }
+
+    /// The person with this id.
+    pub(crate) fn get(&self, id: PersonId) -> Option<&Person> {
+        self.people.iter().find(|p| p.id == id)
+    }
+}
+
+/// Nearest points of every non-person solid within `range` of `pos`: walls, furniture, closed
+/// doors and robots. Uses rapier's broad phase as refreshed by the last step.
+fn obstacle_points(physics: &PhysicsWorld, pos: (f64, f64), range: f64) -> Vec<(f64, f64)> {
+    let p = Vector::new(pos.0 as f32, pos.1 as f32);
+    let probe = Ball::new(range as f32);
+    let not_person = |_: ColliderHandle, c: &Collider| {
+        c.is_enabled() && !c.is_sensor() && !matches!(ColliderKind::of(c), ColliderKind::Person(_))
+    };
+    let filter = QueryFilter::default().predicate(&not_person);
+    physics
+        .intersect_shape(Pose::from_translation(p), &probe, filter)
+        .map(|(_, c)| {
+            let proj = c.shape().project_point(c.position(), p, true);
+            (proj.point.x as f64, proj.point.y as f64)
+        })
+        .collect()
 }

@@ -1,5 +1,15 @@
-//! People walking through the world.
+//! People walking through the world: circular rapier bodies steered by a small social-force
+//! model (Helbing & Molnár 1995, parameter names after pedsim) along paths planned on a
+//! clearance grid, following looping waypoint routes or random tours between free goals.
 
 mod crowd;
+mod navgrid;
+mod person;
+mod planner;
+mod social_force;
+mod spec;
+mod world_api;
 
 pub use crowd::Crowd;
+pub use navgrid::NavGrid;
+pub use spec::{Behaviour, CrowdSpec, PersonId, PersonSpec, PersonState, SocialForceParams};

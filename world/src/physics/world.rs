@@ -133,7 +133,6 @@ impl World {
         self.physics.step();
         self.steps += 1;
         self.time = self.steps as f64 * dt;
-        self.crowd.post_step(&self.physics, dt);
     }
 
     /// The rapier world, read-only.

@@ -1,0 +1,180 @@
+//! `NavGrid`: the static world (with one door state) rasterized coarsely, plus a chamfer
+//! distance to the nearest solid, so planners can ask "is a disc of radius r free here?".
+
+use crate::geometry::{Obstacle, Rect};
+use crate::grid::{OCCUPIED, rasterize_obstacles};
+
+/// A clearance grid over the map's extent.
+#[derive(Debug, Clone)]
+pub struct NavGrid {
+    /// Cells along x.
+    pub width: usize,
+    /// Cells along y.
+    pub height: usize,
+    /// Cell edge, metres.
+    pub resolution: f64,
+    /// World x of the grid's left edge.
+    pub x0: f64,
+    /// World y of the grid's bottom edge.
+    pub y0: f64,
+    /// Lower bound on the distance from each cell centre to the nearest solid, metres.
+    clearance: Vec<f32>,
+}
+
+impl NavGrid {
+    /// Builds the grid: rasterize, then a two-pass 3x3 chamfer transform (weights 1 and
+    /// sqrt 2; at most 8% over the Euclidean distance, which the half-cell deduction and the
+    /// physics' hard contacts absorb).
+    pub fn build(obstacles: &[Obstacle], extent: &Rect, resolution: f64) -> NavGrid {
+        let g = rasterize_obstacles(obstacles, extent, resolution);
+        let (w, h) = (g.width, g.height);
+        let big = f32::MAX / 4.0;
+        let mut d: Vec<f32> = g
+            .data
+            .iter()
+            .map(|&v| if v == OCCUPIED { 0.0 } else { big })
+            .collect();
+        let s2 = std::f32::consts::SQRT_2;
+        let relax = |d: &mut Vec<f32>, i: usize, j: usize, c: f32| {
+            if d[j] + c < d[i] {
+                d[i] = d[j] + c;
+            }
+        };
+        for y in 0..h {
+            for x in 0..w {
+                let i = y * w + x;
+                if x > 0 {
+                    relax(&mut d, i, i - 1, 1.0);
+                }
+                if y > 0 {
+                    relax(&mut d, i, i - w, 1.0);
+                    if x > 0 {
+                        relax(&mut d, i, i - w - 1, s2);
+                    }
+                    if x + 1 < w {
+                        relax(&mut d, i, i - w + 1, s2);
+                    }
+                }
+            }
+        }
+        for y in (0..h).rev() {
+            for x in (0..w).rev() {
+                let i = y * w + x;
+                if x + 1 < w {
+                    relax(&mut d, i, i + 1, 1.0);
+                }
+                if y + 1 < h {
+                    relax(&mut d, i, i + w, 1.0);
+                    if x + 1 < w {
+                        relax(&mut d, i, i + w + 1, s2);
+                    }
+                    if x > 0 {
+                        relax(&mut d, i, i + w - 1, s2);
+                    }
+                }
+            }
+        }
+        let r = resolution as f32;
+        // Cell-centre distance to an occupied cell's centre, minus half a cell diagonal: a
+        // lower bound on the distance to the solid inside that cell.
+        let clearance = d
+            .iter()
+            .map(|&c| {
+                if c == 0.0 {
+                    0.0
+                } else {
+                    (c * r - 0.5 * s2 * r).max(0.0)
+                }
+            })
+            .collect();
+        NavGrid {
+            width: w,
+            height: h,
+            resolution,
+            x0: extent.x0,
+            y0: extent.y0,
+            clearance,
+        }
+    }
+
+    /// The cell containing `(x, y)`, `None` outside.
+    pub fn cell(&self, x: f64, y: f64) -> Option<(usize, usize)> {
+        let gx = (x - self.x0) / self.resolution;
+        let gy = (y - self.y0) / self.resolution;
+        if gx < 0.0 || gy < 0.0 {
+            return None;
+        }
+        let (cx, cy) = (gx as usize, gy as usize);
+        (cx < self.width && cy < self.height).then_some((cx, cy))
+    }
+
+    /// Centre of a cell.
+    pub fn center(&self, cx: usize, cy: usize) -> (f64, f64) {
+        (
+            self.x0 + (cx as f64 + 0.5) * self.resolution,
+            self.y0 + (cy as f64 + 0.5) * self.resolution,
+        )
+    }
+
+    /// Clearance at a cell, metres (0 for occupied cells and outside the grid).
+    pub fn clearance_at(&self, cx: usize, cy: usize) -> f64 {
+        if cx < self.width && cy < self.height {
+            self.clearance[cy * self.width + cx] as f64
+        } else {
+            0.0
+        }
+    }
+
+    /// True when a disc of radius `r` fits at the cell's centre.
+    pub fn passable(&self, cx: usize, cy: usize, r: f64) -> bool {
+        self.clearance_at(cx, cy) >= r
+    }
+
+    /// True when a disc of radius `r` fits at every point of the segment (sampled every half
+    /// cell).
+    pub fn segment_passable(&self, a: (f64, f64), b: (f64, f64), r: f64) -> bool {
+        let len = (b.0 - a.0).hypot(b.1 - a.1);
+        let n = (len / (0.5 * self.resolution)).ceil().max(1.0) as usize;
+        (0..=n).all(|k| {
+            let t = k as f64 / n as f64;
+            self.cell(a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
+                .is_some_and(|(cx, cy)| self.passable(cx, cy, r))
+        })
+    }
+
+    /// Every cell where a disc of radius `r` fits, in row-major order.
+    pub fn passable_cells(&self, r: f64) -> Vec<(usize, usize)> {
+        (0..self.height)
+            .flat_map(|cy| (0..self.width).map(move |cx| (cx, cy)))
+            .filter(|&(cx, cy)| self.passable(cx, cy, r))
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::MapSpec;
+
+    #[test]
+    fn clearance_is_a_lower_bound_near_a_wall() {
+        let spec = MapSpec::apartment();
+        let g = NavGrid::build(&spec.static_obstacles(), &spec.extent(), 0.1);
+        // (6, 3.0): the nearest solid is the corridor wall's face at y = 3.95 -> 0.95 m.
+        let (cx, cy) = g.cell(6.0, 3.0).unwrap();
+        let (x, y) = g.center(cx, cy);
+        let truth = spec
+            .static_obstacles()
+            .iter()
+            .map(|o| o.distance(x, y))
+            .fold(f64::INFINITY, f64::min);
+        let c = g.clearance_at(cx, cy);
+        assert!(
+            c <= truth + 1e-9 && c > truth - 0.15,
+            "clearance {c} vs true {truth}"
+        );
+        // Inside a wall: zero.
+        let (wx, wy) = g.cell(4.0, 7.0).unwrap();
+        assert_eq!(g.clearance_at(wx, wy), 0.0);
+    }
+}

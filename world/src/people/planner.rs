@@ -1,0 +1,170 @@
+//! A* on the `NavGrid` (8-connected, octile heuristic) with line-of-sight shortcutting, so
+//! people walk straight across open rooms and only bend at doorways and furniture.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use super::navgrid::NavGrid;
+
+#[derive(Clone, Copy, PartialEq)]
+struct Open {
+    f: f64,
+    idx: usize,
+}
+impl Eq for Open {}
+impl Ord for Open {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // Min-heap on f; ties broken by index so the search order is deterministic.
+        o.f.total_cmp(&self.f).then_with(|| o.idx.cmp(&self.idx))
+    }
+}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// The nearest cell (within `search` cells) where a disc of radius `r` fits.
+fn nearest_passable(g: &NavGrid, x: f64, y: f64, r: f64, search: usize) -> Option<(usize, usize)> {
+    let (cx, cy) = g.cell(x, y)?;
+    if g.passable(cx, cy, r) {
+        return Some((cx, cy));
+    }
+    let mut best: Option<((usize, usize), f64)> = None;
+    let lo = |v: usize| v.saturating_sub(search);
+    for ny in lo(cy)..=(cy + search).min(g.height - 1) {
+        for nx in lo(cx)..=(cx + search).min(g.width - 1) {
+            if g.passable(nx, ny, r) {
+                let (px, py) = g.center(nx, ny);
+                let d = (px - x).hypot(py - y);
+                if best.is_none_or(|(_, bd)| d < bd) {
+                    best = Some(((nx, ny), d));
+                }
+            }
+        }
+    }
+    best.map(|b| b.0)
+}
+
+/// A path for a disc of radius `r` from `start` to `goal`, as waypoints ending at `goal`
+/// (the start itself excluded); `None` when the goal is unreachable.
+pub fn plan(g: &NavGrid, start: (f64, f64), goal: (f64, f64), r: f64) -> Option<Vec<(f64, f64)>> {
+    let s = nearest_passable(g, start.0, start.1, r, 4)?;
+    let t = nearest_passable(g, goal.0, goal.1, r, 2)?;
+    let w = g.width;
+    let (si, ti) = (s.1 * w + s.0, t.1 * w + t.0);
+    let h = |i: usize| {
+        let (dx, dy) = ((i % w).abs_diff(t.0) as f64, (i / w).abs_diff(t.1) as f64);
+        dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
+    };
+    let mut cost = vec![f64::INFINITY; w * g.height];
+    let mut parent = vec![usize::MAX; w * g.height];
+    let mut heap = BinaryHeap::new();
+    cost[si] = 0.0;
+    heap.push(Open { f: h(si), idx: si });
+    while let Some(Open { f, idx }) = heap.pop() {
+        if idx == ti {
+            break;
+        }
+        if f > cost[idx] + h(idx) + 1e-9 {
+            continue; // stale entry
+        }
+        let (x, y) = ((idx % w) as i64, (idx / w) as i64);
+        for (dx, dy) in [
+            (1, 0),
+            (-1, 0),
+            (0, 1),
+            (0, -1),
+            (1, 1),
+            (1, -1),
+            (-1, 1),
+            (-1, -1),
+        ] {
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 0 || ny < 0 || nx >= w as i64 || ny >= g.height as i64 {
+                continue;
+            }
+            let (ux, uy) = (nx as usize, ny as usize);
+            // No corner cutting: a diagonal move needs both side cells passable.
+            if !g.passable(ux, uy, r)
+                || (dx != 0
+                    && dy != 0
+                    && !(g.passable(ux, y as usize, r) && g.passable(x as usize, uy, r)))
+            {
+                continue;
+            }
+            let ni = uy * w + ux;
+            let c = cost[idx]
+                + if dx != 0 && dy != 0 {
+                    std::f64::consts::SQRT_2
+                } else {
+                    1.0
+                };
+            if c < cost[ni] {
+                cost[ni] = c;
+                parent[ni] = idx;
+                heap.push(Open {
+                    f: c + h(ni),
+                    idx: ni,
+                });
+            }
+        }
+    }
+    if !cost[ti].is_finite() {
+        return None;
+    }
+    let mut cells = vec![ti];
+    while *cells.last()? != si {
+        cells.push(parent[*cells.last()?]);
+    }
+    cells.reverse();
+    let mut pts: Vec<(f64, f64)> = cells.iter().map(|&i| g.center(i % w, i / w)).collect();
+    pts[0] = start;
+    *pts.last_mut()? = goal;
+    Some(shortcut(g, &pts, r))
+}
+
+/// Greedy string pulling: from each anchor jump to the farthest point still in line of sight.
+fn shortcut(g: &NavGrid, pts: &[(f64, f64)], r: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i + 1 < pts.len() {
+        let mut j = pts.len() - 1;
+        while j > i + 1 && !g.segment_passable(pts[i], pts[j], r) {
+            j -= 1;
+        }
+        out.push(pts[j]);
+        i = j;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::map::MapSpec;
+
+    #[test]
+    fn room_a_to_room_c_goes_through_both_doorways() {
+        let spec = MapSpec::apartment();
+        let g = NavGrid::build(&spec.static_obstacles(), &spec.extent(), 0.1);
+        let path = plan(&g, (2.0, 6.5), (10.0, 6.5), 0.25).expect("reachable");
+        assert_eq!(*path.last().unwrap(), (10.0, 6.5));
+        // Every leg is clear, and the path dips into the corridor (y < 5.5).
+        let mut prev = (2.0, 6.5);
+        for &p in &path {
+            assert!(g.segment_passable(prev, p, 0.25), "{prev:?} -> {p:?}");
+            prev = p;
+        }
+        assert!(path.iter().any(|p| p.1 < 5.45));
+    }
+
+    #[test]
+    fn closed_door_makes_room_b_unreachable() {
+        let spec = MapSpec::apartment();
+        let obstacles = spec.obstacles_with_doors(|_| Some(false));
+        let g = NavGrid::build(&obstacles, &spec.extent(), 0.1);
+        assert!(plan(&g, (6.0, 4.75), (6.0, 7.0), 0.2).is_none());
+        assert!(plan(&g, (6.0, 4.75), (2.0, 7.0), 0.2).is_some());
+    }
+}

@@ -1,0 +1,198 @@
+//! People: they block beams, walk without entering solids or piling up, follow routes, and are
+//! deterministic given the seed.
+
+use std::f64::consts::FRAC_PI_2;
+
+use world::people::{CrowdSpec, PersonSpec};
+use world::{MapSpec, World, WorldConfig};
+
+const TOL: f64 = 1e-4;
+
+fn world(seed: u64) -> World {
+    World::new(
+        &MapSpec::apartment(),
+        WorldConfig {
+            seed,
+            ..WorldConfig::default()
+        },
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_person_occludes_the_beam_through_the_doorway() {
+    let mut w = world(1);
+    let free = w.cast_ray(6.0, 4.75, FRAC_PI_2, 12.0, None).unwrap();
+    assert!((free - 4.2).abs() < TOL);
+    let id = w
+        .add_person(PersonSpec {
+            start: Some([6.0, 6.5]),
+            ..PersonSpec::random_tour()
+        })
+        .unwrap();
+    // Seen at once (no step needed): 6.5 - 0.22 - 4.75.
+    let r = w.cast_ray(6.0, 4.75, FRAC_PI_2, 12.0, None).unwrap();
+    assert!((r - 1.53).abs() < TOL, "range {r}");
+    // Remove the person: the wall is back.
+    w.remove_person(id).unwrap();
+    let r = w.cast_ray(6.0, 4.75, FRAC_PI_2, 12.0, None).unwrap();
+    assert!((r - 4.2).abs() < TOL);
+}
+
+#[test]
+fn a_person_cannot_start_inside_furniture_or_another_person() {
+    let mut w = world(1);
+    assert!(
+        w.add_person(PersonSpec {
+            start: Some([2.0, 8.0]),
+            ..PersonSpec::random_tour()
+        })
+        .is_err(),
+        "inside bed A"
+    );
+    w.add_person(PersonSpec {
+        start: Some([6.0, 6.5]),
+        ..PersonSpec::random_tour()
+    })
+    .unwrap();
+    assert!(
+        w.add_person(PersonSpec {
+            start: Some([6.2, 6.5]),
+            ..PersonSpec::random_tour()
+        })
+        .is_err()
+    );
+    assert!(
+        w.add_person(PersonSpec {
+            radius: 0.0,
+            ..PersonSpec::random_tour()
+        })
+        .is_err()
+    );
+}
+
+/// 10 random-tour walkers for 30 simulated seconds (6000 steps).
+#[test]
+fn crowd_walks_without_entering_solids_or_piling_up() {
+    let mut w = world(42);
+    let ids = w
+        .add_crowd(&CrowdSpec {
+            count: 10,
+            radius: 0.22,
+            speed: 1.0,
+            pause: [0.0, 1.0],
+            keep_clear: vec![],
+        })
+        .unwrap();
+    assert_eq!(ids.len(), 10);
+    let start = w.people();
+    let obstacles = MapSpec::apartment().obstacles_with_doors(|_| None);
+    let mut travelled = vec![0.0; 10];
+    let mut prev = start.clone();
+    let mut worst_wall = f64::INFINITY;
+    let mut worst_pair = f64::INFINITY;
+    for step in 0..6000 {
+        w.step();
+        if step % 20 == 0 {
+            let now = w.people();
+            for (i, p) in now.iter().enumerate() {
+                travelled[i] += (p.x - prev[i].x).hypot(p.y - prev[i].y);
+                let d = obstacles
+                    .iter()
+                    .map(|o| o.distance(p.x, p.y))
+                    .fold(f64::INFINITY, f64::min);
+                worst_wall = worst_wall.min(d - p.radius);
+                for q in &now[i + 1..] {
+                    worst_pair = worst_pair.min((p.x - q.x).hypot(p.y - q.y) - p.radius - q.radius);
+                }
+            }
+            prev = now;
+        }
+    }
+    eprintln!(
+        "closest to a solid {worst_wall:.4} m, closest pair {worst_pair:.4} m, walked {travelled:.1?}"
+    );
+    // Penetration allowed by the contact solver is millimetres; 2 cm is a clear failure.
+    assert!(
+        worst_wall > -0.02,
+        "a person went {worst_wall} m into a solid"
+    );
+    assert!(
+        worst_pair > -0.03,
+        "two people overlapped by {worst_pair} m"
+    );
+    // Everyone walked: at 1 m/s with pauses of at most 1 s, 30 s gives well over 5 m each.
+    for (i, t) in travelled.iter().enumerate() {
+        assert!(*t > 5.0, "person {i} only walked {t} m");
+    }
+}
+
+#[test]
+fn route_walker_loops_between_room_a_and_the_living_room() {
+    let mut w = world(3);
+    let id = w
+        .add_person(PersonSpec {
+            pause: [0.0, 0.0],
+            ..PersonSpec::route(vec![[2.0, 6.5], [2.0, 3.0]])
+        })
+        .unwrap();
+    let (mut near_a, mut near_living, mut back_in_a_after_living) = (false, false, false);
+    for _ in 0..(40.0 / w.dt()) as usize {
+        w.step();
+        let p = w.person(id).unwrap();
+        if (p.x - 2.0).hypot(p.y - 3.0) < 0.25 {
+            near_living = true;
+        }
+        if (p.x - 2.0).hypot(p.y - 6.5) < 0.25 {
+            if near_living {
+                back_in_a_after_living = true;
+            }
+            near_a = true;
+        }
+    }
+    assert!(
+        near_a && near_living && back_in_a_after_living,
+        "{near_a} {near_living} {back_in_a_after_living}"
+    );
+}
+
+#[test]
+fn people_are_deterministic_given_the_seed() {
+    let run = |seed| {
+        let mut w = world(seed);
+        w.add_crowd(&CrowdSpec {
+            count: 4,
+            radius: 0.22,
+            speed: 1.0,
+            pause: [0.0, 1.0],
+            keep_clear: vec![],
+        })
+        .unwrap();
+        for _ in 0..1000 {
+            w.step();
+        }
+        w.people()
+            .iter()
+            .map(|p| (p.x.to_bits(), p.y.to_bits()))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(run(5), run(5));
+    assert_ne!(run(5), run(6));
+}
+
+#[test]
+fn people_avoid_a_closed_door() {
+    let mut w = world(9);
+    w.set_door("room_b", false).unwrap();
+    let id = w
+        .add_person(PersonSpec {
+            pause: [0.0, 0.0],
+            ..PersonSpec::route(vec![[6.0, 4.75], [6.0, 7.0]])
+        })
+        .unwrap();
+    for _ in 0..(10.0 / w.dt()) as usize {
+        w.step();
+        let p = w.person(id).unwrap();
+        assert!(p.y < 5.45 - 0.2, "walked through the closed door: {p:?}");
+    }
+}
