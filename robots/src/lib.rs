@@ -1,9 +1,15 @@
 //! Robots for locbench: a differential-drive robot described by URDF, driven through rapier2d
 //! with friction-limited tyres, and the wheel-encoder odometry it would report.
 
+pub mod drive;
+mod error;
 pub mod inspect;
+pub mod odometry;
 pub mod urdf;
 
+pub use drive::{DriveConfig, Robot, SlipStats};
+pub use error::RobotError;
+pub use odometry::OdometryCalibration;
 pub use urdf::{
     Footprint, FootprintShape, FootprintSource, LaserMount, RobotModel, UrdfError, UrdfOptions,
     WheelSpec,

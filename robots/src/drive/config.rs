@@ -1,0 +1,204 @@
+//! Parameters of the drive train and tyres ([`DriveConfig`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::RobotError;
+use crate::odometry::OdometryCalibration;
+use crate::urdf::RobotModel;
+
+/// Standard gravity, m/s^2 (the normal load on a wheel is its share of m g).
+pub const GRAVITY: f64 = 9.81;
+
+fn d_max_acceleration() -> f64 {
+    1.5
+}
+fn d_max_wheel_speed() -> f64 {
+    1.5
+}
+fn d_peak_acceleration() -> f64 {
+    3.0
+}
+fn d_caster_rolling_resistance() -> f64 {
+    0.02
+}
+fn d_body_friction() -> f64 {
+    0.3
+}
+fn d_solver_iterations() -> usize {
+    8
+}
+fn d_inertia_fraction() -> f64 {
+    0.05
+}
+
+/// How the robot's motors, tyres and encoders behave. Serde with every field optional and
+/// unknown fields refused, so a scenario file can carry it.
+///
+/// Defaults are chosen relative to the robot so that any URDF gets a sensible drive: the
+/// motors can push the whole robot at `peak_acceleration` (3 m/s^2, more than the 0.2-friction
+/// wet tiles can transmit, so hard starts there spin the wheels, and less than the 0.8 of dry
+/// floor can, so they do not elsewhere).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriveConfig {
+    /// Ramp limit of each wheel's speed reference, in surface terms, m/s^2 (the motor
+    /// controller's acceleration limit; default 1.5).
+    #[serde(default = "d_max_acceleration")]
+    pub max_acceleration: f64,
+    /// Cap on each wheel's surface speed, m/s (default 1.5); twists beyond it are scaled down
+    /// keeping their curvature.
+    #[serde(default = "d_max_wheel_speed")]
+    pub max_wheel_speed: f64,
+    /// Motor torque limit per wheel, N m. Default: enough for `peak_acceleration` of the whole
+    /// mass, `m * peak_acceleration * R / 2`.
+    #[serde(default)]
+    pub max_wheel_torque: Option<f64>,
+    /// Acceleration the default torque limit corresponds to, m/s^2 (default 3).
+    #[serde(default = "d_peak_acceleration")]
+    pub peak_acceleration: f64,
+    /// Spin inertia of each wheel with its gearbox and rotor as seen at the wheel, kg m^2.
+    /// Default `wheel_inertia_fraction * m * R^2`.
+    #[serde(default)]
+    pub wheel_inertia: Option<f64>,
+    /// The default wheel inertia as a fraction of `m R^2` (default 0.05: a geared rotor
+    /// reflects a few percent of the robot's mass at the tyre).
+    #[serde(default = "d_inertia_fraction")]
+    pub wheel_inertia_fraction: f64,
+    /// Share of the weight on the two drive wheels together (0..1]; default from the URDF
+    /// ([`RobotModel::drive_load_fraction`]); the casters carry the rest.
+    #[serde(default)]
+    pub drive_load_fraction: Option<f64>,
+    /// Rolling-resistance coefficient of the casters (force / normal load, default 0.02).
+    #[serde(default = "d_caster_rolling_resistance")]
+    pub caster_rolling_resistance: f64,
+    /// Friction coefficient of the chassis collider against walls, doors and people (rapier
+    /// averages it with theirs; default 0.3).
+    #[serde(default = "d_body_friction")]
+    pub body_friction: f64,
+    /// Gauss-Seidel sweeps of the wheel/tyre solve per step (default 8).
+    #[serde(default = "d_solver_iterations")]
+    pub solver_iterations: usize,
+    /// Encoder resolution and the odometry's calibration error.
+    #[serde(default)]
+    pub odometry: OdometryCalibration,
+}
+
+impl Default for DriveConfig {
+    fn default() -> Self {
+        DriveConfig {
+            max_acceleration: d_max_acceleration(),
+            max_wheel_speed: d_max_wheel_speed(),
+            max_wheel_torque: None,
+            peak_acceleration: d_peak_acceleration(),
+            wheel_inertia: None,
+            wheel_inertia_fraction: d_inertia_fraction(),
+            drive_load_fraction: None,
+            caster_rolling_resistance: d_caster_rolling_resistance(),
+            body_friction: d_body_friction(),
+            solver_iterations: d_solver_iterations(),
+            odometry: OdometryCalibration::default(),
+        }
+    }
+}
+
+/// The configuration resolved against a robot: every default filled in, SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ResolvedDrive {
+    /// Wheel speed reference ramp, rad/s^2.
+    pub max_spin_acceleration: f64,
+    /// Wheel speed cap, rad/s.
+    pub max_spin: f64,
+    /// Motor torque limit per wheel, N m.
+    pub max_torque: f64,
+    /// Wheel spin inertia, kg m^2.
+    pub wheel_inertia: f64,
+    /// Normal load per drive wheel, N.
+    pub wheel_load: f64,
+    /// Normal load per caster, N (0 without casters).
+    pub caster_load: f64,
+    /// Caster rolling-resistance coefficient.
+    pub caster_rolling_resistance: f64,
+    /// Solver sweeps.
+    pub solver_iterations: usize,
+}
+
+impl DriveConfig {
+    /// Checks ranges and fills the robot-relative defaults.
+    pub fn resolve(&self, model: &RobotModel) -> Result<ResolvedDrive, RobotError> {
+        const SRC: &str = "<drive config>";
+        let positive = |field: &'static str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err(RobotError::invalid(SRC, field, "a finite value > 0", v))
+            }
+        };
+        positive("max_acceleration", self.max_acceleration)?;
+        positive("max_wheel_speed", self.max_wheel_speed)?;
+        positive("peak_acceleration", self.peak_acceleration)?;
+        positive("wheel_inertia_fraction", self.wheel_inertia_fraction)?;
+        if !(self.caster_rolling_resistance.is_finite() && self.caster_rolling_resistance >= 0.0) {
+            return Err(RobotError::invalid(
+                SRC,
+                "caster_rolling_resistance",
+                "a finite coefficient >= 0",
+                self.caster_rolling_resistance,
+            ));
+        }
+        if !(self.body_friction.is_finite() && self.body_friction >= 0.0) {
+            return Err(RobotError::invalid(
+                SRC,
+                "body_friction",
+                "a finite coefficient >= 0",
+                self.body_friction,
+            ));
+        }
+        if self.solver_iterations == 0 {
+            return Err(RobotError::invalid(
+                SRC,
+                "solver_iterations",
+                "at least 1",
+                0,
+            ));
+        }
+        self.odometry.validate(SRC)?;
+        let r = model.wheel_radius;
+        let m = model.mass;
+        let max_torque = match self.max_wheel_torque {
+            Some(t) => positive("max_wheel_torque", t)?,
+            None => m * self.peak_acceleration * r / 2.0,
+        };
+        let wheel_inertia = match self.wheel_inertia {
+            Some(j) => positive("wheel_inertia", j)?,
+            None => self.wheel_inertia_fraction * m * r * r,
+        };
+        let fraction = match self.drive_load_fraction {
+            Some(f) if f.is_finite() && f > 0.0 && f <= 1.0 => f,
+            Some(f) => {
+                return Err(RobotError::invalid(
+                    SRC,
+                    "drive_load_fraction",
+                    "a share in (0, 1]",
+                    f,
+                ));
+            }
+            None => model.drive_load_fraction(),
+        };
+        let weight = m * GRAVITY;
+        let casters = model.casters.len();
+        Ok(ResolvedDrive {
+            max_spin_acceleration: self.max_acceleration / r,
+            max_spin: self.max_wheel_speed / r,
+            max_torque,
+            wheel_inertia,
+            wheel_load: weight * fraction / 2.0,
+            caster_load: if casters == 0 {
+                0.0
+            } else {
+                weight * (1.0 - fraction) / casters as f64
+            },
+            caster_rolling_resistance: self.caster_rolling_resistance,
+            solver_iterations: self.solver_iterations,
+        })
+    }
+}

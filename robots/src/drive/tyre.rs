@@ -1,0 +1,310 @@
+//! The wheel-ground contact solve: motors, tyres and casters as velocity constraints with
+//! bounded impulses, solved together by projected Gauss-Seidel once per physics step.
+//!
+//! # Model
+//! The chassis is a planar rigid body (mass `m`, yaw inertia `I` about its centre of mass).
+//! Each drive wheel `i` has a spin `w_i` (rad/s), radius `R`, spin inertia `J`, a contact
+//! point at `r_i` from the centre of mass, rolling direction `f` (the body's x axis) and
+//! lateral direction `l` (its y axis). The ground velocity at the contact is
+//! `u_i = v + Omega x r_i`. Three kinds of constraint act during one step `dt`:
+//!
+//! * **Motor** (velocity controller): drive `w_i` to the reference `w_ref_i` with an angular
+//!   impulse `M_i`, `|M_i| <= tau_max dt` (torque limit). The reference itself is ramped by
+//!   the acceleration limit before the solve ([`crate::drive::motor`]).
+//! * **Tyre**: the slip velocity `s_i = (u_i . f - w_i R, u_i . l)` (longitudinal: ground speed
+//!   minus wheel surface speed; lateral: sideways sliding) is driven to zero by a ground
+//!   impulse `P_i` (2-D, in the `f, l` basis), limited by the **friction circle**
+//!   `|P_i| <= mu(x_i, y_i) N_i dt`, with `mu` the floor zone's coefficient under the wheel and
+//!   `N_i` the wheel's normal load. `P_i` pushes the chassis at `r_i` and its longitudinal part
+//!   reacts on the wheel as the torque `-P_long R`.
+//! * **Caster** (passive swivel): rolling resistance opposing the velocity at the caster,
+//!   `|P_c| <= c_rr N_c dt`; a swivel caster gives no lateral grip beyond that.
+//!
+//! Each constraint's impulse is computed with its exact effective mass (for the tyre, the 2x2
+//! matrix `K = I2/m + c c^T / I + diag(R^2/J, 0)`, `c = (r x f, r x l)`), accumulated, and
+//! clamped to its bound, sweeping all constraints `iterations` times (Catto's sequential
+//! impulses). Below the friction limit a tyre therefore sticks exactly (no creep: the
+//! zero-compliance limit of a brush tyre), and beyond it the force saturates at `mu N`: the
+//! slip-velocity-to-force law is a stiff saturating one, but written in impulses it cannot
+//! overshoot or blow up at any `dt` (each impulse removes at most the slip that exists).
+//! Slip emerges wherever the bound binds: wheel spin under hard acceleration, skidding under
+//! hard braking or against a wall, and sideways sliding in fast turns on low friction.
+//!
+//! Not modelled (documented simplifications): load transfer under acceleration, tyre creep,
+//! rolling resistance of the drive wheels, motor back-EMF (the torque limit is flat).
+
+/// Velocity state of the chassis during the solve (world frame, SI units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChassisState {
+    /// Linear velocity of the centre of mass, m/s.
+    pub v: [f64; 2],
+    /// Yaw rate, rad/s.
+    pub omega: f64,
+    /// 1 / mass, 1/kg.
+    pub inv_mass: f64,
+    /// 1 / yaw inertia about the centre of mass, 1/(kg m^2).
+    pub inv_inertia: f64,
+}
+
+impl ChassisState {
+    /// Velocity of the body point at offset `r` from the centre of mass.
+    pub fn point_velocity(&self, r: [f64; 2]) -> [f64; 2] {
+        [self.v[0] - self.omega * r[1], self.v[1] + self.omega * r[0]]
+    }
+
+    /// Applies a world-frame impulse `p` at offset `r`.
+    fn apply(&mut self, r: [f64; 2], p: [f64; 2]) {
+        self.v[0] += p[0] * self.inv_mass;
+        self.v[1] += p[1] * self.inv_mass;
+        self.omega += cross(r, p) * self.inv_inertia;
+    }
+}
+
+/// One drive wheel's contact for one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelContact {
+    /// Contact point minus centre of mass, world frame, m.
+    pub r: [f64; 2],
+    /// Rolling direction (unit), world frame.
+    pub forward: [f64; 2],
+    /// Wheel radius, m.
+    pub radius: f64,
+    /// 1 / spin inertia, 1/(kg m^2).
+    pub inv_wheel_inertia: f64,
+    /// Spin, rad/s (positive rolls the robot forward); updated by the solve.
+    pub spin: f64,
+    /// Motor speed reference, rad/s.
+    pub spin_ref: f64,
+    /// Torque limit times dt, N m s.
+    pub max_motor_impulse: f64,
+    /// Friction-circle radius `mu N dt`, N s.
+    pub max_tyre_impulse: f64,
+    /// Accumulated motor impulse, N m s (in: warm start; out: this step's).
+    pub motor_impulse: f64,
+    /// Accumulated ground impulse (longitudinal, lateral), N s (in: warm start; out: this
+    /// step's).
+    pub tyre_impulse: [f64; 2],
+}
+
+impl WheelContact {
+    /// Whether the friction circle was binding at the end of the solve (the tyre slid).
+    pub fn saturated(&self) -> bool {
+        let p = self.tyre_impulse[0].hypot(self.tyre_impulse[1]);
+        p >= self.max_tyre_impulse * (1.0 - 1e-9)
+    }
+}
+
+/// One passive support (caster) for one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CasterContact {
+    /// Contact point minus centre of mass, world frame, m.
+    pub r: [f64; 2],
+    /// Rolling-resistance bound `c_rr N dt`, N s.
+    pub max_impulse: f64,
+    /// Accumulated impulse, world frame, N s (in: warm start; out: this step's).
+    pub impulse: [f64; 2],
+}
+
+fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+/// Scales `p` back onto the disc of radius `limit` when outside it.
+fn clamp_disc(p: [f64; 2], limit: f64) -> [f64; 2] {
+    let n = p[0].hypot(p[1]);
+    if n > limit && n > 0.0 {
+        [p[0] * limit / n, p[1] * limit / n]
+    } else {
+        p
+    }
+}
+
+/// Solves motors, tyres and casters for one step (see the module docs); updates the chassis
+/// velocity and the wheels' spins in place and leaves the impulses in the contacts. The
+/// impulses the contacts hold on entry are the warm start (zero for a cold start).
+pub fn solve_contacts(
+    body: &mut ChassisState,
+    wheels: &mut [WheelContact],
+    casters: &mut [CasterContact],
+    iterations: usize,
+) {
+    // Warm start: the impulses the caller carried over from the previous step (clamped to
+    // this step's bounds) are applied first, so a steady drive starts converged and the sweeps
+    // only correct the change.
+    for w in wheels.iter_mut() {
+        w.motor_impulse = w
+            .motor_impulse
+            .clamp(-w.max_motor_impulse, w.max_motor_impulse);
+        w.spin += w.motor_impulse * w.inv_wheel_inertia;
+        w.tyre_impulse = clamp_disc(w.tyre_impulse, w.max_tyre_impulse);
+        let (f, p) = (w.forward, w.tyre_impulse);
+        body.apply(w.r, [p[0] * f[0] - p[1] * f[1], p[0] * f[1] + p[1] * f[0]]);
+        w.spin -= p[0] * w.radius * w.inv_wheel_inertia;
+    }
+    for c in casters.iter_mut() {
+        c.impulse = clamp_disc(c.impulse, c.max_impulse);
+        body.apply(c.r, c.impulse);
+    }
+    for sweep in 0..iterations {
+        // Alternate the wheel order so neither side is systematically solved last (a one-sided
+        // residual would yaw a straight drive).
+        if sweep % 2 == 1 {
+            wheels.reverse();
+        }
+        for w in wheels.iter_mut() {
+            // Motor: the impulse that brings the spin to the reference, torque-limited.
+            let want = (w.spin_ref - w.spin) / w.inv_wheel_inertia;
+            let total = (w.motor_impulse + want).clamp(-w.max_motor_impulse, w.max_motor_impulse);
+            w.spin += (total - w.motor_impulse) * w.inv_wheel_inertia;
+            w.motor_impulse = total;
+        }
+        for w in wheels.iter_mut() {
+            let f = w.forward;
+            let l = [-f[1], f[0]];
+            let u = body.point_velocity(w.r);
+            let slip = [
+                u[0] * f[0] + u[1] * f[1] - w.spin * w.radius,
+                u[0] * l[0] + u[1] * l[1],
+            ];
+            let (cf, cl) = (cross(w.r, f), cross(w.r, l));
+            let k_ll = body.inv_mass
+                + cf * cf * body.inv_inertia
+                + w.radius * w.radius * w.inv_wheel_inertia;
+            let k_lt = cf * cl * body.inv_inertia;
+            let k_tt = body.inv_mass + cl * cl * body.inv_inertia;
+            let det = k_ll * k_tt - k_lt * k_lt;
+            // K is symmetric positive definite (m, I, J finite and positive), so det > 0.
+            let want = [
+                -(k_tt * slip[0] - k_lt * slip[1]) / det,
+                -(-k_lt * slip[0] + k_ll * slip[1]) / det,
+            ];
+            let total = clamp_disc(
+                [w.tyre_impulse[0] + want[0], w.tyre_impulse[1] + want[1]],
+                w.max_tyre_impulse,
+            );
+            let d = [total[0] - w.tyre_impulse[0], total[1] - w.tyre_impulse[1]];
+            w.tyre_impulse = total;
+            body.apply(w.r, [d[0] * f[0] + d[1] * l[0], d[0] * f[1] + d[1] * l[1]]);
+            w.spin -= d[0] * w.radius * w.inv_wheel_inertia;
+        }
+        for c in casters.iter_mut() {
+            let u = body.point_velocity(c.r);
+            // Effective mass of a point impulse: K = I2/m + r_perp r_perp^T / I.
+            let rp = [-c.r[1], c.r[0]];
+            let k = [
+                [
+                    body.inv_mass + rp[0] * rp[0] * body.inv_inertia,
+                    rp[0] * rp[1] * body.inv_inertia,
+                ],
+                [
+                    rp[0] * rp[1] * body.inv_inertia,
+                    body.inv_mass + rp[1] * rp[1] * body.inv_inertia,
+                ],
+            ];
+            let det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
+            let want = [
+                -(k[1][1] * u[0] - k[0][1] * u[1]) / det,
+                -(-k[1][0] * u[0] + k[0][0] * u[1]) / det,
+            ];
+            let total = clamp_disc(
+                [c.impulse[0] + want[0], c.impulse[1] + want[1]],
+                c.max_impulse,
+            );
+            let d = [total[0] - c.impulse[0], total[1] - c.impulse[1]];
+            c.impulse = total;
+            body.apply(c.r, d);
+        }
+        if sweep % 2 == 1 {
+            wheels.reverse();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn body() -> ChassisState {
+        ChassisState {
+            v: [0.0, 0.0],
+            omega: 0.0,
+            inv_mass: 1.0 / 4.0,
+            inv_inertia: 1.0 / 0.08,
+        }
+    }
+
+    fn wheel(y: f64, spin: f64, spin_ref: f64, mu_n_dt: f64) -> WheelContact {
+        WheelContact {
+            r: [0.0, y],
+            forward: [1.0, 0.0],
+            radius: 0.05,
+            inv_wheel_inertia: 1.0 / 0.001,
+            spin,
+            spin_ref,
+            max_motor_impulse: 1.0,
+            max_tyre_impulse: mu_n_dt,
+            motor_impulse: 0.0,
+            tyre_impulse: [0.0, 0.0],
+        }
+    }
+
+    #[test]
+    fn ample_grip_sticks_the_tyres_exactly() {
+        // Both wheels commanded 10 rad/s from rest, huge grip and torque: after one solve the
+        // chassis rolls at w R = 0.5 m/s with no slip left.
+        let mut b = body();
+        let mut w = [
+            wheel(0.15, 0.0, 10.0, 100.0),
+            wheel(-0.15, 0.0, 10.0, 100.0),
+        ];
+        solve_contacts(&mut b, &mut w, &mut [], 50);
+        assert!((b.v[0] - w[0].spin * 0.05).abs() < 1e-9, "{b:?} {w:?}");
+        assert!((w[0].spin - 10.0).abs() < 1e-6 && b.v[1].abs() < 1e-12 && b.omega.abs() < 1e-9);
+        assert!(!w[0].saturated());
+    }
+
+    #[test]
+    fn friction_circle_caps_the_push_and_the_wheel_spins() {
+        // Grip 0.01 N s per wheel: the chassis gains at most 2 * 0.01 / 4 m/s, the wheels
+        // reach their reference anyway (motor impulse available): wheel spin.
+        let mut b = body();
+        let mut w = [wheel(0.15, 0.0, 10.0, 0.01), wheel(-0.15, 0.0, 10.0, 0.01)];
+        solve_contacts(&mut b, &mut w, &mut [], 20);
+        assert!((b.v[0] - 0.005).abs() < 1e-12, "{b:?}");
+        assert!(w[0].saturated() && w[1].saturated());
+        assert!((w[0].spin - 10.0).abs() < 1e-9, "spin {}", w[0].spin);
+    }
+
+    #[test]
+    fn sideways_slide_is_resisted_within_the_circle() {
+        // The chassis slides sideways at 1 m/s with the wheels locked on the reference 0:
+        // the lateral impulse removes exactly the sliding when grip allows it.
+        let mut b = body();
+        b.v = [0.0, 1.0];
+        let mut w = [wheel(0.15, 0.0, 0.0, 100.0), wheel(-0.15, 0.0, 0.0, 100.0)];
+        solve_contacts(&mut b, &mut w, &mut [], 30);
+        assert!(
+            b.v[1].abs() < 1e-9 && b.v[0].abs() < 1e-9 && b.omega.abs() < 1e-9,
+            "{b:?}"
+        );
+        // With little grip the slide is only slowed, by exactly 2 mu N dt / m.
+        let mut b = body();
+        b.v = [0.0, 1.0];
+        let mut w = [wheel(0.15, 0.0, 0.0, 0.2), wheel(-0.15, 0.0, 0.0, 0.2)];
+        solve_contacts(&mut b, &mut w, &mut [], 30);
+        assert!((b.v[1] - (1.0 - 0.4 / 4.0)).abs() < 1e-9, "{b:?}");
+    }
+
+    #[test]
+    fn caster_resistance_is_bounded() {
+        let mut b = body();
+        b.v = [1.0, 0.0];
+        let mut c = [CasterContact {
+            r: [-0.1, 0.0],
+            max_impulse: 0.004,
+            impulse: [0.0; 2],
+        }];
+        solve_contacts(&mut b, &mut [], &mut c, 10);
+        assert!((b.v[0] - (1.0 - 0.004 / 4.0)).abs() < 1e-12, "{b:?}");
+    }
+}
