@@ -75,7 +75,7 @@ fn proposes_both_rooms_when_the_map_has_an_exact_translate_symmetry() {
 #[test]
 fn a_scan_in_room_a_is_proposed_in_rooms_a_and_c() {
     // A and C are translates by 8 m but for their doorways (10 cm apart), so a scan taken in
-    // A fits C nearly as well, and the proposal must keep both.
+    // A fits C nearly as well, and the proposal must keep both: for five seeds, 40 poses each.
     let map = apartment_like();
     let mount = front_mount();
     let proposal = FromSensor::new(&map, 12.0, FromSensorConfig::default()).unwrap();
@@ -83,19 +83,22 @@ fn a_scan_in_room_a_is_proposed_in_rooms_a_and_c() {
     let twin = Pose2::new(truth.x + 8.0, truth.y, truth.theta);
     let scan = synth_scan(&map, &truth, &mount, 360);
     let base = BaseScan::from_prepared(&PreparedScan::new(&scan, &mount, 60));
-    let batch = proposal.propose(&base, 40, &mut filter_rng(3));
-    let in_a = batch
-        .poses
-        .iter()
-        .filter(|p| near(p, &truth, 0.2, TEN_DEG))
-        .count();
-    let in_c = batch
-        .poses
-        .iter()
-        .filter(|p| near(p, &twin, 0.2, TEN_DEG))
-        .count();
-    println!("{in_a} in A, {in_c} in C, of 40");
-    assert!(in_a >= 1 && in_c >= 1, "{in_a} in A / {in_c} in C");
+    for seed in 0..5 {
+        let batch = proposal.propose(&base, 40, &mut filter_rng(seed));
+        let count = |q: &Pose2| {
+            batch
+                .poses
+                .iter()
+                .filter(|p| near(p, q, 0.2, TEN_DEG))
+                .count()
+        };
+        let (in_a, in_c) = (count(&truth), count(&twin));
+        println!("seed {seed}: {in_a} in A, {in_c} in C, of 40");
+        assert!(
+            in_a >= 1 && in_c >= 1,
+            "seed {seed}: {in_a} in A / {in_c} in C"
+        );
+    }
 }
 
 #[test]
@@ -166,4 +169,50 @@ fn bad_parameters_are_refused_by_name() {
     }
     let err = FromSensor::new(&map, 0.0, FromSensorConfig::default()).unwrap_err();
     assert!(err.to_string().contains("laser_max_range"), "{err}");
+}
+
+#[test]
+fn noisy_ranges_and_a_person_closer_than_any_wall_still_give_the_truth() {
+    use localizers::models::normal::sample_standard_normal;
+    let map = apartment_like();
+    let mount = front_mount();
+    let proposal = FromSensor::new(&map, 12.0, FromSensorConfig::default()).unwrap();
+    let truth = Pose2::new(6.0, 7.0, 2.5);
+    // The world the scan is taken in has a 0.3 m person 0.45 m in front of the sensor; the
+    // localizer's map does not. Ranges get N(0, 0.02^2) noise.
+    let sensor = mount.sensor_pose(&truth);
+    let (px, py) = (
+        sensor.x + 0.6 * sensor.theta.cos(),
+        sensor.y + 0.6 * sensor.theta.sin(),
+    );
+    let mut rects = vec![(px - 0.15, py - 0.15, px + 0.15, py + 0.15)];
+    // Rebuild the map's solids from its occupied cells, plus the person.
+    let res = map.resolution();
+    let o = map.origin();
+    for iy in 0..map.height() {
+        for ix in 0..map.width() {
+            if map.get(ix as i64, iy as i64) == localizers::CellState::Occupied {
+                let (x, y) = (o.x + ix as f64 * res, o.y + iy as f64 * res);
+                rects.push((x, y, x + res, y + res));
+            }
+        }
+    }
+    let world = grid_from_rects((o.x, o.y), 12.4, 9.4, res, &rects);
+    let mut scan = synth_scan(&world, &truth, &mount, 360);
+    let mut noise = filter_rng(77);
+    for r in scan.ranges.iter_mut().filter(|r| r.is_finite()) {
+        *r += (0.02 * sample_standard_normal(&mut noise)) as f32;
+    }
+    let base = BaseScan::from_prepared(&PreparedScan::new(&scan, &mount, 60));
+    // The shortest minimum is the person (about 0.45 m), not a wall.
+    let first = base.local_minima(2, 0.3, 1)[0];
+    assert!(base.beams[first].range < 0.5, "{:?}", base.beams[first]);
+    let batch = proposal.propose(&base, 20, &mut filter_rng(12));
+    let hits = batch
+        .poses
+        .iter()
+        .filter(|p| near(p, &truth, 0.2, TEN_DEG))
+        .count();
+    println!("{hits}/20 near the truth with a person and noise");
+    assert!(hits >= 1, "{:?}", batch.poses.first());
 }

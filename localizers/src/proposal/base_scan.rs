@@ -113,19 +113,22 @@ impl BaseScan {
         (0..n).map(|j| j * k / n).collect()
     }
 
-    /// Indices of the scan's local range minima (a beam no longer than any valid beam within
-    /// `half_window` positions on either side; ties go to the first), sorted by range,
-    /// shortest first, at most `n` of them.
+    /// Indices of the scan's local range minima, sorted by range, shortest first, at most `n`
+    /// of them. Beam `i` is a minimum when no valid beam within `half_window` positions on
+    /// either side is shorter (ties go to the first), ignoring neighbours shorter by more than
+    /// `occlusion_jump` metres: those lie on a nearer object occluding part of `i`'s surface,
+    /// and must not hide the surface's own minimum.
     ///
     /// The shortest one is the anchor of the proposal: for a full-circle scan in a static world
     /// the shortest beam points at the nearest obstacle, so its range is the distance transform
     /// at the sensor and its bearing is the direction of the nearest obstacle. Further minima
     /// are kept because the shortest may hit a person the map does not contain.
-    pub fn local_minima(&self, half_window: usize, n: usize) -> Vec<usize> {
+    pub fn local_minima(&self, half_window: usize, occlusion_jump: f64, n: usize) -> Vec<usize> {
         let k = self.beams.len();
         let mut minima: Vec<usize> = (0..k)
             .filter(|&i| {
                 let r = self.beams[i].range;
+                let occluder = |j: usize| self.beams[j].range < r - occlusion_jump;
                 (1..=half_window).all(|d| {
                     let left = if self.wraps {
                         Some((i + k - d % k) % k)
@@ -137,8 +140,8 @@ impl BaseScan {
                     } else {
                         Some(i + d).filter(|&j| j < k)
                     };
-                    left.is_none_or(|j| j == i || self.beams[j].range > r)
-                        && right.is_none_or(|j| j == i || self.beams[j].range >= r)
+                    left.is_none_or(|j| j == i || self.beams[j].range > r || occluder(j))
+                        && right.is_none_or(|j| j == i || self.beams[j].range >= r || occluder(j))
                 })
             })
             .collect();

@@ -27,6 +27,9 @@ pub struct FromSensorConfig {
     /// Shortest local range minima used as anchors (more than one survives a person standing
     /// closer than any wall).
     pub anchor_beams: usize,
+    /// A neighbour shorter by more than this (m) is an occluding object and does not stop a
+    /// beam from being a local minimum of its own surface.
+    pub occlusion_jump: f64,
     /// Half-width, in cells, of the band of free cells whose distance to the nearest obstacle
     /// matches the anchor's range.
     pub band_cells: f64,
@@ -43,6 +46,9 @@ pub struct FromSensorConfig {
     pub refine_top: usize,
     /// Pattern-search iterations per polished candidate.
     pub refine_iterations: usize,
+    /// Share of each subset's worst beams left out of a candidate's score (least-trimmed
+    /// sum), in [0, 0.5): robustness to people and unmapped objects.
+    pub trim_fraction: f64,
     /// Temperature of the importance draw: candidates are kept with probability proportional
     /// to `exp(score / kappa)` (score = summed log-likelihood over `max_beams` beams).
     pub kappa: f64,
@@ -63,6 +69,7 @@ impl Default for FromSensorConfig {
             coarse_beams: 8,
             heading_beams: 16,
             anchor_beams: 2,
+            occlusion_jump: 0.3,
             band_cells: 1.5,
             heading_steps: 2,
             heading_step: 1.5f64.to_radians(),
@@ -70,6 +77,7 @@ impl Default for FromSensorConfig {
             fine_candidates: 128,
             refine_top: 32,
             refine_iterations: 8,
+            trim_fraction: 0.1,
             kappa: 3.0,
             jitter_xy: 0.02,
             jitter_theta: 0.5f64.to_radians(),
@@ -121,8 +129,16 @@ impl FromSensorConfig {
         positive("sigma_hit", self.sigma_hit)?;
         positive("laser_likelihood_max_dist", self.laser_likelihood_max_dist)?;
         positive("band_cells", self.band_cells)?;
+        positive("occlusion_jump", self.occlusion_jump)?;
         non_negative("heading_step", self.heading_step)?;
         positive("kappa", self.kappa)?;
+        if !(0.0..0.5).contains(&self.trim_fraction) {
+            return Err(bad(
+                "trim_fraction",
+                "a share in [0, 0.5)",
+                self.trim_fraction,
+            ));
+        }
         non_negative("jitter_xy", self.jitter_xy)?;
         non_negative("jitter_theta", self.jitter_theta)?;
         for (name, v) in [

@@ -91,6 +91,12 @@ pub struct ProposalBatch {
     pub candidates: usize,
 }
 
+/// Beams a score is summed over, and how many of the worst are left out.
+struct Subset {
+    beams: Vec<usize>,
+    drop: usize,
+}
+
 /// One scored candidate.
 #[derive(Debug, Clone, Copy)]
 struct Candidate {
@@ -198,7 +204,7 @@ impl FromSensor {
         }
         let cfg = &self.config;
         let anchors: Vec<(usize, &[BandCell])> = scan
-            .local_minima(2, cfg.anchor_beams)
+            .local_minima(2, cfg.occlusion_jump, cfg.anchor_beams)
             .into_iter()
             .map(|a| (a, self.band(scan.beams[a].range)))
             .filter(|(_, band)| !band.is_empty())
@@ -206,26 +212,26 @@ impl FromSensor {
         if anchors.is_empty() {
             return ProposalBatch::default();
         }
-        let coarse_beams = scan.evenly_spaced(cfg.coarse_beams);
-        let heading_beams = scan.evenly_spaced(cfg.heading_beams);
-        let score_beams = scan.evenly_spaced(cfg.max_beams);
+        let coarse_beams = self.subset(scan, cfg.coarse_beams);
+        let heading_beams = self.subset(scan, cfg.heading_beams);
+        let score_beams = self.subset(scan, cfg.max_beams);
+        let mut buf = Vec::with_capacity(score_beams.beams.len());
         // Coarse sweep: (score, anchor slot, band cell) for every visited cell.
         let mut coarse: Vec<(f64, usize, BandCell)> = Vec::new();
         for (slot, &(a, band)) in anchors.iter().enumerate() {
             let bearing = scan.beams[a].bearing;
-            let visit = |c: BandCell, out: &mut Vec<(f64, usize, BandCell)>| {
-                let pose = self.anchored_pose(scan, c, c.dir as f64 - bearing);
-                out.push((self.scorer.score(&pose, scan, &coarse_beams), slot, c));
-            };
-            if band.len() <= cfg.coarse_budget {
-                band.iter().for_each(|&c| visit(c, &mut coarse));
+            let visited: Vec<BandCell> = if band.len() <= cfg.coarse_budget {
+                band.to_vec()
             } else {
                 let stride = band.len() as f64 / cfg.coarse_budget as f64;
                 let offset = rng.random::<f64>() * stride;
-                for k in 0..cfg.coarse_budget {
-                    let i = ((offset + k as f64 * stride) as usize).min(band.len() - 1);
-                    visit(band[i], &mut coarse);
-                }
+                (0..cfg.coarse_budget)
+                    .map(|k| band[((offset + k as f64 * stride) as usize).min(band.len() - 1)])
+                    .collect()
+            };
+            for c in visited {
+                let pose = self.anchored_pose(scan, c, c.dir as f64 - bearing);
+                coarse.push((self.eval(&pose, scan, &coarse_beams, &mut buf), slot, c));
             }
         }
         let swept = coarse.len();
@@ -245,12 +251,13 @@ impl FromSensor {
             .iter()
             .map(|&(_, slot, c)| {
                 let bearing = scan.beams[anchors[slot].0].bearing;
-                let pose = self.best_heading(scan, c, c.dir as f64 - bearing, &heading_beams);
-                let score = self.scorer.score(&pose, scan, &score_beams);
+                let theta0 = c.dir as f64 - bearing;
+                let pose = self.best_heading(scan, c, theta0, &heading_beams, &mut buf);
+                let score = self.eval(&pose, scan, &score_beams, &mut buf);
                 Candidate { pose, score }
             })
             .collect();
-        self.refine_best(&mut pool, scan, &score_beams);
+        self.refine_best(&mut pool, scan, &score_beams, &mut buf);
         let picked = importance_draw(&pool, n, cfg.kappa, rng);
         let mut batch = ProposalBatch {
             poses: Vec::with_capacity(n),
@@ -270,6 +277,20 @@ impl FromSensor {
         batch
     }
 
+    /// `n` evenly spaced beams of `scan` with the count of worst ones to leave out.
+    fn subset(&self, scan: &BaseScan, n: usize) -> Subset {
+        let beams = scan.evenly_spaced(n);
+        let drop = (self.config.trim_fraction * beams.len() as f64).round() as usize;
+        Subset { beams, drop }
+    }
+
+    /// The trimmed likelihood-field score of `pose` on `subset`.
+    #[inline]
+    fn eval(&self, pose: &Pose2, scan: &BaseScan, subset: &Subset, buf: &mut Vec<f32>) -> f64 {
+        self.scorer
+            .score_trimmed(pose, scan, &subset.beams, subset.drop, buf)
+    }
+
     /// The base pose with heading `theta` whose sensor sits at the centre of band cell `c`.
     #[inline]
     fn anchored_pose(&self, scan: &BaseScan, c: BandCell, theta: f64) -> Pose2 {
@@ -286,13 +307,20 @@ impl FromSensor {
 
     /// The best of the headings `theta0 + k * heading_step`, `|k| <= heading_steps`, with the
     /// sensor kept at cell `c`, scored on `beams`.
-    fn best_heading(&self, scan: &BaseScan, c: BandCell, theta0: f64, beams: &[usize]) -> Pose2 {
+    fn best_heading(
+        &self,
+        scan: &BaseScan,
+        c: BandCell,
+        theta0: f64,
+        beams: &Subset,
+        buf: &mut Vec<f32>,
+    ) -> Pose2 {
         let k = self.config.heading_steps as i64;
         let mut best = self.anchored_pose(scan, c, theta0);
         let mut best_score = f64::NEG_INFINITY;
         for step in -k..=k {
             let pose = self.anchored_pose(scan, c, theta0 + step as f64 * self.config.heading_step);
-            let s = self.scorer.score(&pose, scan, beams);
+            let s = self.eval(&pose, scan, beams, buf);
             if s > best_score {
                 best_score = s;
                 best = pose;
@@ -305,7 +333,13 @@ impl FromSensor {
     /// search over (x, y, theta): try one step each way per axis, move to the best improvement,
     /// halve the steps when nothing improves. Mode-seeking on purpose: twin places then reach
     /// the same score, so the importance draw keeps both.
-    fn refine_best(&self, pool: &mut [Candidate], scan: &BaseScan, beams: &[usize]) {
+    fn refine_best(
+        &self,
+        pool: &mut [Candidate],
+        scan: &BaseScan,
+        beams: &Subset,
+        buf: &mut Vec<f32>,
+    ) {
         let top = self.config.refine_top.min(pool.len());
         if top == 0 || self.config.refine_iterations == 0 {
             return;
@@ -331,7 +365,7 @@ impl FromSensor {
                         cur.pose.y + dy,
                         normalize_angle(cur.pose.theta + dt),
                     );
-                    let score = self.scorer.score(&pose, scan, beams);
+                    let score = self.eval(&pose, scan, beams, buf);
                     if score > best.score {
                         best = Candidate { pose, score };
                     }

@@ -81,6 +81,33 @@ impl LikelihoodScorer {
         total
     }
 
+    /// Like [`LikelihoodScorer::score`] but without the `drop` worst beams (a least-trimmed
+    /// sum): a person or an unmapped object costs the truth the same few beams it costs every
+    /// candidate, instead of deciding the ranking. `buf` is scratch space.
+    pub fn score_trimmed(
+        &self,
+        pose: &Pose2,
+        scan: &BaseScan,
+        subset: &[usize],
+        drop: usize,
+        buf: &mut Vec<f32>,
+    ) -> f64 {
+        if drop == 0 {
+            return self.score(pose, scan, subset);
+        }
+        if drop >= subset.len() {
+            return 0.0;
+        }
+        let (s, c) = pose.theta.sin_cos();
+        buf.clear();
+        buf.extend(subset.iter().map(|&i| {
+            let b = &scan.beams[i];
+            self.log_q_at(pose.x + c * b.x - s * b.y, pose.y + s * b.x + c * b.y)
+        }));
+        buf.select_nth_unstable_by(drop - 1, |a, b| a.total_cmp(b));
+        buf[drop..].iter().map(|&v| v as f64).sum()
+    }
+
     /// Approximate heap size in bytes.
     pub fn memory_bytes(&self) -> usize {
         self.log_q.len() * std::mem::size_of::<f32>()
