@@ -10,6 +10,7 @@ pub mod lidar;
 pub mod map;
 pub mod people;
 pub mod physics;
+pub mod ros_map;
 
 pub use error::WorldError;
 pub use geometry::{Obstacle, Pose2, Rect};

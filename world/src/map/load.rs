@@ -49,3 +49,23 @@ impl MapSpec {
         })
     }
 }
+
+impl MapSpec {
+    /// Reads either a locbench map file or a ROS map_server YAML (recognised by its `image`
+    /// key), so the CLI's `--map FILE.yaml` accepts both.
+    pub fn from_any_file(path: impl AsRef<Path>) -> Result<MapSpec, WorldError> {
+        #[derive(serde::Deserialize)]
+        struct Probe {
+            #[serde(default)]
+            image: Option<serde::de::IgnoredAny>,
+        }
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| WorldError::io(path, "read", e))?;
+        let is_ros = serde_saphyr::from_str::<Probe>(&text).is_ok_and(|p| p.image.is_some());
+        if is_ros {
+            crate::ros_map::load_spec(path)
+        } else {
+            MapSpec::from_yaml_str(&text, &path.display().to_string())
+        }
+    }
+}

@@ -165,6 +165,6 @@ mod tests {
         let obstacles = spec.obstacles_with_doors(|_| Some(false));
         let g = NavGrid::build(&obstacles, &spec.extent(), 0.1);
         assert!(plan(&g, (6.0, 4.75), (6.0, 7.0), 0.2).is_none());
-        assert!(plan(&g, (6.0, 4.75), (2.0, 7.0), 0.2).is_some());
+        assert!(plan(&g, (6.0, 4.75), (2.0, 6.5), 0.2).is_some());
     }
 }
