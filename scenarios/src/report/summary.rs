@@ -1,0 +1,241 @@
+//! `summary.json`: every run's scores plus the per-(scenario, localizer) aggregates across
+//! seeds. The schema is versioned (`schema_version`); a reader refuses a version it does not
+//! know. Field units are in the names (`_s`, `_m`, `_deg`, `_ms`).
+//!
+//! Schema 1:
+//! - `schema_version` (1), `locbench_version`, `master_seed`, `git_revision` ("unknown" when
+//!   not in a git checkout), `partition` (e.g. `hash:1/4`, or null for a whole run);
+//! - `runs`: [`RunResult`]s sorted by key;
+//! - `aggregates`: [`Aggregate`]s sorted by (scenario, localizer order of first appearance).
+
+use serde::{Deserialize, Serialize};
+
+use crate::runner::result::RunResult;
+use crate::scoring::{Rate, Spread, quantile};
+use crate::spec::TaskKind;
+
+/// The schema version this build writes and reads.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// Per-(scenario, localizer) statistics across seeds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Aggregate {
+    /// Scenario variant.
+    pub scenario: String,
+    /// Localizer label.
+    pub localizer: String,
+    /// Task of the scenario.
+    pub task: TaskKind,
+    /// Number of runs (seeds).
+    pub runs: u32,
+    /// Runs stopped early (diverged, NaN, panic).
+    pub failures: u32,
+    /// Task success (tracking: localized >= 95% of steps; global: converged; kidnapped:
+    /// recovered) with its Wilson 95% interval.
+    pub success: Rate,
+    /// Per-run position RMSE across seeds, metres (failed runs without any estimate excluded).
+    pub rmse_position_m: Spread,
+    /// Per-run heading RMSE across seeds, degrees.
+    pub rmse_heading_deg: Spread,
+    /// Per-run time lost across seeds, seconds.
+    pub time_lost_s: Spread,
+    /// Global: time to converge across seeds (censored = never), seconds.
+    pub converge_time_s: Option<Spread>,
+    /// Global: filter steps to converge across seeds.
+    pub converge_steps: Option<Spread>,
+    /// Global: runs with a held, confident wrong mode.
+    pub wrong_mode: Option<Rate>,
+    /// Global with regions: time two modes each held >= 20% of the mass, seconds.
+    pub bimodal_s: Option<Spread>,
+    /// Kidnapped: recovery time across seeds (censored = never within the horizon), seconds.
+    pub recovery_time_s: Option<Spread>,
+    /// Kidnapped: filter steps to recover.
+    pub recovery_steps: Option<Spread>,
+    /// Kidnapped: runs whose localizer signalled after the kidnap.
+    pub detected: Option<Rate>,
+    /// Kidnapped: detection latency (censored = never signalled), seconds.
+    pub detection_latency_s: Option<Spread>,
+    /// Median over runs of the per-run median update time, milliseconds (wall clock).
+    pub ms_per_update_median: Option<f64>,
+    /// Largest per-run p95 update time, milliseconds (wall clock).
+    pub ms_per_update_p95: Option<f64>,
+    /// Mean hypotheses per update, averaged over runs.
+    pub particles_mean: f64,
+    /// Largest memory estimate over runs, bytes.
+    pub memory_bytes: Option<u64>,
+}
+
+/// The whole `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Schema version ([`SCHEMA_VERSION`]).
+    pub schema_version: u32,
+    /// Version of locbench that wrote it.
+    pub locbench_version: String,
+    /// The master seed every stream is derived from.
+    pub master_seed: u64,
+    /// `git rev-parse HEAD` of the checkout, or "unknown".
+    pub git_revision: String,
+    /// The partition this summary covers (`hash:M/N`), `None` for a whole or merged run.
+    pub partition: Option<String>,
+    /// Every run, sorted by key.
+    pub runs: Vec<RunResult>,
+    /// Aggregates across seeds.
+    pub aggregates: Vec<Aggregate>,
+}
+
+fn spread(v: impl Iterator<Item = Option<f64>>) -> Spread {
+    Spread::of(&v.collect::<Vec<_>>())
+}
+
+/// Aggregates the runs of one (scenario, localizer).
+pub fn aggregate(runs: &[&RunResult]) -> Aggregate {
+    let first = runs[0];
+    let n = runs.len() as u32;
+    let count = |f: &dyn Fn(&RunResult) -> bool| runs.iter().filter(|r| f(r)).count() as u32;
+    let task = first.task;
+    let global = task == TaskKind::Global;
+    let kid = task == TaskKind::Kidnapped;
+    let medians: Vec<f64> = runs
+        .iter()
+        .filter_map(|r| r.cost.ms_per_update_median)
+        .collect();
+    let p95s = runs
+        .iter()
+        .filter_map(|r| r.cost.ms_per_update_p95)
+        .reduce(f64::max);
+    let has_bimodal = runs
+        .iter()
+        .any(|r| r.global.is_some_and(|g| g.bimodal_s.is_some()));
+    Aggregate {
+        scenario: first.key.scenario.clone(),
+        localizer: first.key.localizer.clone(),
+        task,
+        runs: n,
+        failures: count(&|r| r.failure.is_some()),
+        success: Rate::new(count(&|r| r.success()), n),
+        rmse_position_m: Spread::of(
+            &runs
+                .iter()
+                .filter_map(|r| r.tracking.rmse_position_m.map(Some))
+                .collect::<Vec<_>>(),
+        ),
+        rmse_heading_deg: Spread::of(
+            &runs
+                .iter()
+                .filter_map(|r| r.tracking.rmse_heading_deg.map(Some))
+                .collect::<Vec<_>>(),
+        ),
+        time_lost_s: spread(runs.iter().map(|r| Some(r.tracking.time_lost_s))),
+        converge_time_s: global.then(|| {
+            spread(
+                runs.iter()
+                    .map(|r| r.global.and_then(|g| g.time_to_converge_s)),
+            )
+        }),
+        converge_steps: global.then(|| {
+            spread(
+                runs.iter()
+                    .map(|r| r.global.and_then(|g| g.steps_to_converge).map(f64::from)),
+            )
+        }),
+        wrong_mode: global
+            .then(|| Rate::new(count(&|r| r.global.is_some_and(|g| g.wrong_mode)), n)),
+        bimodal_s: (global && has_bimodal)
+            .then(|| spread(runs.iter().map(|r| r.global.and_then(|g| g.bimodal_s)))),
+        recovery_time_s: kid.then(|| {
+            spread(
+                runs.iter()
+                    .map(|r| r.kidnap.and_then(|k| k.recovery_time_s)),
+            )
+        }),
+        recovery_steps: kid.then(|| {
+            spread(
+                runs.iter()
+                    .map(|r| r.kidnap.and_then(|k| k.recovery_steps).map(f64::from)),
+            )
+        }),
+        detected: kid.then(|| Rate::new(count(&|r| r.kidnap.is_some_and(|k| k.detected)), n)),
+        detection_latency_s: kid.then(|| {
+            spread(
+                runs.iter()
+                    .map(|r| r.kidnap.and_then(|k| k.detection_latency_s)),
+            )
+        }),
+        ms_per_update_median: quantile(&medians, 0.5),
+        ms_per_update_p95: p95s,
+        particles_mean: runs.iter().map(|r| r.cost.particles_mean).sum::<f64>() / f64::from(n),
+        memory_bytes: runs.iter().filter_map(|r| r.cost.memory_bytes).max(),
+    }
+}
+
+impl Summary {
+    /// Builds a summary from runs in any order: runs are sorted by key and aggregated per
+    /// (scenario, localizer), so the same set of runs always gives the same summary.
+    pub fn from_runs(
+        mut runs: Vec<RunResult>,
+        master_seed: u64,
+        git_revision: String,
+        partition: Option<String>,
+    ) -> Summary {
+        runs.sort_by(|a, b| a.key.cmp(&b.key));
+        let mut groups: Vec<(String, String)> = runs
+            .iter()
+            .map(|r| (r.key.scenario.clone(), r.key.localizer.clone()))
+            .collect();
+        groups.sort();
+        groups.dedup();
+        let aggregates = groups
+            .iter()
+            .map(|(s, l)| {
+                let rs: Vec<&RunResult> = runs
+                    .iter()
+                    .filter(|r| &r.key.scenario == s && &r.key.localizer == l)
+                    .collect();
+                aggregate(&rs)
+            })
+            .collect();
+        Summary {
+            schema_version: SCHEMA_VERSION,
+            locbench_version: env!("CARGO_PKG_VERSION").to_string(),
+            master_seed,
+            git_revision,
+            partition,
+            runs,
+            aggregates,
+        }
+    }
+
+    /// The summary with every wall-clock figure cleared: two runs of the same configuration
+    /// compare equal on this view whatever the machine, thread count or partitioning.
+    pub fn without_timing(&self) -> Summary {
+        let runs = self.runs.iter().map(RunResult::without_timing).collect();
+        let mut s = Summary::from_runs(runs, self.master_seed, self.git_revision.clone(), None);
+        s.locbench_version = self.locbench_version.clone();
+        s
+    }
+
+    /// Parses a `summary.json`, refusing other schema versions.
+    pub fn from_json(text: &str, file: &str) -> Result<Summary, String> {
+        #[derive(Deserialize)]
+        struct Version {
+            schema_version: u32,
+        }
+        let v: Version = serde_json::from_str(text)
+            .map_err(|e| format!("{file}: not a locbench summary: {e}"))?;
+        if v.schema_version != SCHEMA_VERSION {
+            return Err(format!(
+                "{file}: schema_version {} is not supported (this locbench reads {SCHEMA_VERSION})",
+                v.schema_version
+            ));
+        }
+        serde_json::from_str(text).map_err(|e| format!("{file}: malformed summary: {e}"))
+    }
+
+    /// The aggregate of `(scenario, localizer)`, if present.
+    pub fn aggregate(&self, scenario: &str, localizer: &str) -> Option<&Aggregate> {
+        self.aggregates
+            .iter()
+            .find(|a| a.scenario == scenario && a.localizer == localizer)
+    }
+}

@@ -1,0 +1,166 @@
+//! Replaying a sensor log into one localizer and recording what the scorers need. A localizer
+//! that errors, panics or publishes a non-finite pose is stopped there and scored as a failure
+//! (its remaining steps have no estimate), never allowed to take the run down.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::time::Instant;
+
+use localizers::{Diagnostics, Localizer, LocalizerSpec, Pose2};
+
+use crate::log::{SensorLog, StartBelief};
+use crate::scoring::StepRecord;
+use crate::spec::RegionSpec;
+
+/// What replaying a log into one localizer produced.
+#[derive(Debug, Clone)]
+pub struct Replay {
+    /// One record per tick of the log.
+    pub steps: Vec<StepRecord>,
+    /// Why the localizer was stopped early, if it was (`"diverged at t = ..: ..."`).
+    pub failure: Option<String>,
+    /// The localizer's memory estimate after the run, bytes.
+    pub memory_bytes: Option<u64>,
+}
+
+/// Mass of `particles` inside each region (normalized by the total weight).
+pub fn region_masses(d: &Diagnostics, regions: &[RegionSpec]) -> Option<Vec<f64>> {
+    let ps = d.particles.as_ref()?;
+    let total: f64 = ps.iter().map(|p| p.weight).sum();
+    if !(total.is_finite() && total > 0.0) {
+        return Some(vec![0.0; regions.len()]);
+    }
+    Some(
+        regions
+            .iter()
+            .map(|r| {
+                ps.iter()
+                    .filter(|p| r.contains(p.pose.x, p.pose.y))
+                    .map(|p| p.weight)
+                    .sum::<f64>()
+                    / total
+            })
+            .collect(),
+    )
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "panic".into())
+}
+
+/// A step with no estimate (after a failure).
+fn blank(t: f64, true_pose: Pose2) -> StepRecord {
+    StepRecord {
+        t,
+        true_pose,
+        estimate: None,
+        mass: 0.0,
+        p_inject: None,
+        lost_signal: false,
+        update_ms: 0.0,
+        particle_count: 0,
+        region_mass: None,
+    }
+}
+
+/// Replays `log` into a localizer built from `spec` with `seed`. Regions, when given, are
+/// filled from the particles, which are then requested at every step.
+pub fn replay(log: &SensorLog, spec: &LocalizerSpec, seed: u64, regions: &[RegionSpec]) -> Replay {
+    let mut steps = Vec::with_capacity(log.ticks.len());
+    let mut failure = None;
+    let mut memory_bytes = None;
+    let built = catch_unwind(AssertUnwindSafe(|| {
+        localizers::build(spec, log.map.clone(), log.mount, seed)
+    }));
+    let mut loc: Option<Box<dyn Localizer>> = match built {
+        Ok(Ok(l)) => Some(l),
+        Ok(Err(e)) => {
+            failure = Some(format!("could not build: {e}"));
+            None
+        }
+        Err(p) => {
+            failure = Some(format!("panicked while building: {}", panic_text(&*p)));
+            None
+        }
+    };
+    if let Some(l) = loc.as_mut() {
+        let r = catch_unwind(AssertUnwindSafe(|| match &log.start {
+            StartBelief::Init(i) => l.initialize(i),
+            StartBelief::Particles(p) => l.initialize_particles(p),
+        }));
+        match r {
+            Ok(Ok(())) => {}
+            Ok(Err(e)) => failure = Some(format!("could not initialize: {e}")),
+            Err(p) => failure = Some(format!("panicked while initializing: {}", panic_text(&*p))),
+        }
+        if failure.is_some() {
+            loc = None;
+        }
+    }
+    let want_particles = !regions.is_empty();
+    for tick in &log.ticks {
+        let Some(l) = loc.as_mut() else {
+            steps.push(blank(tick.t, tick.true_pose));
+            continue;
+        };
+        let started = Instant::now();
+        let r = catch_unwind(AssertUnwindSafe(|| {
+            let d = l.update(&tick.odom_pose, &tick.scan, want_particles)?;
+            Ok::<_, localizers::LocalizerError>((d, l.estimate()))
+        }));
+        let update_ms = started.elapsed().as_secs_f64() * 1e3;
+        let (d, est) = match r {
+            Ok(Ok(v)) => v,
+            Ok(Err(e)) => {
+                failure = Some(format!("diverged at t = {:.2} s: {e}", tick.t));
+                loc = None;
+                steps.push(blank(tick.t, tick.true_pose));
+                continue;
+            }
+            Err(p) => {
+                failure = Some(format!(
+                    "panicked at t = {:.2} s: {}",
+                    tick.t,
+                    panic_text(&*p)
+                ));
+                loc = None;
+                steps.push(blank(tick.t, tick.true_pose));
+                continue;
+            }
+        };
+        if let Some(e) = &est
+            && !(e.pose.is_finite() && e.mass.is_finite())
+        {
+            failure = Some(format!(
+                "non-finite estimate at t = {:.2} s: {:?}",
+                tick.t, e.pose
+            ));
+            loc = None;
+            steps.push(blank(tick.t, tick.true_pose));
+            continue;
+        }
+        steps.push(StepRecord {
+            t: tick.t,
+            true_pose: tick.true_pose,
+            estimate: est.map(|e| e.pose),
+            mass: est.map_or(0.0, |e| e.mass),
+            p_inject: d.p_inject,
+            lost_signal: d.lost_signal,
+            update_ms,
+            particle_count: d.particle_count,
+            region_mass: if want_particles {
+                region_masses(&d, regions)
+            } else {
+                None
+            },
+        });
+        memory_bytes = l.memory_bytes().map(|b| b as u64);
+    }
+    Replay {
+        steps,
+        failure,
+        memory_bytes,
+    }
+}

@@ -1,0 +1,117 @@
+//! The result of one run (scenario variant, trial, localizer): its scores and its identity.
+
+use serde::{Deserialize, Serialize};
+
+use crate::scoring::{
+    CostScore, GlobalScore, KidnapScore, LocalizedCriterion, StepRecord, TrackingScore, score_cost,
+    score_global, score_kidnap, score_tracking,
+};
+use crate::seed::stable_hash;
+use crate::spec::TaskKind;
+
+/// The identity of a run. Its string form `scenario/trial/localizer` names its directory.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub struct RunKey {
+    /// Scenario variant name (a sweep adds `[key=value,...]`).
+    pub scenario: String,
+    /// Trial index (0-based).
+    pub trial: u32,
+    /// Localizer label (a sweep adds `[key=value,...]`).
+    pub localizer: String,
+}
+
+impl RunKey {
+    /// `scenario/trial/localizer`.
+    pub fn path(&self) -> String {
+        format!("{}/{}/{}", self.scenario, self.trial, self.localizer)
+    }
+
+    /// The simulation this run replays: every localizer of a (scenario, trial) shares it,
+    /// so partitions are cut along simulations (see [`crate::runner::Partition`]).
+    pub fn simulation_hash(&self) -> u64 {
+        stable_hash(&[&self.scenario, &self.trial.to_string()])
+    }
+}
+
+/// The scores of one run. Everything but `cost`'s wall-clock fields is bit-identical for a
+/// given master seed, whatever the thread count or run order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunResult {
+    /// Which run.
+    pub key: RunKey,
+    /// The task.
+    pub task: TaskKind,
+    /// Localizer kind (`mcl`, `amcl`, ...).
+    pub localizer_kind: String,
+    /// Hash of the effective configuration of this run (scenario variant, localizer spec,
+    /// master seed); resume reuses a stored result only when it matches.
+    pub config_digest: String,
+    /// Filter steps (scans) replayed.
+    pub steps: u32,
+    /// Simulated duration, seconds.
+    pub duration_s: f64,
+    /// Why the localizer was stopped early (diverged, NaN, panic), if it was: a scored failure.
+    pub failure: Option<String>,
+    /// Error statistics over the whole run (every task).
+    pub tracking: TrackingScore,
+    /// Global-localization scores (global task).
+    pub global: Option<GlobalScore>,
+    /// Kidnapped-robot scores (kidnapped task).
+    pub kidnap: Option<KidnapScore>,
+    /// Cost.
+    pub cost: CostScore,
+}
+
+impl RunResult {
+    /// Scores a replay.
+    #[allow(clippy::too_many_arguments)]
+    pub fn score(
+        key: RunKey,
+        task: TaskKind,
+        localizer_kind: &str,
+        config_digest: String,
+        steps: &[StepRecord],
+        failure: Option<String>,
+        memory_bytes: Option<u64>,
+        kidnap_t: Option<f64>,
+        c: &LocalizedCriterion,
+    ) -> RunResult {
+        RunResult {
+            key,
+            task,
+            localizer_kind: localizer_kind.to_string(),
+            config_digest,
+            steps: steps.len() as u32,
+            duration_s: steps.last().map_or(0.0, |s| s.t),
+            failure,
+            tracking: score_tracking(steps, c),
+            global: (task == TaskKind::Global).then(|| score_global(steps, c)),
+            kidnap: match (task, kidnap_t) {
+                (TaskKind::Kidnapped, Some(t)) => Some(score_kidnap(steps, t, c)),
+                _ => None,
+            },
+            cost: score_cost(steps, memory_bytes),
+        }
+    }
+
+    /// Did this run succeed at its task? Tracking: localized >= 95% of steps; global:
+    /// converged; kidnapped: recovered. A failed (diverged) run never succeeds.
+    pub fn success(&self) -> bool {
+        if self.failure.is_some() {
+            return false;
+        }
+        match self.task {
+            TaskKind::Tracking => self.tracking.success,
+            TaskKind::Global => self.global.is_some_and(|g| g.success),
+            TaskKind::Kidnapped => self.kidnap.is_some_and(|k| k.recovered),
+        }
+    }
+
+    /// A copy with the wall-clock fields cleared: what determinism tests compare.
+    pub fn without_timing(&self) -> RunResult {
+        let mut r = self.clone();
+        r.cost.ms_per_update_median = None;
+        r.cost.ms_per_update_p95 = None;
+        r
+    }
+}

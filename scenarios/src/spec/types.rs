@@ -1,0 +1,323 @@
+//! The parts of a scenario file. Every struct refuses unknown keys; units are in the names
+//! (`_s`, `_m`, `_deg`, `_mps`) except where a ROS message fixes them (LiDAR angles in rad).
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+use serde_saphyr::Spanned;
+
+/// A planar pose in a scenario file: metres and degrees (counter-clockwise, REP-103).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseSpec {
+    /// x, metres.
+    pub x: f64,
+    /// y, metres.
+    pub y: f64,
+    /// Heading, degrees.
+    #[serde(default)]
+    pub yaw_deg: f64,
+}
+
+/// Which world the robot lives in.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum MapSource {
+    /// The built-in Apartment (`map: apartment`).
+    #[default]
+    Apartment,
+    /// A world file in the `world` crate's map format (`map: {file: flat.yaml}`).
+    File(PathBuf),
+    /// A ROS `map_server` YAML + image; occupied cells become walls (`map: {ros: map.yaml}`).
+    Ros(PathBuf),
+}
+
+/// The robot.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSpec {
+    /// A URDF file; `None` is the built-in Rusty.
+    #[serde(default)]
+    pub urdf: Option<PathBuf>,
+}
+
+/// Odometry calibration error: what the encoders' integration believes about the wheels,
+/// relative to the URDF's true values.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OdometrySpec {
+    /// Believed wheel radius / true radius (1.01 = odometry thinks wheels are 1% larger).
+    pub wheel_radius_factor: f64,
+    /// Believed wheel separation / true separation.
+    pub wheel_separation_factor: f64,
+    /// Encoder ticks per wheel revolution.
+    pub ticks_per_rev: u32,
+}
+
+impl Default for OdometrySpec {
+    fn default() -> Self {
+        Self {
+            wheel_radius_factor: 1.0,
+            wheel_separation_factor: 1.0,
+            ticks_per_rev: 4096,
+        }
+    }
+}
+
+/// A random tour between free goals, planned with A* on the inflated grid.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RandomTourSpec {
+    /// Number of goals.
+    pub goals: u32,
+    /// Clearance of goals and paths from obstacles, metres.
+    #[serde(default = "default_clearance")]
+    pub clearance_m: f64,
+}
+
+fn default_clearance() -> f64 {
+    0.3
+}
+
+/// Where and how the robot drives.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RouteSpec {
+    /// Waypoints `[x, y]` in metres, driven in order (exclusive with `random_tour`).
+    #[serde(default)]
+    pub waypoints: Option<Spanned<Vec<[f64; 2]>>>,
+    /// A seeded random tour (exclusive with `waypoints`).
+    #[serde(default)]
+    pub random_tour: Option<RandomTourSpec>,
+    /// Drive the waypoints again from the first when done.
+    #[serde(default, rename = "loop")]
+    pub looped: bool,
+    /// Speed limit, m/s.
+    #[serde(default = "default_speed")]
+    pub max_speed_mps: Spanned<f64>,
+    /// Acceleration limit, m/s^2 (aggressive driving: several m/s^2).
+    #[serde(default = "default_accel")]
+    pub max_accel_mps2: Spanned<f64>,
+    /// Turn-rate limit, rad/s.
+    #[serde(default = "default_omega")]
+    pub max_omega_radps: Spanned<f64>,
+}
+
+fn spanned<T>(v: T) -> Spanned<T> {
+    Spanned::new(
+        v,
+        serde_saphyr::Location::UNKNOWN,
+        serde_saphyr::Location::UNKNOWN,
+    )
+}
+fn default_speed() -> Spanned<f64> {
+    spanned(0.5)
+}
+fn default_accel() -> Spanned<f64> {
+    spanned(0.5)
+}
+fn default_omega() -> Spanned<f64> {
+    spanned(1.5)
+}
+
+/// What the localizer is asked to do.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TaskKind {
+    /// Start with a known pose and covariance.
+    Tracking,
+    /// Start uniform over free space.
+    Global,
+    /// Tracking, then a teleport the localizer is not told about.
+    Kidnapped,
+}
+
+/// How a global run's initial belief is seeded.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Seeding {
+    /// The localizer's own uniform initialization.
+    #[default]
+    Uniform,
+    /// Particles in exactly mirrored pairs about the vertical line `x = axis_x` (the twin
+    /// rooms: (x, y, th) and (2 axis_x - x, y, pi - th)), drawn uniformly over free space.
+    MirroredPairs {
+        /// The mirror line, metres (6.0 for the Apartment).
+        axis_x: f64,
+        /// Number of particles (pairs x 2).
+        particles: u32,
+    },
+}
+
+/// The task block.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaskSpec {
+    /// tracking, global or kidnapped.
+    #[serde(rename = "type")]
+    pub kind: TaskKind,
+    /// Initial standard deviation in x and y for tracking/kidnapped, metres.
+    #[serde(default = "default_sigma_xy")]
+    pub initial_sigma_xy_m: f64,
+    /// Initial heading standard deviation, degrees.
+    #[serde(default = "default_sigma_yaw")]
+    pub initial_sigma_yaw_deg: f64,
+    /// Global seeding (global only).
+    #[serde(default)]
+    pub seeding: Option<Seeding>,
+    /// Kidnap time, seconds (kidnapped only; exclusive with `kidnap_window_s`).
+    #[serde(default)]
+    pub kidnap_at_s: Option<Spanned<f64>>,
+    /// Kidnap at a seeded uniform time in `[a, b]` seconds (kidnapped only).
+    #[serde(default)]
+    pub kidnap_window_s: Option<Spanned<[f64; 2]>>,
+    /// The kidnap target is at least this far from the robot, metres.
+    #[serde(default)]
+    pub min_distance_m: Option<Spanned<f64>>,
+}
+
+fn default_sigma_xy() -> f64 {
+    0.1
+}
+fn default_sigma_yaw() -> f64 {
+    5.0
+}
+
+/// Open or closed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DoorState {
+    /// The doorway is passable and invisible to the LiDAR.
+    Open,
+    /// The door fills the doorway.
+    Closed,
+}
+
+impl DoorState {
+    /// True for `Open`.
+    pub fn is_open(self) -> bool {
+        self == DoorState::Open
+    }
+}
+
+/// A person that appears during the run and walks a looping route.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PersonSpec {
+    /// Name, for `person_leaves`.
+    pub name: String,
+    /// Waypoints `[x, y]`, metres; the person appears at the first.
+    pub route: Vec<[f64; 2]>,
+    /// Walking speed, m/s.
+    #[serde(default = "default_walk")]
+    pub speed_mps: f64,
+}
+
+fn default_walk() -> f64 {
+    1.0
+}
+
+/// Something that happens at a time. Exactly one of `door`, `person_appears` and
+/// `person_leaves` is given.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EventSpec {
+    /// When, seconds since the start.
+    pub at_s: Spanned<f64>,
+    /// Door id (with `state`).
+    #[serde(default)]
+    pub door: Option<String>,
+    /// The door's new state.
+    #[serde(default)]
+    pub state: Option<DoorState>,
+    /// A person enters.
+    #[serde(default)]
+    pub person_appears: Option<PersonSpec>,
+    /// A person (by name) leaves.
+    #[serde(default)]
+    pub person_leaves: Option<String>,
+}
+
+/// The crowd: people on seeded random tours between free goals.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CrowdSpec {
+    /// Number of people.
+    pub people: u32,
+    /// Walking speed, m/s.
+    pub speed_mps: f64,
+}
+
+impl Default for CrowdSpec {
+    fn default() -> Self {
+        Self {
+            people: 0,
+            speed_mps: 1.0,
+        }
+    }
+}
+
+/// An extra friction zone laid over the map's own.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionZoneSpec {
+    /// `[x0, y0, x1, y1]`, metres.
+    pub rect: [f64; 4],
+    /// Coulomb friction coefficient.
+    pub friction: f64,
+}
+
+/// The map the localizers get: a rasterization of the static world.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LocalizerMapSpec {
+    /// Cell size, metres.
+    #[serde(default = "default_resolution")]
+    pub resolution_m: f64,
+    /// Door states as drawn in the localizer's map, overriding the world's initial states
+    /// (the door-change scenarios).
+    #[serde(default)]
+    pub doors: BTreeMap<String, DoorState>,
+}
+
+fn default_resolution() -> f64 {
+    0.05
+}
+
+impl Default for LocalizerMapSpec {
+    fn default() -> Self {
+        Self {
+            resolution_m: default_resolution(),
+            doors: BTreeMap::new(),
+        }
+    }
+}
+
+/// A named region of the map for mode analysis (the twin rooms' A and C).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RegionSpec {
+    /// Name, for reports.
+    pub name: String,
+    /// `[x0, y0, x1, y1]`, metres.
+    pub rect: [f64; 4],
+}
+
+impl RegionSpec {
+    /// True when `(x, y)` lies in the region (closed on the low edges, open on the high).
+    pub fn contains(&self, x: f64, y: f64) -> bool {
+        let [x0, y0, x1, y1] = self.rect;
+        x >= x0 && x < x1 && y >= y0 && y < y1
+    }
+}
+
+/// One localizer of a scenario: a label for reports and its configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LocalizerEntry {
+    /// Label in reports and result paths (letters, digits, `_`, `-`, `.`, `[`, `]`, `=`, `,`).
+    pub name: String,
+    /// The localizers crate's configuration, tagged by `type`.
+    pub spec: localizers::LocalizerSpec,
+}
