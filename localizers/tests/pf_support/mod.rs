@@ -143,3 +143,28 @@ pub fn odometry(truth: &[Pose2], kidnap_at: Option<usize>) -> Vec<Pose2> {
 pub fn uniform(rng: &mut FilterRng) -> f64 {
     rng.random::<f64>()
 }
+
+/// `n` true poses shuttling between `a` and `b`, `step` metres apart, heading along the motion.
+pub fn shuttle(a: (f64, f64), b: (f64, f64), step: f64, n: usize) -> Vec<Pose2> {
+    let mut out = Vec::new();
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len = dx.hypot(dy);
+    let per_leg = (len / step).ceil() as usize;
+    let mut leg = 0usize;
+    while out.len() < n {
+        for k in 0..per_leg {
+            let f = k as f64 / per_leg as f64;
+            let (f, h) = if leg.is_multiple_of(2) {
+                (f, dy.atan2(dx))
+            } else {
+                (1.0 - f, (-dy).atan2(-dx))
+            };
+            out.push(Pose2::new(a.0 + f * dx, a.1 + f * dy, h));
+            if out.len() == n {
+                break;
+            }
+        }
+        leg += 1;
+    }
+    out
+}

@@ -1,0 +1,333 @@
+//! The particle filter end to end on the synthetic asymmetric map with scans ray cast on the
+//! grid: MCL tracks a known start, plain MCL rarely recovers from a kidnap while Augmented MCL
+//! usually does (seeded counts stated below), rayon updates are bit-identical to
+//! single-threaded ones, and the spec refuses bad parameters by name.
+
+mod pf_support;
+
+use std::sync::Arc;
+
+use localizers::{
+    AmclConfig, Initialization, LocalizerError, LocalizerSpec, MclConfig, Pose2, build, filter_rng,
+    normalize_angle,
+};
+
+fn mcl_spec(particles: usize) -> MclConfig {
+    MclConfig {
+        max_particles: particles,
+        max_beams: 30,
+        update_min_d: 0.0,
+        update_min_a: 0.0,
+        parallel: false,
+        ..MclConfig::default()
+    }
+}
+
+fn amcl_spec(particles: usize) -> AmclConfig {
+    AmclConfig {
+        max_particles: particles,
+        kld: false,
+        max_beams: 30,
+        update_min_d: 0.0,
+        update_min_a: 0.0,
+        parallel: false,
+        ..AmclConfig::default()
+    }
+}
+
+/// Runs `spec` along `truth` (odometry from `odom`), starting tracked at `truth[0]`.
+/// Returns the per-step (position error m, heading error rad) of the estimate.
+fn run(spec: &LocalizerSpec, truth: &[Pose2], odom: &[Pose2], seed: u64) -> Vec<(f64, f64)> {
+    let map = Arc::new(pf_support::asymmetric_map(0.05));
+    let mount = pf_support::mount();
+    let mut loc = build(spec, map.clone(), mount, seed).unwrap();
+    let c = 0.1f64 * 0.1;
+    loc.initialize(&Initialization::Tracking {
+        mean: truth[0],
+        covariance: [[c, 0.0, 0.0], [0.0, c, 0.0], [0.0, 0.0, c]],
+    })
+    .unwrap();
+    let mut scan_rng = filter_rng(seed ^ 0xABCD);
+    truth
+        .iter()
+        .zip(odom)
+        .map(|(t, o)| {
+            let scan = pf_support::synth_scan(&map, &mount, t, 180, 0.02, Some(&mut scan_rng));
+            loc.update(o, &scan, false).unwrap();
+            let e = loc.estimate().unwrap();
+            (
+                e.pose.distance(t),
+                normalize_angle(e.pose.theta - t.theta).abs(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn mcl_tracks_a_known_start_along_the_tour() {
+    let truth = pf_support::tour(0.25);
+    let odom = pf_support::odometry(&truth, None);
+    for seed in [1, 2, 3] {
+        let err = run(&LocalizerSpec::Mcl(mcl_spec(500)), &truth, &odom, seed);
+        let worst = err
+            .iter()
+            .skip(2)
+            .fold((0.0f64, 0.0f64), |a, e| (a.0.max(e.0), a.1.max(e.1)));
+        println!(
+            "seed {seed}: {} steps, worst error {:.3} m / {:.3} rad",
+            err.len(),
+            worst.0,
+            worst.1
+        );
+        assert!(
+            worst.0 < 0.3 && worst.1 < 0.2,
+            "seed {seed}: worst {worst:?}"
+        );
+    }
+}
+
+/// One kidnap: tracked for 10 steps shuttling in the left room, then teleported into the lower
+/// right room (5 to 7 m away, odometry does not see it) where it shuttles for 70 more steps.
+/// Recovered when the last 5 estimates are within 0.5 m and 0.3 rad of the truth.
+fn kidnap_recovered(spec: &LocalizerSpec, seed: u64) -> (bool, Option<usize>) {
+    let mut truth = pf_support::shuttle((1.5, 2.5), (3.0, 4.0), 0.25, 10);
+    let offset = 0.1 * (seed % 5) as f64;
+    truth.extend(pf_support::shuttle(
+        (5.5 + offset, 2.0),
+        (8.5, 2.6 - offset),
+        0.25,
+        70,
+    ));
+    let odom = pf_support::odometry(&truth, Some(10));
+    let err = run(spec, &truth, &odom, seed);
+    let ok = |&(d, a): &(f64, f64)| d < 0.5 && a < 0.3;
+    let recovered = err[err.len() - 5..].iter().all(ok);
+    // First step after the kidnap from which the estimate stays correct to the end.
+    let since = (10..err.len())
+        .find(|&i| err[i..].iter().all(ok))
+        .map(|i| i - 10);
+    (recovered, since)
+}
+
+#[test]
+fn plain_mcl_rarely_recovers_from_a_kidnap_while_amcl_usually_does() {
+    // Seeds 1..=8, M = 2000 fixed for both, 30 beams, uniform injection with
+    // recovery_alpha_fast = 0.1, recovery_alpha_slow = 0.001.
+    // Measured when this test was written: MCL 0 of 8; AMCL 8 of 8, staying correct from
+    // 22, 37, 40, 15, 20, 6, 0 and 16 steps after the kidnap (median 18).
+    let seeds = 1..=8u64;
+    let mcl: Vec<_> = seeds
+        .clone()
+        .map(|s| kidnap_recovered(&LocalizerSpec::Mcl(mcl_spec(2000)), s))
+        .collect();
+    let amcl: Vec<_> = seeds
+        .map(|s| kidnap_recovered(&LocalizerSpec::Amcl(amcl_spec(2000)), s))
+        .collect();
+    let count = |v: &[(bool, Option<usize>)]| v.iter().filter(|r| r.0).count();
+    println!(
+        "kidnap recoveries over 8 seeds: MCL {} {:?}",
+        count(&mcl),
+        mcl
+    );
+    println!(
+        "                                AMCL {} {:?}",
+        count(&amcl),
+        amcl
+    );
+    assert!(count(&mcl) <= 1, "plain MCL recovered {} of 8", count(&mcl));
+    assert!(
+        count(&amcl) >= 6,
+        "AMCL recovered only {} of 8",
+        count(&amcl)
+    );
+}
+
+#[test]
+fn rayon_updates_are_bit_identical_to_single_threaded() {
+    let map = Arc::new(pf_support::asymmetric_map(0.05));
+    let mount = pf_support::mount();
+    let truth = pf_support::tour(0.25);
+    let odom = pf_support::odometry(&truth, None);
+    let particles = |parallel: bool, threads: usize| {
+        let spec = LocalizerSpec::Amcl(AmclConfig {
+            max_particles: 3000,
+            min_particles: 200,
+            parallel,
+            update_min_d: 0.0,
+            update_min_a: 0.0,
+            chi_rej: Some(0.6),
+            ..AmclConfig::default()
+        });
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut loc = build(&spec, map.clone(), mount, 77).unwrap();
+            loc.initialize(&Initialization::Global).unwrap();
+            let mut last = None;
+            for (t, o) in truth.iter().zip(&odom).take(12) {
+                let scan = pf_support::synth_scan(&map, &mount, t, 180, 0.0, None);
+                last = Some(loc.update(o, &scan, true).unwrap());
+            }
+            last.unwrap()
+        })
+    };
+    let single = particles(false, 1);
+    let par2 = particles(true, 2);
+    let par1 = particles(true, 1);
+    let bits = |d: &localizers::Diagnostics| {
+        d.particles
+            .as_ref()
+            .unwrap()
+            .iter()
+            .map(|w| {
+                (
+                    w.pose.x.to_bits(),
+                    w.pose.y.to_bits(),
+                    w.pose.theta.to_bits(),
+                    w.weight.to_bits(),
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    assert!(single.particle_count > 0);
+    assert_eq!(bits(&single), bits(&par2));
+    assert_eq!(bits(&single), bits(&par1));
+    assert_eq!(single.w_avg.map(f64::to_bits), par2.w_avg.map(f64::to_bits));
+}
+
+#[test]
+fn spec_round_trips_and_refuses_unknown_fields() {
+    let spec: LocalizerSpec =
+        serde_json::from_str(r#"{"type": "amcl", "max_particles": 800, "alpha1": 0.1}"#).unwrap();
+    match &spec {
+        LocalizerSpec::Amcl(c) => {
+            assert_eq!(c.max_particles, 800);
+            assert_eq!(c.alpha1, 0.1);
+            assert_eq!(c.recovery_alpha_fast, 0.1);
+            assert_eq!(c.recovery_alpha_slow, 0.001);
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(spec.kind(), "amcl");
+    let back: LocalizerSpec = serde_json::from_str(&serde_json::to_string(&spec).unwrap()).unwrap();
+    assert_eq!(back, spec);
+    let err = serde_json::from_str::<LocalizerSpec>(r#"{"type": "mcl", "alpha5": 0.1}"#);
+    assert!(err.unwrap_err().to_string().contains("alpha5"));
+    // `mcl` has no recovery gains.
+    assert!(
+        serde_json::from_str::<LocalizerSpec>(r#"{"type": "mcl", "recovery_alpha_fast": 0.1}"#)
+            .is_err()
+    );
+    let mcl: LocalizerSpec = serde_json::from_str(r#"{"type": "mcl"}"#).unwrap();
+    assert_eq!(mcl, LocalizerSpec::Mcl(MclConfig::default()));
+}
+
+#[test]
+fn bad_parameters_are_refused_with_their_name() {
+    let map = Arc::new(pf_support::asymmetric_map(0.1));
+    let mount = pf_support::mount();
+    let name_of = |spec: LocalizerSpec| match build(&spec, map.clone(), mount, 1) {
+        Err(LocalizerError::InvalidParameter { name, .. }) => name,
+        Err(e) => panic!("unexpected error {e}"),
+        Ok(_) => panic!("accepted a bad spec: {spec:?}"),
+    };
+    let amcl = AmclConfig::default;
+    let mcl = MclConfig::default;
+    assert_eq!(
+        name_of(LocalizerSpec::Mcl(MclConfig {
+            alpha2: -0.01,
+            ..mcl()
+        })),
+        "alpha2"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Amcl(AmclConfig {
+            alpha4: -1.0,
+            ..amcl()
+        })),
+        "alpha4"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Mcl(MclConfig {
+            z_rand: 0.5,
+            ..mcl()
+        })),
+        "z_hit + z_short + z_max + z_rand"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Mcl(MclConfig {
+            laser_model_type: localizers::LaserModelType::Beam,
+            z_hit: 0.9,
+            ..mcl()
+        })),
+        "z_hit + z_short + z_max + z_rand"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Mcl(MclConfig {
+            max_particles: 0,
+            ..mcl()
+        })),
+        "max_particles"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Amcl(AmclConfig {
+            min_particles: 0,
+            ..amcl()
+        })),
+        "min_particles"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Mcl(MclConfig {
+            kappa: 0.5,
+            ..mcl()
+        })),
+        "kappa"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Amcl(AmclConfig {
+            recovery_alpha_slow: 0.2,
+            recovery_alpha_fast: 0.1,
+            ..amcl()
+        })),
+        "recovery_alpha_slow"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Amcl(AmclConfig {
+            pf_z: 1.5,
+            ..amcl()
+        })),
+        "pf_z"
+    );
+    assert_eq!(
+        name_of(LocalizerSpec::Mcl(MclConfig {
+            chi_rej: Some(0.0),
+            ..mcl()
+        })),
+        "chi_rej"
+    );
+    // Nav2's ad-hoc aggregation does not need the weights to sum to 1 (it is not a density).
+    assert!(
+        build(
+            &LocalizerSpec::Mcl(MclConfig {
+                laser_model_type: localizers::LaserModelType::LikelihoodField,
+                z_rand: 0.5,
+                ..mcl()
+            }),
+            map.clone(),
+            mount,
+            1
+        )
+        .is_ok()
+    );
+    // A covariance that is not positive semi-definite is refused at initialization.
+    let mut loc = build(&LocalizerSpec::Mcl(mcl()), map.clone(), mount, 1).unwrap();
+    let e = loc
+        .initialize(&Initialization::Tracking {
+            mean: Pose2::new(5.0, 4.0, 0.0),
+            covariance: [[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        })
+        .unwrap_err();
+    assert!(matches!(e, LocalizerError::InvalidParameter { ref name, .. } if name == "covariance"));
+}
