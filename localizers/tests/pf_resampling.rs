@@ -123,7 +123,7 @@ fn kld_bound_is_foxs_formula() {
     for (k, eps, want) in [
         (2, 0.05, 65.857_730_969_267_59),
         (10, 0.05, 216.966_053_132_734_34),
-        (100, 0.05, 1346.550_364_539_354_4),
+        (100, 0.05, 1_346.550_364_539_354_4),
         (1000, 0.01, 55_296.074_365_629_66),
     ] {
         let got = kld_bound(k, eps, 2.326_347_874_040_840_8);
@@ -152,7 +152,7 @@ fn kld_resampling_adapts_the_count() {
             Pose2::new(
                 rng.random::<f64>() * 20.0,
                 rng.random::<f64>() * 20.0,
-                rng.random::<f64>() * 6.28 - 3.14,
+                (rng.random::<f64>() * 2.0 - 1.0) * std::f64::consts::PI,
             )
         })
         .collect();
