@@ -16,6 +16,9 @@ pub struct Obstacle {
     pub hy: f64,
     /// Rotation of the rectangle's x axis, radians counter-clockwise.
     pub angle: f64,
+    /// The exact corners of an axis-aligned solid, as written in the map (centre and half
+    /// extents would round them: 6.0 - 6.05 is not -0.05 in floating point).
+    pub exact: Option<Rect>,
 }
 
 impl Obstacle {
@@ -24,12 +27,23 @@ impl Obstacle {
     /// the gap between their end points (the Apartment's door box fills it exactly).
     pub fn from_wall(a: (f64, f64), b: (f64, f64), thickness: f64) -> Obstacle {
         let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let (cx, cy) = (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1));
+        // Axis-aligned walls get angle 0 and swapped extents, so their corners are exact
+        // (cos(pi/2) is not 0 in floating point).
+        let t = 0.5 * thickness;
+        if dy == 0.0 {
+            return Obstacle::from_rect(&Rect::new(a.0.min(b.0), a.1 - t, a.0.max(b.0), a.1 + t));
+        }
+        if dx == 0.0 {
+            return Obstacle::from_rect(&Rect::new(a.0 - t, a.1.min(b.1), a.0 + t, a.1.max(b.1)));
+        }
         Obstacle {
-            cx: 0.5 * (a.0 + b.0),
-            cy: 0.5 * (a.1 + b.1),
+            cx,
+            cy,
             hx: 0.5 * dx.hypot(dy),
             hy: 0.5 * thickness,
             angle: dy.atan2(dx),
+            exact: None,
         }
     }
 
@@ -42,11 +56,15 @@ impl Obstacle {
             hx: 0.5 * r.width(),
             hy: 0.5 * r.height(),
             angle: 0.0,
+            exact: Some(*r),
         }
     }
 
     /// The corners, counter-clockwise, starting at the rectangle's local (-hx, -hy).
     pub fn corners(&self) -> [(f64, f64); 4] {
+        if let Some(r) = self.exact {
+            return [(r.x0, r.y0), (r.x1, r.y0), (r.x1, r.y1), (r.x0, r.y1)];
+        }
         let (s, c) = self.angle.sin_cos();
         let local = [
             (-self.hx, -self.hy),
@@ -76,6 +94,11 @@ impl Obstacle {
 
     /// Euclidean distance from `(x, y)` to the solid (0 inside).
     pub fn distance(&self, x: f64, y: f64) -> f64 {
+        if let Some(r) = self.exact {
+            let ex = (r.x0 - x).max(x - r.x1).max(0.0);
+            let ey = (r.y0 - y).max(y - r.y1).max(0.0);
+            return ex.hypot(ey);
+        }
         let (lx, ly) = self.local_coords(x, y);
         let ex = (lx.abs() - self.hx).max(0.0);
         let ey = (ly.abs() - self.hy).max(0.0);
@@ -84,6 +107,9 @@ impl Obstacle {
 
     /// True when `(x, y)` is inside or on the boundary.
     pub fn contains(&self, x: f64, y: f64) -> bool {
+        if let Some(r) = self.exact {
+            return r.contains(x, y);
+        }
         let (lx, ly) = self.local_coords(x, y);
         lx.abs() <= self.hx && ly.abs() <= self.hy
     }
@@ -145,6 +171,7 @@ mod tests {
             hx: 1.0,
             hy: 0.1,
             angle: std::f64::consts::FRAC_PI_4,
+            exact: None,
         };
         assert!(o.contains(0.5, 0.5));
         assert!((o.distance(0.0, 1.0) - (0.5f64.sqrt() - 0.1)).abs() < 1e-12);
