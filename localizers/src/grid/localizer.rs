@@ -1,0 +1,283 @@
+//! `GridLocalizer`: the histogram Bayes filter over (x, y, yaw) of Table 8.1, as a
+//! [`Localizer`] with the same inputs and diagnostics as the particle filters.
+
+use std::sync::Arc;
+
+use crate::core::error::LocalizerError;
+use crate::core::grid_map::OccupancyGrid;
+use crate::core::localizer::{Diagnostics, Estimate, Initialization, Localizer};
+use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
+use crate::core::scan::{LaserScan, SensorMount};
+
+use super::belief::Belief;
+use super::config::GridConfig;
+use super::estimate::{dominant_mode, marginal_xy};
+use super::layout::GridLayout;
+use super::motion::Predictor;
+use super::sensor::LikelihoodLookup;
+
+/// Grid localization (Probabilistic Robotics Table 8.1) over a map's free space: a histogram
+/// of f32 masses, one per (x, y, heading) cell whose planar centre is free, updated with a
+/// bounded-kernel scatter (selective updating), delayed motion updates, a likelihood field
+/// looked up from per-map tables, the chapter's coarsening correction, and a kidnap floor.
+///
+/// Memory is about `4 N` bytes of belief plus `4 N` of prediction scratch and `8 N` of
+/// correction scratch when lost (N pose cells: 345 600 at 0.15 m x 5 deg on 12 x 9 m), plus
+/// the per-map lookup (one byte per map cell, padded by the sensor's reach); see
+/// [`GridLocalizer::memory_bytes`].
+#[derive(Debug, Clone)]
+pub struct GridLocalizer {
+    name: String,
+    map: Arc<OccupancyGrid>,
+    mount: SensorMount,
+    cfg: GridConfig,
+    layout: GridLayout,
+    lookup: LikelihoodLookup,
+    predictor: Predictor,
+    belief: Belief,
+    initialized: bool,
+    /// Odometry pose (odom frame) at the last prediction, or `None` before the first update.
+    last_odom: Option<Pose2>,
+    /// Odometry pose of the latest update, gated or not.
+    latest_odom: Option<Pose2>,
+    /// The dominant mode at the last filter update.
+    estimate: Option<Estimate>,
+}
+
+impl GridLocalizer {
+    /// A grid localizer for `map` with the LiDAR at `mount`. Validates `config`; refuses a map
+    /// whose free space holds no grid cell centre. The likelihood lookup is built here, once
+    /// per map.
+    pub fn new(
+        map: Arc<OccupancyGrid>,
+        mount: SensorMount,
+        config: GridConfig,
+    ) -> Result<Self, LocalizerError> {
+        config.validate()?;
+        if !mount.pose.is_finite() {
+            return Err(LocalizerError::InvalidParameter {
+                name: "mount".into(),
+                expected: "a finite sensor mount pose".into(),
+                got: format!("{:?}", mount.pose),
+            });
+        }
+        let layout = GridLayout::new(&map, config.xy_resolution, config.yaw_bins())?;
+        let lookup = LikelihoodLookup::new(&map, &layout, &config);
+        let predictor = Predictor::new(&layout);
+        let belief = Belief::new(&layout);
+        Ok(Self {
+            name: "grid".into(),
+            map,
+            mount,
+            cfg: config,
+            layout,
+            lookup,
+            predictor,
+            belief,
+            initialized: false,
+            last_odom: None,
+            latest_odom: None,
+            estimate: None,
+        })
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &GridConfig {
+        &self.cfg
+    }
+
+    /// The map the grid was built over.
+    pub fn map(&self) -> &Arc<OccupancyGrid> {
+        &self.map
+    }
+
+    /// Number of pose cells with state, |G| (free (x, y) cells times heading bins).
+    pub fn pose_cell_count(&self) -> usize {
+        self.layout.pose_count()
+    }
+
+    /// Number of (x, y) cells with state.
+    pub fn xy_cell_count(&self) -> usize {
+        self.layout.xy_count()
+    }
+
+    /// Number of live (x, y) cells, the ones an update iterates.
+    pub fn live_xy_cell_count(&self) -> usize {
+        self.belief.active.len()
+    }
+
+    /// Heading bins per (x, y) cell.
+    pub fn yaw_bins(&self) -> usize {
+        self.layout.yaw_bins
+    }
+
+    /// Planar cell edge (metres) and the world coordinates of the lower-left corner of the
+    /// marginal's cell (0, 0), for plotting [`GridLocalizer::marginal_xy`].
+    pub fn marginal_geometry(&self) -> (f64, (f64, f64)) {
+        (self.layout.resolution, self.layout.origin)
+    }
+
+    /// The belief marginalized over heading on the dense (x, y) grid: `(width, height,
+    /// masses)`, row-major with the bottom row first (like the map), cells without state 0.
+    pub fn marginal_xy(&self) -> (usize, usize, Vec<f32>) {
+        let m = marginal_xy(&self.layout, &self.belief.values, &self.belief.active);
+        (self.layout.width, self.layout.height, m)
+    }
+
+    /// Probability mass of the pose cell containing `pose` (0 for a pose in a cell without
+    /// state), for tests and plots.
+    pub fn mass_at(&self, pose: &Pose2) -> f64 {
+        match self.layout.cell_at(pose.x, pose.y) {
+            Some(c) => {
+                self.belief.values[c * self.layout.yaw_bins + self.layout.bin_of(pose.theta)] as f64
+            }
+            None => 0.0,
+        }
+    }
+
+    /// Heap bytes held by the localizer: belief, scratch, layout and the likelihood lookup
+    /// (the map itself is shared and not counted).
+    pub fn memory_bytes(&self) -> usize {
+        self.layout.memory_bytes()
+            + self.lookup.memory_bytes()
+            + self.predictor.memory_bytes()
+            + self.belief.memory_bytes()
+    }
+
+    /// Runs one prediction with control `u` and one correction with `scan`, bypassing the
+    /// delayed-update gate (for benchmarks and tests that drive the filter step by step).
+    pub fn step(
+        &mut self,
+        u: &OdometryControl,
+        scan: &LaserScan,
+    ) -> Result<Diagnostics, LocalizerError> {
+        self.require_initialized()?;
+        self.belief
+            .predict(&mut self.predictor, &self.layout, &self.cfg, u)?;
+        self.correct_and_report(scan, false)
+    }
+
+    fn require_initialized(&self) -> Result<(), LocalizerError> {
+        if self.initialized {
+            Ok(())
+        } else {
+            Err(LocalizerError::InvalidParameter {
+                name: "initialization".into(),
+                expected: "initialize() before update()".into(),
+                got: "update() on an uninitialized grid".into(),
+            })
+        }
+    }
+
+    fn refresh_estimate(&mut self) {
+        self.estimate = dominant_mode(
+            &self.layout,
+            &self.belief.values,
+            &self.belief.active,
+            self.cfg.mode_threshold,
+        );
+    }
+
+    /// The base diagnostics of the current belief.
+    fn diagnostics(&self, want_particles: bool) -> Diagnostics {
+        let floor = self.cfg.kidnap_floor / self.layout.pose_count() as f64;
+        Diagnostics {
+            particle_count: self.belief.count_above(&self.layout, floor),
+            lost_signal: self.estimate.is_none_or(|e| {
+                e.mass < self.cfg.lost_mode_mass
+                    || (e.covariance[0][0] + e.covariance[1][1]).sqrt() > self.cfg.lost_mode_spread
+            }),
+            particles: want_particles.then(|| self.belief.particles(&self.layout)),
+            ..Diagnostics::default()
+        }
+    }
+
+    fn correct_and_report(
+        &mut self,
+        scan: &LaserScan,
+        want_particles: bool,
+    ) -> Result<Diagnostics, LocalizerError> {
+        let prepared = self
+            .lookup
+            .prepare(scan, &self.mount, &self.layout, &self.cfg)?;
+        if prepared.beams == 0 {
+            self.refresh_estimate();
+            return Ok(self.diagnostics(want_particles));
+        }
+        let report = self.belief.correct(&self.layout, &self.lookup, &self.cfg)?;
+        self.refresh_estimate();
+        let mut d = self.diagnostics(want_particles);
+        d.particle_count = report.above_floor;
+        d.corrected = true;
+        d.injected = report.reactivated;
+        // Per-beam geometric mean of the evidence, comparable across beam counts.
+        d.w_avg = Some(report.evidence.powf(1.0 / prepared.beams as f64));
+        Ok(d)
+    }
+}
+
+impl Localizer for GridLocalizer {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn initialize(&mut self, init: &Initialization) -> Result<(), LocalizerError> {
+        match init {
+            Initialization::Global => self.belief.set_uniform(&self.layout),
+            Initialization::Tracking { mean, covariance } => {
+                self.belief.set_gaussian(&self.layout, mean, covariance)?
+            }
+        }
+        self.initialized = true;
+        self.last_odom = None;
+        self.latest_odom = None;
+        self.refresh_estimate();
+        Ok(())
+    }
+
+    /// Delayed motion update: the control accumulates from the odometry pose of the last
+    /// prediction; only when it exceeds `update_min_d` or `update_min_a` does the filter
+    /// predict once with the whole control and correct (as Nav2 gates both). The first update
+    /// after `initialize` corrects without predicting.
+    fn update(
+        &mut self,
+        odom_pose: &Pose2,
+        scan: &LaserScan,
+        want_particles: bool,
+    ) -> Result<Diagnostics, LocalizerError> {
+        self.require_initialized()?;
+        if !odom_pose.is_finite() {
+            return Err(LocalizerError::InvalidParameter {
+                name: "odom_pose".into(),
+                expected: "a finite odometry pose".into(),
+                got: format!("{odom_pose:?}"),
+            });
+        }
+        self.latest_odom = Some(*odom_pose);
+        if let Some(prev) = self.last_odom {
+            let moved = prev.distance(odom_pose);
+            let turned = normalize_angle(odom_pose.theta - prev.theta).abs();
+            if moved < self.cfg.effective_update_min_d()
+                && turned < self.cfg.effective_update_min_a()
+            {
+                return Ok(self.diagnostics(want_particles));
+            }
+            let u = OdometryControl::between(&prev, odom_pose);
+            self.belief
+                .predict(&mut self.predictor, &self.layout, &self.cfg, &u)?;
+        }
+        self.last_odom = Some(*odom_pose);
+        self.correct_and_report(scan, want_particles)
+    }
+
+    /// The dominant mode at the last filter update, carried forward by the odometry
+    /// accumulated since (as Nav2 publishes map -> odom, so a delayed update does not make
+    /// the published pose lag the robot by up to `update_min_d`).
+    fn estimate(&self) -> Option<Estimate> {
+        let mut e = self.estimate?;
+        if let (Some(at), Some(now)) = (self.last_odom, self.latest_odom) {
+            e.pose = e.pose.compose(&at.inverse().compose(&now));
+        }
+        Some(e)
+    }
+}
