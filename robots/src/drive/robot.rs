@@ -28,6 +28,9 @@ pub struct Robot {
     motors: [MotorReference; 2],
     spins: [f64; 2],
     contacts: Option<[WheelContact; 2]>,
+    /// Wheel contact offsets from the centre of mass (world) and heading (cos, sin) when the
+    /// step began.
+    before_step: Option<([[f64; 2]; 2], [f64; 2])>,
     encoders: [WheelEncoder; 2],
     odometry: DiffDriveOdometry,
     slip: SlipStats,
@@ -70,6 +73,7 @@ impl Robot {
             motors: [MotorReference::default(); 2],
             spins: [0.0; 2],
             contacts: None,
+            before_step: None,
             encoders: [WheelEncoder::new(cal.ticks_per_rev); 2],
             odometry: DiffDriveOdometry::new(
                 model.wheel_radius * cal.wheel_radius_factor,
@@ -174,6 +178,7 @@ impl Robot {
         solve_contacts(&mut chassis, &mut wheels, &mut casters, d.solver_iterations);
         self.spins = [wheels[0].spin, wheels[1].spin];
         self.contacts = Some([wheels[0], wheels[1]]);
+        self.before_step = Some(([wheels[0].r, wheels[1].r], forward));
         self.warm = WarmStart {
             motor: [wheels[0].motor_impulse, wheels[1].motor_impulse],
             tyre: [wheels[0].tyre_impulse, wheels[1].tyre_impulse],
@@ -185,24 +190,28 @@ impl Robot {
         Ok(())
     }
 
-    /// Advances the encoders and odometry over the step the world just took.
+    /// Advances the encoders and odometry over the step the world just took, and books the
+    /// slip: each wheel's rolled distance against the ground motion of its contact point, from
+    /// the velocity rapier integrated (after its contacts) at the step's starting pose, which
+    /// is how rapier moved the body (`x += v dt`), in f64 and free of position rounding.
     pub fn post_step(&mut self, world: &World) -> Result<(), RobotError> {
         let dt = world.dt();
         let rb = self.rigid_body(world)?;
-        let pose = *rb.position();
-        let forward = [pose.rotation.cos() as f64, pose.rotation.sin() as f64];
-        for (i, w) in [&self.model.left_wheel, &self.model.right_wheel]
-            .into_iter()
-            .enumerate()
-        {
+        let (v, omega) = (rb.linvel(), rb.angvel() as f64);
+        let v = [v.x as f64, v.y as f64];
+        let radii = [self.model.left_wheel.radius, self.model.right_wheel.radius];
+        for (i, radius) in radii.into_iter().enumerate() {
             self.encoders[i].advance(self.spins[i], dt);
-            let at = pose.transform_point(Vector::new(w.x as f32, w.y as f32));
-            let u = rb.velocity_at_point(at);
-            let ground = u.x as f64 * forward[0] + u.y as f64 * forward[1];
-            let saturated = self.contacts.is_some_and(|c| c[i].saturated());
-            self.slip
-                .record(i, self.spins[i] * w.radius * dt, ground * dt, saturated);
+            if let Some((r, f)) = self.before_step {
+                let u = [v[0] - omega * r[i][1], v[1] + omega * r[i][0]];
+                let ground = (u[0] * f[0] + u[1] * f[1]) * dt;
+                let sideways = (-u[0] * f[1] + u[1] * f[0]) * dt;
+                let saturated = self.contacts.is_some_and(|k| k[i].saturated());
+                self.slip
+                    .record(i, self.spins[i] * radius * dt, ground, sideways, saturated);
+            }
         }
+        self.before_step = None;
         self.odometry.update(self.encoder_ticks());
         Ok(())
     }

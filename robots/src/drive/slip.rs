@@ -10,6 +10,8 @@ pub struct SlipStats {
     pub ground_travel: [f64; 2],
     /// Integral of `|spin R - ground|` dt: total longitudinal slip distance, m.
     pub slip_distance: [f64; 2],
+    /// Integral of `|lateral ground velocity|` at the contact: sideways sliding, m.
+    pub lateral_slide: [f64; 2],
     /// Steps in which the wheel's friction circle was binding.
     pub saturated_steps: [u64; 2],
     /// Steps recorded.
@@ -17,7 +19,15 @@ pub struct SlipStats {
 }
 
 impl SlipStats {
-    pub(crate) fn record(&mut self, wheel: usize, rolled: f64, ground: f64, saturated: bool) {
+    pub(crate) fn record(
+        &mut self,
+        wheel: usize,
+        rolled: f64,
+        ground: f64,
+        sideways: f64,
+        saturated: bool,
+    ) {
+        self.lateral_slide[wheel] += sideways.abs();
         self.wheel_travel[wheel] += rolled;
         self.ground_travel[wheel] += ground;
         self.slip_distance[wheel] += (rolled - ground).abs();

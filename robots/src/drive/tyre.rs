@@ -119,6 +119,72 @@ fn clamp_disc(p: [f64; 2], limit: f64) -> [f64; 2] {
     }
 }
 
+/// One wheel's motor and tyre against the current chassis velocity, solved as a block:
+/// first assuming the motor holds the spin at its reference (the tyre then sees a wheel
+/// surface moving at `w_ref R` and only the chassis' effective mass); if that needs more than
+/// the torque limit, the motor impulse is clamped and the tyre is solved against the free
+/// wheel (effective mass including `R^2 / J`). Solving the pair exactly avoids the slow
+/// Gauss-Seidel convergence of a light wheel between a stiff motor and a heavy chassis.
+fn solve_wheel(body: &mut ChassisState, w: &mut WheelContact) {
+    let f = w.forward;
+    let l = [-f[1], f[0]];
+    let (cf, cl) = (cross(w.r, f), cross(w.r, l));
+    let chassis_k = [
+        body.inv_mass + cf * cf * body.inv_inertia,
+        cf * cl * body.inv_inertia,
+        body.inv_mass + cl * cl * body.inv_inertia,
+    ];
+    let ground = |body: &ChassisState| {
+        let u = body.point_velocity(w.r);
+        [u[0] * f[0] + u[1] * f[1], u[0] * l[0] + u[1] * l[1]]
+    };
+    let to_world = |d: [f64; 2]| [d[0] * f[0] + d[1] * l[0], d[0] * f[1] + d[1] * l[1]];
+    // Case 1: the motor holds the reference.
+    let g = ground(body);
+    let want = solve_sym2(chassis_k, [g[0] - w.spin_ref * w.radius, g[1]]);
+    let p = clamp_disc(
+        [w.tyre_impulse[0] - want[0], w.tyre_impulse[1] - want[1]],
+        w.max_tyre_impulse,
+    );
+    let d = [p[0] - w.tyre_impulse[0], p[1] - w.tyre_impulse[1]];
+    let motor = w.motor_impulse + (w.spin_ref - w.spin) / w.inv_wheel_inertia + d[0] * w.radius;
+    if motor.abs() <= w.max_motor_impulse {
+        w.tyre_impulse = p;
+        w.motor_impulse = motor;
+        w.spin = w.spin_ref;
+        body.apply(w.r, to_world(d));
+        return;
+    }
+    // Case 2: the motor is at its torque limit; the wheel is free under that torque.
+    let motor = motor.clamp(-w.max_motor_impulse, w.max_motor_impulse);
+    w.spin += (motor - w.motor_impulse) * w.inv_wheel_inertia;
+    w.motor_impulse = motor;
+    let g = ground(body);
+    let k = [
+        chassis_k[0] + w.radius * w.radius * w.inv_wheel_inertia,
+        chassis_k[1],
+        chassis_k[2],
+    ];
+    let want = solve_sym2(k, [g[0] - w.spin * w.radius, g[1]]);
+    let p = clamp_disc(
+        [w.tyre_impulse[0] - want[0], w.tyre_impulse[1] - want[1]],
+        w.max_tyre_impulse,
+    );
+    let d = [p[0] - w.tyre_impulse[0], p[1] - w.tyre_impulse[1]];
+    w.tyre_impulse = p;
+    body.apply(w.r, to_world(d));
+    w.spin -= d[0] * w.radius * w.inv_wheel_inertia;
+}
+
+/// Solves `[[a, b], [b, c]] x = y` for a symmetric positive-definite matrix `[a, b, c]`.
+fn solve_sym2(k: [f64; 3], y: [f64; 2]) -> [f64; 2] {
+    let det = k[0] * k[2] - k[1] * k[1];
+    [
+        (k[2] * y[0] - k[1] * y[1]) / det,
+        (k[0] * y[1] - k[1] * y[0]) / det,
+    ]
+}
+
 /// Solves motors, tyres and casters for one step (see the module docs); updates the chassis
 /// velocity and the wheels' spins in place and leaves the impulses in the contacts. The
 /// impulses the contacts hold on entry are the warm start (zero for a cold start).
@@ -152,60 +218,19 @@ pub fn solve_contacts(
             wheels.reverse();
         }
         for w in wheels.iter_mut() {
-            // Motor: the impulse that brings the spin to the reference, torque-limited.
-            let want = (w.spin_ref - w.spin) / w.inv_wheel_inertia;
-            let total = (w.motor_impulse + want).clamp(-w.max_motor_impulse, w.max_motor_impulse);
-            w.spin += (total - w.motor_impulse) * w.inv_wheel_inertia;
-            w.motor_impulse = total;
-        }
-        for w in wheels.iter_mut() {
-            let f = w.forward;
-            let l = [-f[1], f[0]];
-            let u = body.point_velocity(w.r);
-            let slip = [
-                u[0] * f[0] + u[1] * f[1] - w.spin * w.radius,
-                u[0] * l[0] + u[1] * l[1],
-            ];
-            let (cf, cl) = (cross(w.r, f), cross(w.r, l));
-            let k_ll = body.inv_mass
-                + cf * cf * body.inv_inertia
-                + w.radius * w.radius * w.inv_wheel_inertia;
-            let k_lt = cf * cl * body.inv_inertia;
-            let k_tt = body.inv_mass + cl * cl * body.inv_inertia;
-            let det = k_ll * k_tt - k_lt * k_lt;
-            // K is symmetric positive definite (m, I, J finite and positive), so det > 0.
-            let want = [
-                -(k_tt * slip[0] - k_lt * slip[1]) / det,
-                -(-k_lt * slip[0] + k_ll * slip[1]) / det,
-            ];
-            let total = clamp_disc(
-                [w.tyre_impulse[0] + want[0], w.tyre_impulse[1] + want[1]],
-                w.max_tyre_impulse,
-            );
-            let d = [total[0] - w.tyre_impulse[0], total[1] - w.tyre_impulse[1]];
-            w.tyre_impulse = total;
-            body.apply(w.r, [d[0] * f[0] + d[1] * l[0], d[0] * f[1] + d[1] * l[1]]);
-            w.spin -= d[0] * w.radius * w.inv_wheel_inertia;
+            solve_wheel(body, w);
         }
         for c in casters.iter_mut() {
             let u = body.point_velocity(c.r);
             // Effective mass of a point impulse: K = I2/m + r_perp r_perp^T / I.
             let rp = [-c.r[1], c.r[0]];
             let k = [
-                [
-                    body.inv_mass + rp[0] * rp[0] * body.inv_inertia,
-                    rp[0] * rp[1] * body.inv_inertia,
-                ],
-                [
-                    rp[0] * rp[1] * body.inv_inertia,
-                    body.inv_mass + rp[1] * rp[1] * body.inv_inertia,
-                ],
+                body.inv_mass + rp[0] * rp[0] * body.inv_inertia,
+                rp[0] * rp[1] * body.inv_inertia,
+                body.inv_mass + rp[1] * rp[1] * body.inv_inertia,
             ];
-            let det = k[0][0] * k[1][1] - k[0][1] * k[1][0];
-            let want = [
-                -(k[1][1] * u[0] - k[0][1] * u[1]) / det,
-                -(-k[1][0] * u[0] + k[0][0] * u[1]) / det,
-            ];
+            let solved = solve_sym2(k, u);
+            let want = [-solved[0], -solved[1]];
             let total = clamp_disc(
                 [c.impulse[0] + want[0], c.impulse[1] + want[1]],
                 c.max_impulse,
