@@ -158,3 +158,60 @@ pub fn odom_of(true_pose: &Pose2) -> Pose2 {
 pub fn control(prev: &Pose2, next: &Pose2) -> OdometryControl {
     OdometryControl::between(&odom_of(prev), &odom_of(next))
 }
+
+/// One filter step of a drive, as the tests record it.
+#[derive(Debug, Clone, Copy)]
+pub struct Step {
+    /// Position error of the estimate, metres.
+    pub error: f64,
+    /// Mass of the dominant mode.
+    pub mass: f64,
+    /// Whether the step ran a correction.
+    pub corrected: bool,
+    /// The localizer's own lost flag.
+    pub lost: bool,
+    /// The published estimate.
+    pub estimate: Pose2,
+    /// Live pose cells (`Diagnostics::particle_count`) and reactivated cells (`injected`).
+    pub cells: usize,
+    /// Cells the kidnap floor brought back this step.
+    pub injected: usize,
+}
+
+/// Feeds `loc` the scans at `true_poses` with the matching odometry poses `odom_poses`.
+pub fn drive(
+    loc: &mut dyn localizers::Localizer,
+    map: &OccupancyGrid,
+    true_poses: &[Pose2],
+    odom_poses: &[Pose2],
+) -> Vec<Step> {
+    let m = mount();
+    true_poses
+        .iter()
+        .zip(odom_poses)
+        .map(|(p, o)| {
+            let scan = scan_at(map, &m, p);
+            let d = loc.update(o, &scan, false).expect("grid update");
+            let e = loc.estimate().expect("estimate");
+            Step {
+                error: e.pose.distance(p),
+                mass: e.mass,
+                corrected: d.corrected,
+                lost: d.lost_signal,
+                estimate: e.pose,
+                cells: d.particle_count,
+                injected: d.injected,
+            }
+        })
+        .collect()
+}
+
+/// Noise-free odometry for a route whose true poses are `true_poses`, continuing from
+/// `odom_start` (the odometry pose at `true_poses[0]`): a kidnap leaves odometry seamless.
+pub fn odometry_from(odom_start: &Pose2, true_poses: &[Pose2]) -> Vec<Pose2> {
+    let first_inv = true_poses[0].inverse();
+    true_poses
+        .iter()
+        .map(|p| odom_start.compose(&first_inv.compose(p)))
+        .collect()
+}
