@@ -42,7 +42,8 @@ pub struct FromSensorConfig {
     pub coarse_budget: usize,
     /// Best coarse candidates passed to the fine stage (heading search and full score).
     pub fine_candidates: usize,
-    /// Best candidates polished by a local pattern search before the importance draw.
+    /// Distinct best candidates polished by a local pattern search before the importance
+    /// draw.
     pub refine_top: usize,
     /// Pattern-search iterations per polished candidate.
     pub refine_iterations: usize,
@@ -75,8 +76,8 @@ impl Default for FromSensorConfig {
             heading_step: 1.5f64.to_radians(),
             coarse_budget: 8192,
             fine_candidates: 128,
-            refine_top: 32,
-            refine_iterations: 8,
+            refine_top: 16,
+            refine_iterations: 6,
             trim_fraction: 0.1,
             kappa: 3.0,
             jitter_xy: 0.02,

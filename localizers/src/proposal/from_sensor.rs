@@ -77,6 +77,9 @@ struct BandCell {
     cell: u32,
     /// Direction from the cell centre to the closest point of its nearest occupied cell, rad.
     dir: f32,
+    /// Its cosine and sine, so the coarse sweep rotates by the anchor's bearing without trig.
+    cos: f32,
+    sin: f32,
 }
 
 /// What one call proposed.
@@ -145,10 +148,13 @@ impl FromSensor {
                 let (qx, qy) = (o.x + (q % w) as f64 * res, o.y + (q / w) as f64 * res);
                 let px = sx.clamp(qx, qx + res);
                 let py = sy.clamp(qy, qy + res);
+                let dir = (py - sy).atan2(px - sx);
                 Some(BandCell {
                     dist: features.distance(i) as f32,
                     cell: i as u32,
-                    dir: (py - sy).atan2(px - sx) as f32,
+                    dir: dir as f32,
+                    cos: dir.cos() as f32,
+                    sin: dir.sin() as f32,
                 })
             })
             .collect();
@@ -215,11 +221,11 @@ impl FromSensor {
         let coarse_beams = self.subset(scan, cfg.coarse_beams);
         let heading_beams = self.subset(scan, cfg.heading_beams);
         let score_beams = self.subset(scan, cfg.max_beams);
-        let mut buf = Vec::with_capacity(score_beams.beams.len());
         // Coarse sweep: (score, anchor slot, band cell) for every visited cell.
         let mut coarse: Vec<(f64, usize, BandCell)> = Vec::new();
         for (slot, &(a, band)) in anchors.iter().enumerate() {
             let bearing = scan.beams[a].bearing;
+            let (sb, cb) = bearing.sin_cos();
             let visited: Vec<BandCell> = if band.len() <= cfg.coarse_budget {
                 band.to_vec()
             } else {
@@ -230,8 +236,22 @@ impl FromSensor {
                     .collect()
             };
             for c in visited {
-                let pose = self.anchored_pose(scan, c, c.dir as f64 - bearing);
-                coarse.push((self.eval(&pose, scan, &coarse_beams, &mut buf), slot, c));
+                // Heading dir - bearing by the angle-difference identities.
+                let (cd, sd) = (c.cos as f64, c.sin as f64);
+                let (co, si) = (cd * cb + sd * sb, sd * cb - cd * sb);
+                let (sx, sy) = self.cell_centre(c.cell as usize);
+                let x = sx - (co * scan.origin_x - si * scan.origin_y);
+                let y = sy - (si * scan.origin_x + co * scan.origin_y);
+                let score = self.scorer.score_trimmed_cs(
+                    x,
+                    y,
+                    co,
+                    si,
+                    scan,
+                    &coarse_beams.beams,
+                    coarse_beams.drop,
+                );
+                coarse.push((score, slot, c));
             }
         }
         let swept = coarse.len();
@@ -252,12 +272,12 @@ impl FromSensor {
             .map(|&(_, slot, c)| {
                 let bearing = scan.beams[anchors[slot].0].bearing;
                 let theta0 = c.dir as f64 - bearing;
-                let pose = self.best_heading(scan, c, theta0, &heading_beams, &mut buf);
-                let score = self.eval(&pose, scan, &score_beams, &mut buf);
+                let pose = self.best_heading(scan, c, theta0, &heading_beams);
+                let score = self.eval(&pose, scan, &score_beams);
                 Candidate { pose, score }
             })
             .collect();
-        self.refine_best(&mut pool, scan, &score_beams, &mut buf);
+        self.refine_best(&mut pool, scan, &score_beams);
         let picked = importance_draw(&pool, n, cfg.kappa, rng);
         let mut batch = ProposalBatch {
             poses: Vec::with_capacity(n),
@@ -286,17 +306,24 @@ impl FromSensor {
 
     /// The trimmed likelihood-field score of `pose` on `subset`.
     #[inline]
-    fn eval(&self, pose: &Pose2, scan: &BaseScan, subset: &Subset, buf: &mut Vec<f32>) -> f64 {
+    fn eval(&self, pose: &Pose2, scan: &BaseScan, subset: &Subset) -> f64 {
         self.scorer
-            .score_trimmed(pose, scan, &subset.beams, subset.drop, buf)
+            .score_trimmed(pose, scan, &subset.beams, subset.drop)
+    }
+
+    /// World coordinates of the centre of cell `cell`.
+    #[inline]
+    fn cell_centre(&self, cell: usize) -> (f64, f64) {
+        (
+            self.origin_x + ((cell % self.width) as f64 + 0.5) * self.resolution,
+            self.origin_y + ((cell / self.width) as f64 + 0.5) * self.resolution,
+        )
     }
 
     /// The base pose with heading `theta` whose sensor sits at the centre of band cell `c`.
     #[inline]
     fn anchored_pose(&self, scan: &BaseScan, c: BandCell, theta: f64) -> Pose2 {
-        let cell = c.cell as usize;
-        let sx = self.origin_x + ((cell % self.width) as f64 + 0.5) * self.resolution;
-        let sy = self.origin_y + ((cell / self.width) as f64 + 0.5) * self.resolution;
+        let (sx, sy) = self.cell_centre(c.cell as usize);
         let (s, co) = theta.sin_cos();
         Pose2::new(
             sx - (co * scan.origin_x - s * scan.origin_y),
@@ -307,20 +334,13 @@ impl FromSensor {
 
     /// The best of the headings `theta0 + k * heading_step`, `|k| <= heading_steps`, with the
     /// sensor kept at cell `c`, scored on `beams`.
-    fn best_heading(
-        &self,
-        scan: &BaseScan,
-        c: BandCell,
-        theta0: f64,
-        beams: &Subset,
-        buf: &mut Vec<f32>,
-    ) -> Pose2 {
+    fn best_heading(&self, scan: &BaseScan, c: BandCell, theta0: f64, beams: &Subset) -> Pose2 {
         let k = self.config.heading_steps as i64;
         let mut best = self.anchored_pose(scan, c, theta0);
         let mut best_score = f64::NEG_INFINITY;
         for step in -k..=k {
             let pose = self.anchored_pose(scan, c, theta0 + step as f64 * self.config.heading_step);
-            let s = self.eval(&pose, scan, beams, buf);
+            let s = self.eval(&pose, scan, beams);
             if s > best_score {
                 best_score = s;
                 best = pose;
@@ -329,24 +349,35 @@ impl FromSensor {
         best
     }
 
-    /// Polishes the `refine_top` best candidates of `pool` in place by a compass (pattern)
-    /// search over (x, y, theta): try one step each way per axis, move to the best improvement,
-    /// halve the steps when nothing improves. Mode-seeking on purpose: twin places then reach
-    /// the same score, so the importance draw keeps both.
-    fn refine_best(
-        &self,
-        pool: &mut [Candidate],
-        scan: &BaseScan,
-        beams: &Subset,
-        buf: &mut Vec<f32>,
-    ) {
-        let top = self.config.refine_top.min(pool.len());
-        if top == 0 || self.config.refine_iterations == 0 {
+    /// Polishes up to `refine_top` distinct good candidates of `pool` in place by a compass
+    /// (pattern) search over (x, y, theta): try one step each way per axis, move to the best
+    /// improvement, halve the steps when nothing improves. Candidates are taken best first,
+    /// skipping any within two cells and two heading steps of one already taken (neighbouring
+    /// band cells of one place would all climb to the same optimum). Mode-seeking on purpose:
+    /// twin places then reach the same score, so the importance draw keeps both.
+    fn refine_best(&self, pool: &mut [Candidate], scan: &BaseScan, beams: &Subset) {
+        if self.config.refine_top == 0 || self.config.refine_iterations == 0 {
             return;
         }
         let mut order: Vec<usize> = (0..pool.len()).collect();
         order.sort_by(|&a, &b| pool[b].score.total_cmp(&pool[a].score).then(a.cmp(&b)));
-        for &i in &order[..top] {
+        let (near_xy, near_th) = (
+            2.0 * self.resolution,
+            2.0 * self.config.heading_step.max(1e-3),
+        );
+        let mut taken: Vec<Pose2> = Vec::with_capacity(self.config.refine_top);
+        for i in order {
+            if taken.len() == self.config.refine_top {
+                break;
+            }
+            let p = pool[i].pose;
+            if taken
+                .iter()
+                .any(|t| t.distance(&p) < near_xy && t.heading_error(&p) < near_th)
+            {
+                continue;
+            }
+            taken.push(p);
             let (mut step_xy, mut step_th) = (self.resolution, self.config.heading_step.max(1e-3));
             let mut cur = pool[i];
             for _ in 0..self.config.refine_iterations {
@@ -365,7 +396,7 @@ impl FromSensor {
                         cur.pose.y + dy,
                         normalize_angle(cur.pose.theta + dt),
                     );
-                    let score = self.eval(&pose, scan, beams, buf);
+                    let score = self.eval(&pose, scan, beams);
                     if score > best.score {
                         best = Candidate { pose, score };
                     }

@@ -59,12 +59,14 @@ impl LikelihoodScorer {
     /// Log-likelihood of an endpoint at world point (x, y).
     #[inline]
     pub fn log_q_at(&self, x: f64, y: f64) -> f32 {
-        let ix = ((x - self.origin_x) * self.inv_resolution).floor();
-        let iy = ((y - self.origin_y) * self.inv_resolution).floor();
-        if ix < 0.0 || iy < 0.0 || ix >= self.width as f64 || iy >= self.height as f64 {
+        let gx = (x - self.origin_x) * self.inv_resolution;
+        let gy = (y - self.origin_y) * self.inv_resolution;
+        // Bounds first, so the casts below truncate non-negative values, which is floor
+        // without a libm call (baseline x86-64 has no rounding instruction).
+        if !(gx >= 0.0 && gy >= 0.0 && gx < self.width as f64 && gy < self.height as f64) {
             return self.outside;
         }
-        self.log_q[iy as usize * self.width + ix as usize]
+        self.log_q[gy as usize * self.width + gx as usize]
     }
 
     /// Sum of the endpoint log-likelihoods of the beams `subset` (indices into `scan.beams`)
@@ -83,29 +85,66 @@ impl LikelihoodScorer {
 
     /// Like [`LikelihoodScorer::score`] but without the `drop` worst beams (a least-trimmed
     /// sum): a person or an unmapped object costs the truth the same few beams it costs every
-    /// candidate, instead of deciding the ranking. `buf` is scratch space.
+    /// candidate, instead of deciding the ranking. Returns 0 when `drop` covers the subset.
     pub fn score_trimmed(
         &self,
         pose: &Pose2,
         scan: &BaseScan,
         subset: &[usize],
         drop: usize,
-        buf: &mut Vec<f32>,
     ) -> f64 {
-        if drop == 0 {
-            return self.score(pose, scan, subset);
-        }
+        let (s, c) = pose.theta.sin_cos();
+        self.score_trimmed_cs(pose.x, pose.y, c, s, scan, subset, drop)
+    }
+
+    /// [`LikelihoodScorer::score_trimmed`] for a base at (x, y) whose heading has cosine `c`
+    /// and sine `s` (so a caller holding them skips the trigonometry).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn score_trimmed_cs(
+        &self,
+        x: f64,
+        y: f64,
+        c: f64,
+        s: f64,
+        scan: &BaseScan,
+        subset: &[usize],
+        drop: usize,
+    ) -> f64 {
         if drop >= subset.len() {
             return 0.0;
         }
-        let (s, c) = pose.theta.sin_cos();
-        buf.clear();
-        buf.extend(subset.iter().map(|&i| {
+        // The `drop` smallest terms so far (unordered) and the largest of them.
+        const MAX_DROP: usize = 32;
+        let k = drop.min(MAX_DROP);
+        let mut worst = [0.0f32; MAX_DROP];
+        let (mut filled, mut top, mut top_at) = (0usize, f32::NEG_INFINITY, 0usize);
+        let mut total = 0.0f64;
+        for &i in subset {
             let b = &scan.beams[i];
-            self.log_q_at(pose.x + c * b.x - s * b.y, pose.y + s * b.x + c * b.y)
-        }));
-        buf.select_nth_unstable_by(drop - 1, |a, b| a.total_cmp(b));
-        buf[drop..].iter().map(|&v| v as f64).sum()
+            let v = self.log_q_at(x + c * b.x - s * b.y, y + s * b.x + c * b.y);
+            total += v as f64;
+            if k == 0 {
+                continue;
+            }
+            if filled < k {
+                worst[filled] = v;
+                filled += 1;
+            } else if v < top {
+                worst[top_at] = v;
+            } else {
+                continue;
+            }
+            // Recompute the largest of the kept worst terms (k is small).
+            top = f32::NEG_INFINITY;
+            for (j, &w) in worst[..filled].iter().enumerate() {
+                if w > top {
+                    top = w;
+                    top_at = j;
+                }
+            }
+        }
+        total - worst[..filled].iter().map(|&w| w as f64).sum::<f64>()
     }
 
     /// Approximate heap size in bytes.
