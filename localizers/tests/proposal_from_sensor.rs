@@ -152,14 +152,17 @@ fn a_scan_without_returns_proposes_nothing() {
     assert!(batch.poses.is_empty());
 }
 
+/// One bad edit of the configuration.
+type Edit = fn(&mut FromSensorConfig);
+
 #[test]
 fn bad_parameters_are_refused_by_name() {
     let map = twin_rooms();
-    let cases: [(&str, Box<dyn Fn(&mut FromSensorConfig)>); 4] = [
-        ("sigma_hit", Box::new(|c| c.sigma_hit = 0.0)),
-        ("z_hit + z_rand", Box::new(|c| c.z_hit = 0.5)),
-        ("max_beams", Box::new(|c| c.max_beams = 0)),
-        ("kappa", Box::new(|c| c.kappa = f64::NAN)),
+    let cases: [(&str, Edit); 4] = [
+        ("sigma_hit", |c| c.sigma_hit = 0.0),
+        ("z_hit + z_rand", |c| c.z_hit = 0.5),
+        ("max_beams", |c| c.max_beams = 0),
+        ("kappa", |c| c.kappa = f64::NAN),
     ];
     for (name, edit) in cases {
         let mut c = FromSensorConfig::default();

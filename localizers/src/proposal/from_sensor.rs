@@ -16,30 +16,37 @@
 //!    beyond, so the truth's cell and its twins' cells are all visited rather than drawn
 //!    by luck.
 //! 3. **Fine stage.** The `fine_candidates` best get a small heading search (rotating about the
-//!    sensor) on `heading_beams` beams and a full score on `max_beams`; the `refine_top` best
-//!    are polished by a compass search.
+//!    sensor) on `heading_beams` beams and a full score on `max_beams`; up to `refine_top`
+//!    distinct ones are polished by a compass search. Every score is a least-trimmed sum (the
+//!    worst `trim_fraction` of the beams left out), so a person in view costs every candidate
+//!    the same few beams instead of deciding the ranking.
 //! 4. **Keep by importance.** `n` poses are drawn from the fine pool with probability
 //!    proportional to `exp(score / kappa)` (a low-variance draw) and jittered.
 //!
-//! # Why this and not a branch-and-bound correlative matcher
-//! Both are exhaustive where it matters; they differ in what they enumerate. The anchor turns
-//! the search space into the band (a few thousand cells in an Apartment-sized map) with the
-//! heading known to within the beam spacing, so a sweep costs about `coarse_beams` lookups per
-//! cell and the whole call well under a millisecond, independent of how many poses are asked
-//! for. A branch-and-bound matcher (Olson 2009; Cartographer's fast correlative matcher)
+//! # Why this, and not random draws or a branch-and-bound correlative matcher
+//! The anchor turns the search space into the band (a few hundred to a few thousand cells in
+//! an Apartment-sized map) with the heading known to within the beam spacing, so sweeping it
+//! costs about `coarse_beams` lookups per cell and the whole call a fixed amount of work,
+//! independent of how many poses are asked for (the bench `proposal` measures it, per call and
+//! per injected pose). A first version drew ~1000 band cells at random instead of sweeping: it
+//! found the truth in room B every time but missed one of the twin rooms A/C in 2 of 5 seeds
+//! (a few basin cells among thousands is a lottery again); the sweep finds both in every
+//! seed. A branch-and-bound matcher (Olson 2009; Cartographer's fast correlative matcher)
 //! enumerates cells x headings, prunes with a max-pooled multi-resolution grid and finds the
-//! single global optimum exactly; over all headings at one degree that is hundreds of
-//! bounded root searches and tens of milliseconds per scan, it returns one answer where twin
-//! rooms need two (a top-k variant prunes less), and it buys exactness the filter does not
-//! need: the filter's own weighting finishes the job from any pose inside the likelihood
-//! field's basin. The bench `proposal` measures the cost per call and per injected pose.
+//! single global optimum exactly; it does not need the anchor (so it survives a narrow field
+//! of view), but it searches all headings (hundreds of root nodes per scan at one-degree
+//! steps; not implemented or measured here), returns one answer where twin rooms need two (a
+//! top-k variant prunes less), and buys exactness the filter does not need: the filter's own
+//! weighting finishes the job from any pose inside the likelihood field's basin.
 //!
 //! # Limits
-//! The anchor assumes the nearest obstacle is inside the field of view and in the map; the
-//! second anchor (the next local minimum) covers a person standing closer than any wall, and
-//! the filter's range test removes rejected beams before the scan gets here. Twin places (a
-//! translate symmetry of the map) give identical scores, so both are proposed; the draw keeps
-//! them in proportion to their scores.
+//! The anchor assumes the nearest obstacle is inside the field of view and in the map. The
+//! further anchors (the next local minima, occlusion-aware, see [`BaseScan::local_minima`])
+//! cover a person standing closer than any wall, and the filter's range test removes rejected
+//! beams before the scan gets here. Twin places (a translate symmetry of the map) give identical
+//! scores, so both are proposed; the draw keeps them in proportion to their scores. The poses
+//! are mode-seeking (polished, then jittered by `jitter_xy`, `jitter_theta`), sharper than
+//! `eta p(z | x)`; see `mixture::recovery` for what that means for Mixture-MCL's weights.
 
 use rand::RngExt;
 
