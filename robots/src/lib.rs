@@ -4,11 +4,15 @@
 pub mod drive;
 mod error;
 pub mod inspect;
+pub mod navigation;
 pub mod odometry;
 pub mod urdf;
 
 pub use drive::{DriveConfig, Robot, SlipStats};
 pub use error::RobotError;
+pub use navigation::{
+    Driver, FollowerConfig, Planner, RouteFollower, Tour, Twist, plan_path, random_tour,
+};
 pub use odometry::OdometryCalibration;
 pub use urdf::{
     Footprint, FootprintShape, FootprintSource, LaserMount, RobotModel, UrdfError, UrdfOptions,

@@ -1,0 +1,359 @@
+//! [`RouteFollower`]: pure pursuit over waypoints with speed and acceleration limits and a
+//! stop when something is close ahead.
+//!
+//! Pure pursuit (Coulter 1992): the goal point is the point of the path `lookahead` metres
+//! further along from the robot's projection onto it; the arc through it has curvature
+//! `kappa = 2 sin(alpha) / d` (alpha: bearing of the goal point in the robot frame, d: its
+//! distance), commanded as `omega = kappa v`. Speed is the smallest of the cruise speed, the
+//! speed that still stops at the route's end with `max_decel`, the curvature limit
+//! `max_yaw_rate / |kappa|`, and a linear slow-down from `slow_distance` to zero at
+//! `stop_distance` of free space ahead; then ramped by `max_accel` / `max_decel`. When the
+//! goal point is behind (`|alpha| > rotate_in_place_angle`) the robot turns on the spot first.
+
+use serde::{Deserialize, Serialize};
+use world::Pose2;
+use world::geometry::normalize_angle;
+
+use crate::error::RobotError;
+
+fn d_lookahead() -> f64 {
+    0.5
+}
+fn d_max_speed() -> f64 {
+    0.5
+}
+fn d_max_accel() -> f64 {
+    0.5
+}
+fn d_max_decel() -> f64 {
+    1.0
+}
+fn d_max_yaw_rate() -> f64 {
+    1.5
+}
+fn d_max_yaw_accel() -> f64 {
+    3.0
+}
+fn d_goal_tolerance() -> f64 {
+    0.1
+}
+fn d_stop_distance() -> f64 {
+    0.25
+}
+fn d_slow_distance() -> f64 {
+    0.8
+}
+fn d_rotate_angle() -> f64 {
+    1.2
+}
+
+/// Follower parameters (m, m/s, m/s^2, rad/s, rad/s^2). Serde, all optional, unknown refused.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FollowerConfig {
+    /// Pure-pursuit lookahead distance, m (default 0.5).
+    #[serde(default = "d_lookahead")]
+    pub lookahead: f64,
+    /// Cruise speed, m/s (default 0.5).
+    #[serde(default = "d_max_speed")]
+    pub max_speed: f64,
+    /// Speed-up limit, m/s^2 (default 0.5).
+    #[serde(default = "d_max_accel")]
+    pub max_accel: f64,
+    /// Braking limit, m/s^2 (default 1.0).
+    #[serde(default = "d_max_decel")]
+    pub max_decel: f64,
+    /// Yaw-rate limit, rad/s (default 1.5).
+    #[serde(default = "d_max_yaw_rate")]
+    pub max_yaw_rate: f64,
+    /// Yaw acceleration limit, rad/s^2 (default 3).
+    #[serde(default = "d_max_yaw_accel")]
+    pub max_yaw_accel: f64,
+    /// Distance to the last waypoint that counts as arrived, m (default 0.1).
+    #[serde(default = "d_goal_tolerance")]
+    pub goal_tolerance: f64,
+    /// Free space ahead below which the robot stops, m (default 0.25).
+    #[serde(default = "d_stop_distance")]
+    pub stop_distance: f64,
+    /// Free space ahead below which the robot slows down, m (default 0.8).
+    #[serde(default = "d_slow_distance")]
+    pub slow_distance: f64,
+    /// Bearing of the goal point beyond which the robot turns on the spot, rad (default 1.2).
+    #[serde(default = "d_rotate_angle")]
+    pub rotate_in_place_angle: f64,
+}
+
+impl Default for FollowerConfig {
+    fn default() -> Self {
+        FollowerConfig {
+            lookahead: d_lookahead(),
+            max_speed: d_max_speed(),
+            max_accel: d_max_accel(),
+            max_decel: d_max_decel(),
+            max_yaw_rate: d_max_yaw_rate(),
+            max_yaw_accel: d_max_yaw_accel(),
+            goal_tolerance: d_goal_tolerance(),
+            stop_distance: d_stop_distance(),
+            slow_distance: d_slow_distance(),
+            rotate_in_place_angle: d_rotate_angle(),
+        }
+    }
+}
+
+impl FollowerConfig {
+    /// Refuses non-positive limits and a slow-down band that does not lie beyond the stop.
+    pub fn validate(&self) -> Result<(), RobotError> {
+        const SRC: &str = "<route follower>";
+        for (field, v) in [
+            ("lookahead", self.lookahead),
+            ("max_speed", self.max_speed),
+            ("max_accel", self.max_accel),
+            ("max_decel", self.max_decel),
+            ("max_yaw_rate", self.max_yaw_rate),
+            ("max_yaw_accel", self.max_yaw_accel),
+            ("goal_tolerance", self.goal_tolerance),
+            ("rotate_in_place_angle", self.rotate_in_place_angle),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(RobotError::invalid(SRC, field, "a finite value > 0", v));
+            }
+        }
+        if !(self.stop_distance.is_finite() && self.stop_distance >= 0.0) {
+            return Err(RobotError::invalid(
+                SRC,
+                "stop_distance",
+                "a distance >= 0",
+                self.stop_distance,
+            ));
+        }
+        if !(self.slow_distance.is_finite() && self.slow_distance > self.stop_distance) {
+            return Err(RobotError::invalid(
+                SRC,
+                "slow_distance",
+                "a distance > stop_distance",
+                self.slow_distance,
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// What the follower is doing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FollowerState {
+    /// Driving along the path.
+    Following,
+    /// Turning on the spot towards the path.
+    Rotating,
+    /// Stopped or braking for something within `stop_distance` ahead.
+    Blocked,
+    /// At the last waypoint.
+    Finished,
+}
+
+/// A body twist command: forward speed (m/s) and yaw rate (rad/s).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Twist {
+    /// Forward speed, m/s.
+    pub v: f64,
+    /// Yaw rate, rad/s (counter-clockwise).
+    pub omega: f64,
+}
+
+/// Pure-pursuit route following (see the module docs).
+#[derive(Debug, Clone)]
+pub struct RouteFollower {
+    config: FollowerConfig,
+    path: Vec<(f64, f64)>,
+    /// Index of the segment `path[segment] -> path[segment + 1]` the robot is on.
+    segment: usize,
+    last: Twist,
+    started: bool,
+    state: FollowerState,
+    blocked_time: f64,
+}
+
+impl RouteFollower {
+    /// A follower for `waypoints` (world frame); the first segment starts wherever the robot
+    /// is at the first [`RouteFollower::command`].
+    pub fn new(
+        waypoints: Vec<(f64, f64)>,
+        config: FollowerConfig,
+    ) -> Result<RouteFollower, RobotError> {
+        config.validate()?;
+        if let Some(p) = waypoints
+            .iter()
+            .find(|p| !(p.0.is_finite() && p.1.is_finite()))
+        {
+            return Err(RobotError::invalid(
+                "<route follower>",
+                "waypoints",
+                "finite points",
+                format!("{p:?}"),
+            ));
+        }
+        Ok(RouteFollower {
+            config,
+            path: waypoints,
+            segment: 0,
+            last: Twist::default(),
+            started: false,
+            state: FollowerState::Following,
+            blocked_time: 0.0,
+        })
+    }
+
+    /// The current state.
+    pub fn state(&self) -> FollowerState {
+        self.state
+    }
+
+    /// Total time spent blocked, s.
+    pub fn blocked_time(&self) -> f64 {
+        self.blocked_time
+    }
+
+    /// The path being followed (with the robot's starting point first once started).
+    pub fn path(&self) -> &[(f64, f64)] {
+        &self.path
+    }
+
+    /// The twist for the next `dt` seconds given the robot's pose (world frame) and the free
+    /// distance ahead of its footprint.
+    pub fn command(&mut self, pose: Pose2, free_ahead: f64, dt: f64) -> Twist {
+        let c = self.config.clone();
+        if !self.started {
+            self.path.insert(0, (pose.x, pose.y));
+            self.started = true;
+        }
+        let end = *self.path.last().expect("the start is in the path");
+        let to_end = (end.0 - pose.x).hypot(end.1 - pose.y);
+        if self.state == FollowerState::Finished
+            || (self.segment + 2 >= self.path.len() && to_end < c.goal_tolerance)
+        {
+            self.state = FollowerState::Finished;
+            return self.ramp(Twist::default(), dt);
+        }
+        let (along, goal) = self.advance_and_goal(pose);
+        let remaining = self.remaining_from(along);
+        let (dx, dy) = (goal.0 - pose.x, goal.1 - pose.y);
+        let d = dx.hypot(dy).max(1e-9);
+        let alpha = normalize_angle(dy.atan2(dx) - pose.yaw);
+        if alpha.abs() > c.rotate_in_place_angle {
+            self.state = FollowerState::Rotating;
+            let omega = c.max_yaw_rate.copysign(alpha) * (alpha.abs() / 1.5).min(1.0);
+            return self.ramp(Twist { v: 0.0, omega }, dt);
+        }
+        let kappa = 2.0 * alpha.sin() / d;
+        let mut slow =
+            ((free_ahead - c.stop_distance) / (c.slow_distance - c.stop_distance)).clamp(0.0, 1.0);
+        // The linear slow-down alone would creep towards stop_distance forever: below 5 % of
+        // the band the robot stops outright.
+        if slow < 0.05 {
+            slow = 0.0;
+        }
+        let v = c
+            .max_speed
+            .min((2.0 * c.max_decel * remaining).sqrt())
+            .min(c.max_yaw_rate / kappa.abs().max(1e-9))
+            * slow;
+        self.state = if slow == 0.0 {
+            FollowerState::Blocked
+        } else {
+            FollowerState::Following
+        };
+        if self.state == FollowerState::Blocked {
+            self.blocked_time += dt;
+        }
+        let v = v.clamp(
+            self.last.v - c.max_decel * dt,
+            self.last.v + c.max_accel * dt,
+        );
+        self.ramp(
+            Twist {
+                v,
+                omega: kappa * v,
+            },
+            dt,
+        )
+    }
+
+    /// Moves `segment` forward past segments the robot has passed; returns the distance along
+    /// the path of the robot's projection and the pure-pursuit goal point.
+    fn advance_and_goal(&mut self, pose: Pose2) -> (f64, (f64, f64)) {
+        // Look a couple of segments ahead for a closer projection.
+        let mut best = (f64::INFINITY, self.segment, 0.0);
+        for s in self.segment..(self.segment + 3).min(self.path.len() - 1) {
+            let (t, dist) = project(self.path[s], self.path[s + 1], (pose.x, pose.y));
+            if dist < best.0 - 1e-9 {
+                best = (dist, s, t);
+            }
+        }
+        let (_, mut s, mut t) = best;
+        // A segment fully passed hands over to the next.
+        while t >= 1.0 && s + 2 < self.path.len() {
+            s += 1;
+            t = 0.0;
+        }
+        self.segment = s;
+        let seg_len = |s: usize| dist(self.path[s], self.path[s + 1]);
+        let along = self.length_to(s) + t * seg_len(s);
+        // Walk lookahead metres along the path from the projection.
+        let mut left = self.config.lookahead + t * seg_len(s);
+        let mut k = s;
+        while k + 1 < self.path.len() {
+            let l = seg_len(k);
+            if left <= l {
+                let (a, b) = (self.path[k], self.path[k + 1]);
+                let f = if l > 0.0 { left / l } else { 1.0 };
+                return (along, (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1)));
+            }
+            left -= l;
+            k += 1;
+        }
+        (along, *self.path.last().expect("non-empty"))
+    }
+
+    fn length_to(&self, s: usize) -> f64 {
+        (0..s).map(|k| dist(self.path[k], self.path[k + 1])).sum()
+    }
+
+    fn remaining_from(&self, along: f64) -> f64 {
+        (self.length_to(self.path.len() - 1) - along).max(0.0)
+    }
+
+    fn ramp(&mut self, want: Twist, dt: f64) -> Twist {
+        let c = &self.config;
+        let v = want.v.clamp(
+            self.last.v - c.max_decel * dt,
+            self.last.v + c.max_accel * dt,
+        );
+        let step = c.max_yaw_accel * dt;
+        let omega = want
+            .omega
+            .clamp(self.last.omega - step, self.last.omega + step)
+            .clamp(-c.max_yaw_rate, c.max_yaw_rate);
+        self.last = Twist { v, omega };
+        self.last
+    }
+}
+
+fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
+    (b.0 - a.0).hypot(b.1 - a.1)
+}
+
+/// Projection of `p` on segment `a b`: parameter (unclamped above 1 is reported as >= 1) and
+/// the distance from `p` to the clamped projection.
+fn project(a: (f64, f64), b: (f64, f64), p: (f64, f64)) -> (f64, f64) {
+    let (ux, uy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = ux * ux + uy * uy;
+    let t = if len2 > 0.0 {
+        ((p.0 - a.0) * ux + (p.1 - a.1) * uy) / len2
+    } else {
+        1.0
+    };
+    let tc = t.clamp(0.0, 1.0);
+    let q = (a.0 + tc * ux, a.1 + tc * uy);
+    (t.max(0.0), dist(q, p))
+}

@@ -1,0 +1,16 @@
+//! Driving routes: A* planning on the inflated occupancy grid, random tours between free
+//! goals, obstacle checks ahead, and a pure-pursuit route follower.
+
+mod clearance;
+mod driver;
+mod follower;
+mod obstacle;
+mod planner;
+mod tour;
+
+pub use clearance::{OCCUPIED_THRESHOLD, blocks, squared_distance_cells};
+pub use driver::{Driver, DriverStatus};
+pub use follower::{FollowerConfig, FollowerState, RouteFollower, Twist};
+pub use obstacle::{obstacle_ahead, obstacle_ahead_in_scan};
+pub use planner::{Planner, plan_path};
+pub use tour::{Tour, random_tour};
