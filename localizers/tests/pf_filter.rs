@@ -114,7 +114,7 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_amcl_usually_does() {
     // Seeds 1..=8, M = 2000 fixed for both, 30 beams, uniform injection with
     // recovery_alpha_fast = 0.1, recovery_alpha_slow = 0.001.
     // Measured when this test was written: MCL 0 of 8; AMCL 8 of 8, staying correct from
-    // 22, 37, 40, 15, 20, 6, 0 and 16 steps after the kidnap (median 18).
+    // 21, 13, 15, 16, 19, 1, 12 and 15 steps after the kidnap (median 15).
     let seeds = 1..=8u64;
     let mcl: Vec<_> = seeds
         .clone()

@@ -14,7 +14,7 @@ pub use beam_model::{BeamModel, BeamModelParams, BeamTerms};
 pub use likelihood_field::{Aggregation, LikelihoodField, LikelihoodFieldParams};
 pub use motion_odometry::{
     OdometryMotionParams, log_motion_model_odometry, motion_model_odometry,
-    sample_motion_model_odometry,
+    sample_motion_model_odometry, sample_with_std_devs,
 };
 pub use prepared_scan::{BeamKind, PreparedBeam, PreparedScan};
 pub use sensor_model::SensorModel;

@@ -17,7 +17,7 @@ use crate::core::error::LocalizerError;
 use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
 use crate::core::rng::FilterRng;
 
-use super::normal::sample_normal;
+use super::normal::sample_standard_normal_pair;
 
 /// Noise parameters of the odometry motion model (dimensionless; variance per squared unit).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,6 +64,11 @@ impl OdometryMotionParams {
         Ok(())
     }
 
+    /// Standard deviations (rot1, trans, rot2) of the control noise for odometry control `u`.
+    pub fn std_devs(&self, u: &OdometryControl) -> [f64; 3] {
+        self.variances(u).map(f64::sqrt)
+    }
+
     /// Variances (rot1, trans, rot2) of the control noise for odometry control `u`.
     pub fn variances(&self, u: &OdometryControl) -> [f64; 3] {
         let r1 = rotation_magnitude(u.rot1);
@@ -86,22 +91,51 @@ fn rotation_magnitude(rot: f64) -> f64 {
 
 /// Table 5.6: a sample of x_t given odometry control `u` and previous pose `x`.
 ///
-/// Draws exactly three normals from `rng` (in the order rot1, trans, rot2).
+/// Draws two polar-method pairs of normals from `rng` (rot1 and trans from the first, rot2
+/// from the second).
 pub fn sample_motion_model_odometry(
     u: &OdometryControl,
     x: &Pose2,
     params: &OdometryMotionParams,
     rng: &mut FilterRng,
 ) -> Pose2 {
-    let [v1, vt, v2] = params.variances(u);
-    let rot1 = u.rot1 - sample_normal(rng, v1);
-    let trans = u.trans - sample_normal(rng, vt);
-    let rot2 = u.rot2 - sample_normal(rng, v2);
+    sample_with_std_devs(u, &params.std_devs(u), x, rng)
+}
+
+/// [`sample_motion_model_odometry`] with the noise standard deviations (rot1, trans, rot2)
+/// already computed by [`OdometryMotionParams::std_devs`] (the filter computes them once per
+/// update, not once per particle). Identical results.
+pub fn sample_with_std_devs(
+    u: &OdometryControl,
+    sd: &[f64; 3],
+    x: &Pose2,
+    rng: &mut FilterRng,
+) -> Pose2 {
+    let (n1, n2) = sample_standard_normal_pair(rng);
+    let (n3, _) = sample_standard_normal_pair(rng);
+    let rot1 = u.rot1 - sd[0] * n1;
+    let trans = u.trans - sd[1] * n2;
+    let rot2 = u.rot2 - sd[2] * n3;
     let heading = x.theta + rot1;
+    let (s, c) = heading.sin_cos();
     Pose2 {
-        x: x.x + trans * heading.cos(),
-        y: x.y + trans * heading.sin(),
-        theta: normalize_angle(heading + rot2),
+        x: x.x + trans * c,
+        y: x.y + trans * s,
+        theta: wrap(heading + rot2),
+    }
+}
+
+/// Wraps to (-pi, pi] without a division for the usual case of one turn at most.
+fn wrap(a: f64) -> f64 {
+    use std::f64::consts::PI;
+    if a > -PI && a <= PI {
+        a
+    } else if a > PI && a <= 3.0 * PI {
+        a - 2.0 * PI
+    } else if a <= -PI && a > -3.0 * PI {
+        a + 2.0 * PI
+    } else {
+        normalize_angle(a)
     }
 }
 

@@ -19,6 +19,20 @@ pub fn sample_standard_normal(rng: &mut FilterRng) -> f64 {
     }
 }
 
+/// Two independent standard normal samples from one polar-method acceptance (one logarithm
+/// and one square root for both), for samplers that need several per call.
+pub fn sample_standard_normal_pair(rng: &mut FilterRng) -> (f64, f64) {
+    loop {
+        let u = 2.0 * rng.random::<f64>() - 1.0;
+        let v = 2.0 * rng.random::<f64>() - 1.0;
+        let s = u * u + v * v;
+        if s > 0.0 && s < 1.0 {
+            let f = (-2.0 * s.ln() / s).sqrt();
+            return (u * f, v * f);
+        }
+    }
+}
+
 /// A zero-mean normal sample with variance `variance` (0 gives exactly 0, so the noise-free
 /// motion model is exact).
 pub fn sample_normal(rng: &mut FilterRng, variance: f64) -> f64 {

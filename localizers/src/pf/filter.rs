@@ -18,7 +18,7 @@ use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
 use crate::core::rng::{FilterRng, filter_rng, substream_seed};
 use crate::core::scan::LaserScan;
 use crate::models::beam_model::BeamModel;
-use crate::models::motion_odometry::sample_motion_model_odometry;
+use crate::models::motion_odometry::sample_with_std_devs;
 use crate::models::normal::sample_standard_normal;
 use crate::models::sensor_model::SensorModel;
 
@@ -213,11 +213,11 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
             return; // zero control: the motion model is the identity, draw nothing
         }
         let seed = self.rng.random::<u64>();
-        let motion = self.config.motion;
+        let sd = self.config.motion.std_devs(u);
         let f = |(k, chunk): (usize, &mut [Pose2])| {
             let mut r = filter_rng(substream_seed(seed, k as u64));
             for p in chunk {
-                *p = sample_motion_model_odometry(u, p, &motion, &mut r);
+                *p = sample_with_std_devs(u, &sd, p, &mut r);
             }
         };
         if self.config.parallel {
