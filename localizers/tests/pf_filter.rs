@@ -331,3 +331,139 @@ fn bad_parameters_are_refused_with_their_name() {
         .unwrap_err();
     assert!(matches!(e, LocalizerError::InvalidParameter { ref name, .. } if name == "covariance"));
 }
+
+fn plain_filter(
+    config: localizers::pf::FilterConfig,
+) -> localizers::pf::ParticleFilter<localizers::models::LikelihoodField, localizers::pf::NoRecovery>
+{
+    let map = pf_support::asymmetric_map(0.05);
+    let free = Arc::new(localizers::pf::FreeSpace::new(&map).unwrap());
+    let lf = localizers::models::LikelihoodField::new(
+        &map,
+        pf_support::mount(),
+        localizers::models::LikelihoodFieldParams::default(),
+    )
+    .unwrap();
+    localizers::pf::ParticleFilter::new(
+        "mcl",
+        config,
+        lf,
+        localizers::pf::NoRecovery,
+        None,
+        free,
+        3,
+    )
+    .unwrap()
+}
+
+#[test]
+fn selective_resampling_skips_when_the_weights_are_even() {
+    let map = pf_support::asymmetric_map(0.05);
+    let truth = Pose2::new(5.5, 4.0, 0.3);
+    let scan = pf_support::synth_scan(&map, &pf_support::mount(), &truth, 180, 0.0, None);
+    let still = localizers::OdometryControl::default();
+    let mut pf = plain_filter(localizers::pf::FilterConfig {
+        max_particles: 200,
+        resample_ess_ratio: Some(0.5),
+        ..Default::default()
+    });
+    // Two clouds 0.005 rad apart: nearly even weights, ESS close to N: no resampling, so the
+    // weights stay uneven and are carried to the next update.
+    let near: Vec<Pose2> = (0..200)
+        .map(|i| Pose2::new(truth.x, truth.y, truth.theta + 0.005 * (i % 2) as f64))
+        .collect();
+    pf.set_particles(near, vec![1.0; 200]).unwrap();
+    let d = pf.step(&still, &scan, false).unwrap();
+    assert!(d.ess.unwrap() > 100.0, "{:?}", d.ess);
+    assert!(
+        pf.weights()[0] != pf.weights()[1],
+        "weights were reset: resampled"
+    );
+    // Three quarters of the set 2 m away: ESS about N/4 < N/2, so it resamples.
+    let far: Vec<Pose2> = (0..200)
+        .map(|i| {
+            Pose2::new(
+                truth.x - 2.0 * (i % 4 != 0) as u8 as f64,
+                truth.y,
+                truth.theta,
+            )
+        })
+        .collect();
+    pf.set_particles(far, vec![1.0; 200]).unwrap();
+    let d = pf.step(&still, &scan, false).unwrap();
+    assert!(d.ess.unwrap() < 100.0, "{:?}", d.ess);
+    assert!(
+        pf.weights().iter().all(|&w| w == 1.0 / 200.0),
+        "not resampled"
+    );
+    assert!(pf.particles().iter().all(|p| (p.x - truth.x).abs() < 1e-9));
+}
+
+#[test]
+fn tempering_flattens_the_weights() {
+    let map = pf_support::asymmetric_map(0.05);
+    let truth = Pose2::new(5.5, 4.0, 0.3);
+    let scan = pf_support::synth_scan(&map, &pf_support::mount(), &truth, 180, 0.0, None);
+    let still = localizers::OdometryControl::default();
+    let mut rng = filter_rng(8);
+    let cloud: Vec<Pose2> = (0..500)
+        .map(|_| {
+            Pose2::new(
+                truth.x + 0.3 * (pf_support::uniform(&mut rng) - 0.5),
+                truth.y + 0.3 * (pf_support::uniform(&mut rng) - 0.5),
+                truth.theta + 0.2 * (pf_support::uniform(&mut rng) - 0.5),
+            )
+        })
+        .collect();
+    let ess = |kappa: f64| {
+        let mut pf = plain_filter(localizers::pf::FilterConfig {
+            max_particles: 500,
+            kappa,
+            ..Default::default()
+        });
+        pf.set_particles(cloud.clone(), vec![1.0; 500]).unwrap();
+        pf.step(&still, &scan, false).unwrap().ess.unwrap()
+    };
+    let (e1, e3, e10) = (ess(1.0), ess(3.0), ess(10.0));
+    println!("ESS at kappa 1, 3, 10: {e1:.1} {e3:.1} {e10:.1}");
+    assert!(e1 < e3 && e3 < e10, "{e1} {e3} {e10}");
+}
+
+const KAPPA: f64 = 10.0;
+
+#[test]
+fn global_localization_converges_on_the_asymmetric_map() {
+    // MCL, 4000 particles uniform over free space, 30 beams, tempered with kappa = KAPPA:
+    // converged within 0.3 m and 0.2 rad by the end of 40 steps of the tour, for each of 3
+    // seeds. At kappa = 1 and 3, seed 3 commits on the very first update (ESS 1) to the pose
+    // rotated by 180 degrees in the nearly point-symmetric left room and never leaves it: the
+    // premature convergence the chapter warns about. At kappa = 10 it resolves by step 11.
+    let map = Arc::new(pf_support::asymmetric_map(0.05));
+    let mount = pf_support::mount();
+    let truth = pf_support::tour(0.25);
+    let odom = pf_support::odometry(&truth, None);
+    for seed in [1u64, 2, 3] {
+        let spec = LocalizerSpec::Mcl(MclConfig {
+            kappa: KAPPA,
+            ..mcl_spec(4000)
+        });
+        let mut loc = build(&spec, map.clone(), mount, seed).unwrap();
+        loc.initialize(&Initialization::Global).unwrap();
+        let mut scan_rng = filter_rng(seed);
+        let mut last = None;
+        for (t, o) in truth.iter().zip(&odom).take(40) {
+            let scan = pf_support::synth_scan(&map, &mount, t, 180, 0.02, Some(&mut scan_rng));
+            loc.update(o, &scan, false).unwrap();
+            last = Some((*t, loc.estimate().unwrap()));
+        }
+        let (t, e) = last.unwrap();
+        println!(
+            "seed {seed}: error {:.3} m, mass {:.2}",
+            e.pose.distance(&t),
+            e.mass
+        );
+        assert!(e.pose.distance(&t) < 0.3, "seed {seed}: {e:?} vs {t:?}");
+        assert!(normalize_angle(e.pose.theta - t.theta).abs() < 0.2);
+        assert!(e.mass > 0.5);
+    }
+}
