@@ -3,6 +3,7 @@
 //! model, a 2D LiDAR built on parry2d ray casts, rasterization to occupancy grids, the ROS
 //! map_server format (export and import), and PNG rendering.
 
+pub mod commands;
 mod error;
 pub mod geometry;
 pub mod grid;
@@ -10,6 +11,7 @@ pub mod lidar;
 pub mod map;
 pub mod people;
 pub mod physics;
+pub mod render;
 pub mod ros_map;
 
 pub use error::WorldError;
