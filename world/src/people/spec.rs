@@ -203,3 +203,41 @@ pub struct PersonState {
     /// The person's rapier body.
     pub body: rapier2d::prelude::RigidBodyHandle,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn person_and_crowd_specs_read_from_yaml_with_defaults() {
+        let p: PersonSpec = serde_saphyr::from_str(
+            "behaviour: {type: route, waypoints: [[1, 2], [3, 4]]}\nspeed: 1.2\n",
+        )
+        .unwrap();
+        assert_eq!(
+            p.behaviour,
+            Behaviour::Route {
+                waypoints: vec![[1.0, 2.0], [3.0, 4.0]]
+            }
+        );
+        assert_eq!((p.radius, p.speed, p.pause), (0.22, 1.2, [0.5, 3.0]));
+        let t: PersonSpec = serde_saphyr::from_str("behaviour: {type: random_tour}\n").unwrap();
+        assert_eq!(t, PersonSpec::random_tour());
+        let c: CrowdSpec = serde_saphyr::from_str("count: 5\nkeep_clear: [[1, 1, 0.5]]\n").unwrap();
+        assert_eq!((c.count, c.radius), (5, 0.22));
+        assert!(
+            serde_saphyr::from_str::<PersonSpec>("behaviour: {type: random_tour}\nmood: happy\n")
+                .is_err()
+        );
+        assert!(serde_saphyr::from_str::<PersonSpec>("behaviour: {type: teleport}\n").is_err());
+        assert!(
+            PersonSpec {
+                pause: [2.0, 1.0],
+                ..PersonSpec::random_tour()
+            }
+            .validate("t")
+            .is_err()
+        );
+        assert!(PersonSpec::route(vec![]).validate("t").is_err());
+    }
+}
