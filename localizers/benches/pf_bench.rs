@@ -20,7 +20,10 @@ use std::time::Duration;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use localizers::models::normal::sample_standard_normal;
 use localizers::models::{LikelihoodField, LikelihoodFieldParams, SensorModel};
-use localizers::pf::{FilterConfig, FreeSpace, NoRecovery, ParticleFilter, low_variance_resample};
+use localizers::pf::{
+    ClusterParams, FilterConfig, FreeSpace, NoRecovery, ParticleFilter, dominant_cluster,
+    low_variance_resample,
+};
 use localizers::{OdometryControl, Pose2, filter_rng};
 use rayon::prelude::*;
 
@@ -191,5 +194,23 @@ fn whole_update(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, weighting, resampling, whole_update);
+fn estimate(c: &mut Criterion) {
+    let mut g = c.benchmark_group("dominant_cluster");
+    g.sample_size(20);
+    for &n in &SIZES {
+        let poses = cloud(&Pose2::new(5.0, 4.0, 0.3), n, 6);
+        let w = vec![1.0 / n as f64; n];
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter_custom(|it| {
+                cpu_time(it, || {
+                    std::hint::black_box(dominant_cluster(&poses, &w, &ClusterParams::default()));
+                })
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, weighting, resampling, whole_update, estimate);
 criterion_main!(benches);

@@ -467,3 +467,46 @@ fn global_localization_converges_on_the_asymmetric_map() {
         assert!(e.mass > 0.5);
     }
 }
+
+#[test]
+fn corrections_wait_for_update_min_d_or_update_min_a() {
+    let map = Arc::new(pf_support::asymmetric_map(0.05));
+    let mount = pf_support::mount();
+    let spec = LocalizerSpec::Mcl(MclConfig {
+        max_particles: 300,
+        update_min_d: 0.25,
+        update_min_a: 0.2,
+        ..MclConfig::default()
+    });
+    let mut loc = build(&spec, map.clone(), mount, 4).unwrap();
+    let truth = Pose2::new(5.5, 4.0, 0.0);
+    loc.initialize(&Initialization::Tracking {
+        mean: truth,
+        covariance: [[0.01, 0.0, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]],
+    })
+    .unwrap();
+    let scan = pf_support::synth_scan(&map, &mount, &truth, 180, 0.0, None);
+    let odom = |x: f64, th: f64| Pose2::new(x, 0.0, th);
+    // The first update always corrects; then 0.1 m and 0.2 m (accumulated) are not enough,
+    // 0.3 m is; then a 0.25 rad turn on the spot is.
+    let corrected: Vec<bool> = [
+        odom(0.0, 0.0),
+        odom(0.1, 0.0),
+        odom(0.2, 0.0),
+        odom(0.3, 0.0),
+        odom(0.3, 0.1),
+        odom(0.3, 0.25),
+    ]
+    .iter()
+    .map(|o| loc.update(o, &scan, false).unwrap().corrected)
+    .collect();
+    assert_eq!(corrected, vec![true, false, false, true, false, true]);
+    assert_eq!(loc.memory_bytes().map(|b| b > 100_000), Some(true));
+    let pairs = [
+        Pose2::new(2.0, 2.0, 0.0),
+        Pose2::new(10.0 - 2.0, 2.0, std::f64::consts::PI),
+    ];
+    loc.initialize_particles(&pairs).unwrap();
+    let d = loc.update(&odom(0.0, 0.0), &scan, true).unwrap();
+    assert_eq!(d.particle_count, 300, "resampled back to max_particles");
+}

@@ -39,6 +39,7 @@ fn find(parent: &mut [usize], mut i: usize) -> usize {
 
 /// The dominant cluster of the weighted set (weights need not be normalized). `None` for an
 /// empty set or zero total weight.
+#[allow(clippy::needless_range_loop)] // bins, parents and masses share one index
 pub fn dominant_cluster(
     poses: &[Pose2],
     weights: &[f64],
@@ -48,25 +49,41 @@ pub fn dominant_cluster(
     if poses.is_empty() || total.is_nan() || total <= 0.0 {
         return None;
     }
-    let n_theta = ((2.0 * std::f64::consts::PI / params.bin_theta).round() as i64).max(1);
-    let key_of = |p: &Pose2| -> (i64, i64, i64) {
+    let n_theta =
+        ((2.0 * std::f64::consts::PI / params.bin_theta).round() as i64).clamp(1, 1 << 16);
+    // Bins packed into one u64 (24 bits x, 24 bits y, 16 bits heading) so sorting and
+    // neighbour search work on plain integers; +-2^23 bins of 0.5 m is +-4000 km.
+    const OFF: i64 = 1 << 23;
+    let pack = |x: i64, y: i64, t: i64| -> u64 {
+        (((x + OFF).clamp(0, (1 << 24) - 1) as u64) << 40)
+            | (((y + OFF).clamp(0, (1 << 24) - 1) as u64) << 16)
+            | (t.rem_euclid(n_theta) as u64)
+    };
+    let unpack = |k: u64| -> (i64, i64, i64) {
+        (
+            (k >> 40) as i64 - OFF,
+            ((k >> 16) & 0xFF_FFFF) as i64 - OFF,
+            (k & 0xFFFF) as i64,
+        )
+    };
+    let key_of = |p: &Pose2| -> u64 {
         let t = ((normalize_angle(p.theta) + std::f64::consts::PI) / (2.0 * std::f64::consts::PI)
             * n_theta as f64)
             .floor() as i64;
-        (
+        pack(
             (p.x / params.bin_xy).floor() as i64,
             (p.y / params.bin_xy).floor() as i64,
-            t.rem_euclid(n_theta),
+            t,
         )
     };
-    let mut order: Vec<((i64, i64, i64), usize)> = poses
+    let mut order: Vec<(u64, u32)> = poses
         .iter()
         .enumerate()
-        .map(|(i, p)| (key_of(p), i))
+        .map(|(i, p)| (key_of(p), i as u32))
         .collect();
     order.sort_unstable();
     // Unique bins with their member ranges in `order`.
-    let mut bins: Vec<(i64, i64, i64)> = Vec::new();
+    let mut bins: Vec<u64> = Vec::new();
     let mut starts: Vec<usize> = Vec::new();
     for (j, (k, _)) in order.iter().enumerate() {
         if bins.last() != Some(k) {
@@ -76,13 +93,18 @@ pub fn dominant_cluster(
     }
     starts.push(order.len());
     let mut parent: Vec<usize> = (0..bins.len()).collect();
-    for (b, &(x, y, t)) in bins.iter().enumerate() {
+    for b in 0..bins.len() {
+        let (x, y, t) = unpack(bins[b]);
         for dx in -1..=1 {
             for dy in -1..=1 {
                 for dt in -1..=1 {
-                    let nk = (x + dx, y + dy, (t + dt).rem_euclid(n_theta));
-                    if let Ok(o) = bins.binary_search(&nk) {
-                        let (ra, rb) = (find(&mut parent, b), find(&mut parent, o));
+                    let nk = pack(x + dx, y + dy, t + dt);
+                    // Only look forward: every touching pair is found from its smaller key.
+                    if nk <= bins[b] {
+                        continue;
+                    }
+                    if let Ok(o) = bins[b + 1..].binary_search(&nk) {
+                        let (ra, rb) = (find(&mut parent, b), find(&mut parent, b + 1 + o));
                         if ra != rb {
                             parent[ra.max(rb)] = ra.min(rb);
                         }
@@ -96,7 +118,7 @@ pub fn dominant_cluster(
         let r = find(&mut parent, b);
         let m: f64 = order[starts[b]..starts[b + 1]]
             .iter()
-            .map(|&(_, i)| weights[i])
+            .map(|&(_, i)| weights[i as usize])
             .sum();
         mass[r] += m;
     }
@@ -109,7 +131,11 @@ pub fn dominant_cluster(
     }
     let members: Vec<usize> = (0..bins.len())
         .filter(|&b| find(&mut parent, b) == best)
-        .flat_map(|b| order[starts[b]..starts[b + 1]].iter().map(|&(_, i)| i))
+        .flat_map(|b| {
+            order[starts[b]..starts[b + 1]]
+                .iter()
+                .map(|&(_, i)| i as usize)
+        })
         .collect();
     Some(weighted_mean_cov(
         poses,
