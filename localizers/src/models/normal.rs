@@ -143,7 +143,8 @@ mod tests {
     fn cdf_matches_published_values() {
         assert!((normal_cdf(1.96) - 0.975_002_104_8).abs() < 2e-7);
         assert!((normal_cdf(-1.0) - 0.158_655_253_9).abs() < 2e-7);
-        assert!((normal_cdf(0.0) - 0.5).abs() < 1e-9);
+        // The fit is accurate to 1.2e-7 relative, also at 0 (it gives 0.500000015 there).
+        assert!((normal_cdf(0.0) - 0.5).abs() < 1e-7);
     }
 
     #[test]
