@@ -12,4 +12,5 @@ mod world_api;
 
 pub use crowd::Crowd;
 pub use navgrid::NavGrid;
+pub use planner::plan as plan_path;
 pub use spec::{Behaviour, CrowdSpec, PersonId, PersonSpec, PersonState, SocialForceParams};

@@ -46,7 +46,8 @@ fn nearest_passable(g: &NavGrid, x: f64, y: f64, r: f64, search: usize) -> Optio
     best.map(|b| b.0)
 }
 
-/// A path for a disc of radius `r` from `start` to `goal`, as waypoints ending at `goal`
+/// A path for a disc of radius `r` from `start` to `goal` on `g` (exported as
+/// `world::people::plan_path`), as waypoints ending at `goal`
 /// (the start itself excluded); `None` when the goal is unreachable.
 pub fn plan(g: &NavGrid, start: (f64, f64), goal: (f64, f64), r: f64) -> Option<Vec<(f64, f64)>> {
     let s = nearest_passable(g, start.0, start.1, r, 4)?;
