@@ -4,7 +4,7 @@ use std::f64::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 
 use world::grid::{FREE, OCCUPIED, UNKNOWN};
-use world::ros_map;
+use world::ros_map::{self, UnknownCells};
 use world::{MapSpec, World, WorldConfig};
 
 const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/fixtures/maps");
@@ -55,7 +55,7 @@ fn apartment_export_import_round_trip() {
     assert_eq!(back.grid, grid, "grid survives YAML + PGM");
 
     // The imported map as a world: same occupied cells, and the same hand-computed ray.
-    let spec = back.to_map_spec("apartment_import");
+    let spec = back.to_map_spec("apartment_import", UnknownCells::Solid);
     assert!(
         spec.boxes.len() < grid.count(OCCUPIED) / 10,
         "{} boxes",
@@ -108,7 +108,7 @@ fn tb3_sandbox_loads_with_the_map_server_thresholds() {
     };
     assert_eq!(m.grid.get(0, 383), Some(expect));
     // As a world: the occupied cells are exactly the colliders' footprint.
-    let spec = m.to_map_spec("tb3_sandbox");
+    let spec = m.to_map_spec("tb3_sandbox", UnknownCells::Open);
     let w = World::new(&spec, WorldConfig::default()).unwrap();
     let g = w.rasterize(0.05, &[]).unwrap();
     assert_eq!(g.count(OCCUPIED), occ);
@@ -119,6 +119,46 @@ fn tb3_sandbox_loads_with_the_map_server_thresholds() {
         "tb3_sandbox: {occ} occupied cells merged into {} boxes",
         spec.boxes.len()
     );
+    // Unknown cells solid (the default of load_spec): solids cover occupied + unknown exactly.
+    let solid = ros_map::load_spec(dir.join("tb3_sandbox.yaml")).unwrap();
+    let g = World::new(&solid, WorldConfig::default())
+        .unwrap()
+        .rasterize(0.05, &[])
+        .unwrap();
+    for (a, b) in g.data.iter().zip(&m.grid.data) {
+        assert_eq!(*a == OCCUPIED, *b != FREE);
+    }
+    println!(
+        "tb3_sandbox with unknown solid: {} boxes",
+        solid.boxes.len()
+    );
+    // And people are only placed on the map's free floor.
+    let mut w = World::new(
+        &solid,
+        WorldConfig {
+            seed: 1,
+            ..WorldConfig::default()
+        },
+    )
+    .unwrap();
+    let crowd = world::people::CrowdSpec {
+        count: 5,
+        radius: 0.2,
+        speed: 1.0,
+        pause: [0.0, 1.0],
+        keep_clear: vec![],
+    };
+    w.add_crowd(&crowd).unwrap();
+    for p in w.people() {
+        let (cx, cy) = m.grid.world_to_cell(p.x, p.y).unwrap();
+        assert_eq!(
+            m.grid.get(cx, cy),
+            Some(FREE),
+            "person at ({}, {})",
+            p.x,
+            p.y
+        );
+    }
 }
 
 #[test]
@@ -136,7 +176,13 @@ fn depot_free_thresh_makes_grey_205_free() {
         .filter(|&&p| (0.25..=0.65).contains(&(1.0 - p as f64 / 255.0)))
         .count();
     assert_eq!(m.grid.count(UNKNOWN), unknown);
-    assert!(World::new(&m.to_map_spec("depot"), WorldConfig::default()).is_ok());
+    assert!(
+        World::new(
+            &m.to_map_spec("depot", UnknownCells::Solid),
+            WorldConfig::default()
+        )
+        .is_ok()
+    );
 }
 
 #[test]
@@ -151,7 +197,7 @@ fn yawed_png_origin_is_rotated_into_the_world() {
     let black = |g: &ros_map::Gray| g.pixels.iter().map(|&p| p == 0).collect::<Vec<_>>();
     assert_eq!(black(&pgm), black(&png));
     assert!(png.pixels.iter().all(|&p| p == 0 || p == 255));
-    let spec = m.to_map_spec("testmap");
+    let spec = m.to_map_spec("testmap", UnknownCells::Solid);
     let w = World::new(&spec, WorldConfig::default()).unwrap();
     let mut occupied = 0;
     for cy in 0..10 {

@@ -2,11 +2,20 @@
 //! column span in consecutive rows grow into one rectangle. Every occupied cell is covered by
 //! exactly one rectangle and no free or unknown cell by any.
 
-use crate::grid::OccupancyGrid;
+use crate::grid::{OCCUPIED, OccupancyGrid};
 
 /// Rectangles of occupied cells as `(col0, row0, col1, row1)`, inclusive, grid rows bottom
 /// first, in a deterministic order (by top row, then column).
 pub fn merge_occupied(grid: &OccupancyGrid) -> Vec<(usize, usize, usize, usize)> {
+    merge_cells(grid, |v| v == OCCUPIED)
+}
+
+/// Rectangles covering exactly the cells whose value satisfies `solid`.
+pub fn merge_cells(
+    grid: &OccupancyGrid,
+    solid: impl Fn(i8) -> bool,
+) -> Vec<(usize, usize, usize, usize)> {
+    let is_solid = |c: usize, r: usize| grid.get(c, r).is_some_and(&solid);
     let mut done = Vec::new();
     // Open rectangles: (col0, col1, row0), extended while the next row has the same run.
     let mut open: Vec<(usize, usize, usize)> = Vec::new();
@@ -15,9 +24,9 @@ pub fn merge_occupied(grid: &OccupancyGrid) -> Vec<(usize, usize, usize, usize)>
         if row < grid.height {
             let mut col = 0;
             while col < grid.width {
-                if grid.is_occupied(col, row) {
+                if is_solid(col, row) {
                     let start = col;
-                    while col < grid.width && grid.is_occupied(col, row) {
+                    while col < grid.width && is_solid(col, row) {
                         col += 1;
                     }
                     runs.push((start, col - 1));
@@ -49,7 +58,7 @@ pub fn merge_occupied(grid: &OccupancyGrid) -> Vec<(usize, usize, usize, usize)>
 mod tests {
     use super::*;
     use crate::geometry::Pose2;
-    use crate::grid::{FREE, OCCUPIED, UNKNOWN};
+    use crate::grid::{FREE, UNKNOWN};
 
     #[test]
     fn rectangles_cover_exactly_the_occupied_cells() {

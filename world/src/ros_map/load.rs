@@ -4,13 +4,25 @@
 
 use std::path::{Path, PathBuf};
 
-use super::boxes::merge_occupied;
+use super::boxes::merge_cells;
 use super::image::read_image;
 use super::yaml::{MapMode, RosMapYaml};
 use crate::error::WorldError;
 use crate::geometry::{Pose2, Rect};
 use crate::grid::{FREE, OCCUPIED, OccupancyGrid, UNKNOWN};
 use crate::map::{BoxSpec, MapSpec, WallSpec};
+
+/// What unknown cells (-1) of an imported map become in the world.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum UnknownCells {
+    /// Solid, like occupied cells: nothing drives, walks or is kidnapped into space the map
+    /// does not know (usually outside the building; the LiDAR rarely sees it, being behind
+    /// walls). The default.
+    #[default]
+    Solid,
+    /// Open floor.
+    Open,
+}
 
 /// A loaded map_server map.
 #[derive(Debug, Clone, PartialEq)]
@@ -89,17 +101,22 @@ pub fn load(yaml_path: impl AsRef<Path>) -> Result<RosMap, WorldError> {
 }
 
 impl RosMap {
-    /// The map as a world: occupied cells (value 100) become solids, merged into rectangles;
-    /// free and unknown cells are open floor (unknown space is usually outside the building,
-    /// where nothing drives). With a yawed origin the rectangles are rotated about the origin
+    /// The map as a world: occupied cells (value 100, and unknown cells if `unknown` says so)
+    /// become solids, merged into rectangles; the rest is open floor. Scale-mode values between
+    /// 0 and 100 are open. With a yawed origin the rectangles are rotated about the origin
     /// (written as walls, whose solid may be rotated); without, they are axis-aligned boxes.
-    pub fn to_map_spec(&self, name: &str) -> MapSpec {
+    pub fn to_map_spec(&self, name: &str, unknown: UnknownCells) -> MapSpec {
         let g = &self.grid;
         let res = g.resolution;
         let yawed = g.origin.yaw != 0.0;
         let mut walls = Vec::new();
         let mut boxes = Vec::new();
-        for (k, (c0, r0, c1, r1)) in merge_occupied(g).into_iter().enumerate() {
+        for (k, (c0, r0, c1, r1)) in merge_cells(g, |v| {
+            v == OCCUPIED || (v == UNKNOWN && unknown == UnknownCells::Solid)
+        })
+        .into_iter()
+        .enumerate()
+        {
             let (gx0, gy0) = (c0 as f64 * res, r0 as f64 * res);
             let (gx1, gy1) = ((c1 + 1) as f64 * res, (r1 + 1) as f64 * res);
             if yawed {
@@ -141,12 +158,13 @@ impl RosMap {
     }
 }
 
-/// Loads a map_server map straight into a `MapSpec` named after the YAML's file stem.
+/// Loads a map_server map straight into a `MapSpec` named after the YAML's file stem, unknown
+/// cells solid.
 pub fn load_spec(yaml_path: impl AsRef<Path>) -> Result<MapSpec, WorldError> {
     let m = load(yaml_path.as_ref())?;
     let name = yaml_path
         .as_ref()
         .file_stem()
         .map_or("ros_map".to_string(), |s| s.to_string_lossy().into_owned());
-    Ok(m.to_map_spec(&name))
+    Ok(m.to_map_spec(&name, UnknownCells::Solid))
 }

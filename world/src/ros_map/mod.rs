@@ -8,8 +8,8 @@ mod image;
 mod load;
 mod yaml;
 
-pub use boxes::merge_occupied;
+pub use boxes::{merge_cells, merge_occupied};
 pub use export::{FREE_PIXEL, OCCUPIED_PIXEL, UNKNOWN_PIXEL, export};
 pub use image::{Gray, read_image, read_pgm, read_png, write_pgm};
-pub use load::{RosMap, load, load_spec};
+pub use load::{RosMap, UnknownCells, load, load_spec};
 pub use yaml::{MapMode, RosMapYaml};
