@@ -83,22 +83,31 @@ impl LfTable {
         let mut done = 0;
         #[cfg(target_arch = "x86_64")]
         if use_avx2 && std::arch::is_x86_feature_detected!("avx2") {
-            let chunks = n / 8;
-            for k in 0..chunks {
-                let mut qs = [CellPose {
-                    px: 0.0,
-                    py: 0.0,
-                    c: 0.0,
-                    s: 0.0,
-                }; 8];
-                for (l, q) in qs.iter_mut().enumerate() {
-                    *q = self.cell_pose(&poses[8 * k + l]);
+            // Two groups of 8 particles per pass over the beams: two independent gather and
+            // accumulate chains hide the gather latency. The remainder goes 8 at a time.
+            let mut qs = [CellPose {
+                px: 0.0,
+                py: 0.0,
+                c: 0.0,
+                s: 0.0,
+            }; 32];
+            while n - done >= 16 {
+                for (l, q) in qs.iter_mut().take(16).enumerate() {
+                    *q = self.cell_pose(&poses[done + l]);
                 }
                 // SAFETY: AVX2 was detected at run time just above; indices are clamped into
                 // the padded table inside the kernel.
-                unsafe { self.sum8_avx2(ex, ey, &qs, &mut out[8 * k..8 * k + 8]) };
+                unsafe { self.sum_avx2::<2>(ex, ey, &qs[..16], &mut out[done..done + 16]) };
+                done += 16;
             }
-            done = chunks * 8;
+            while n - done >= 8 {
+                for (l, q) in qs.iter_mut().take(8).enumerate() {
+                    *q = self.cell_pose(&poses[done + l]);
+                }
+                // SAFETY: as above.
+                unsafe { self.sum_avx2::<1>(ex, ey, &qs[..8], &mut out[done..done + 8]) };
+                done += 8;
+            }
         }
         #[cfg(not(target_arch = "x86_64"))]
         let _ = use_avx2;
@@ -107,48 +116,60 @@ impl LfTable {
         }
     }
 
+    /// `G` groups of 8 particles (`qs.len() == out.len() == 8 G`), lanes = particles.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn sum8_avx2(&self, ex: &[f32], ey: &[f32], qs: &[CellPose; 8], out: &mut [f32]) {
+    unsafe fn sum_avx2<const G: usize>(
+        &self,
+        ex: &[f32],
+        ey: &[f32],
+        qs: &[CellPose],
+        out: &mut [f32],
+    ) {
         use std::arch::x86_64::*;
-        let lane = |f: fn(&CellPose) -> f32| {
-            let a: [f32; 8] = std::array::from_fn(|l| f(&qs[l]));
+        let load = |g: usize, f: fn(&CellPose) -> f32| {
+            let a: [f32; 8] = std::array::from_fn(|l| f(&qs[8 * g + l]));
             // SAFETY: `a` is 8 f32, an unaligned load reads exactly it.
             unsafe { _mm256_loadu_ps(a.as_ptr()) }
         };
-        let px = lane(|q| q.px);
-        let py = lane(|q| q.py);
-        let c = lane(|q| q.c);
-        let s = lane(|q| q.s);
+        let px: [__m256; G] = std::array::from_fn(|g| load(g, |q| q.px));
+        let py: [__m256; G] = std::array::from_fn(|g| load(g, |q| q.py));
+        let c: [__m256; G] = std::array::from_fn(|g| load(g, |q| q.c));
+        let s: [__m256; G] = std::array::from_fn(|g| load(g, |q| q.s));
         let zero = _mm256_setzero_ps();
         let max_x = _mm256_set1_ps(self.max_ix);
         let max_y = _mm256_set1_ps(self.max_iy);
         let stride = _mm256_set1_epi32(self.stride as i32);
         let base = self.values.as_ptr();
-        let mut acc = _mm256_setzero_ps();
+        let mut acc = [_mm256_setzero_ps(); G];
         for (&x, &y) in ex.iter().zip(ey) {
             let bx = _mm256_set1_ps(x);
             let by = _mm256_set1_ps(y);
-            // Same operation order as `lookup`: (p + c*x) - s*y and (p + s*x) + c*y.
-            let gx = _mm256_sub_ps(
-                _mm256_add_ps(px, _mm256_mul_ps(c, bx)),
-                _mm256_mul_ps(s, by),
-            );
-            let gy = _mm256_add_ps(
-                _mm256_add_ps(py, _mm256_mul_ps(s, bx)),
-                _mm256_mul_ps(c, by),
-            );
-            // max(g, 0) returns 0 for a NaN g, like f32::max.
-            let gx = _mm256_min_ps(_mm256_max_ps(gx, zero), max_x);
-            let gy = _mm256_min_ps(_mm256_max_ps(gy, zero), max_y);
-            let ix = _mm256_cvttps_epi32(gx);
-            let iy = _mm256_cvttps_epi32(gy);
-            let idx = _mm256_add_epi32(_mm256_mullo_epi32(iy, stride), ix);
-            // SAFETY: every index is in [0, values.len()) by the clamp above.
-            let v = unsafe { _mm256_i32gather_ps::<4>(base, idx) };
-            acc = _mm256_add_ps(acc, v);
+            for g in 0..G {
+                // Same operation order as `lookup`: (p + c*x) - s*y and (p + s*x) + c*y.
+                let gx = _mm256_sub_ps(
+                    _mm256_add_ps(px[g], _mm256_mul_ps(c[g], bx)),
+                    _mm256_mul_ps(s[g], by),
+                );
+                let gy = _mm256_add_ps(
+                    _mm256_add_ps(py[g], _mm256_mul_ps(s[g], bx)),
+                    _mm256_mul_ps(c[g], by),
+                );
+                // max(g, 0) returns 0 for a NaN g, like f32::max.
+                let gx = _mm256_min_ps(_mm256_max_ps(gx, zero), max_x);
+                let gy = _mm256_min_ps(_mm256_max_ps(gy, zero), max_y);
+                let idx = _mm256_add_epi32(
+                    _mm256_mullo_epi32(_mm256_cvttps_epi32(gy), stride),
+                    _mm256_cvttps_epi32(gx),
+                );
+                // SAFETY: every index is in [0, values.len()) by the clamp above.
+                let v = unsafe { _mm256_i32gather_ps::<4>(base, idx) };
+                acc[g] = _mm256_add_ps(acc[g], v);
+            }
         }
-        // SAFETY: `out` has at least 8 elements (the caller passes an 8-slice).
-        unsafe { _mm256_storeu_ps(out.as_mut_ptr(), acc) };
+        for g in 0..G {
+            // SAFETY: `out` has 8 G elements.
+            unsafe { _mm256_storeu_ps(out.as_mut_ptr().add(8 * g), acc[g]) };
+        }
     }
 }
