@@ -211,11 +211,12 @@ impl Belief {
         let floor_cell = eps / n;
         self.weights.clear();
         let (mut z, mut prior_sum) = (0.0f64, 0.0f64);
+        let keep_prior = 1.0 - eps;
         for &c in &self.active {
             let c = c as usize;
             lookup.cell_likelihoods(c, &mut self.lik);
-            for (j, &l) in self.lik.iter().enumerate() {
-                let prior = self.values[c * t + j] as f64 * (1.0 - eps) + floor_cell;
+            for (&v, &l) in self.values[c * t..(c + 1) * t].iter().zip(&self.lik) {
+                let prior = v as f64 * keep_prior + floor_cell;
                 let w = prior * l;
                 self.weights.push(w);
                 z += w;
@@ -227,6 +228,9 @@ impl Belief {
             let stride = cfg.floor_sweep_stride;
             let phase = self.sweep_phase;
             self.sweep_phase = (phase + 1) % stride;
+            // The final total only grows, so a swept cell below the cut computed from the live
+            // cells alone is certainly pruned: count it, do not keep it.
+            let surely_pruned = cfg.prune_below / n * z;
             for c in 0..layout.xy_count() {
                 if self.live[c] != 0 {
                     continue;
@@ -234,7 +238,9 @@ impl Belief {
                 let j0 = (phase + stride - (c * t) % stride) % stride;
                 for j in (j0..t).step_by(stride) {
                     let w = floor_cell * lookup.likelihood(c, j);
-                    self.swept.push(((c * t + j) as u32, w));
+                    if w >= surely_pruned {
+                        self.swept.push(((c * t + j) as u32, w));
+                    }
                     z += w;
                     prior_sum += floor_cell;
                 }
@@ -295,7 +301,7 @@ impl Belief {
         next_active.sort_unstable();
         self.active = next_active;
         Ok(CorrectionReport {
-            evidence: z / prior_sum,
+            evidence: z / prior_sum * lookup.log_scale().exp(),
             reactivated,
             above_floor,
         })

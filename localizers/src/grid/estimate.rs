@@ -6,6 +6,40 @@ use crate::core::pose::{Pose2, normalize_angle};
 
 use super::layout::{GridLayout, NO_CELL};
 
+/// Sum of a row with eight independent lanes (so it vectorizes), in f32: a heading row has at
+/// most a few hundred entries, far from f32's precision limits.
+#[inline]
+fn row_sum(r: &[f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    let mut chunks = r.chunks_exact(8);
+    for q in &mut chunks {
+        for (a, v) in acc.iter_mut().zip(q) {
+            *a += v;
+        }
+    }
+    acc.iter().sum::<f32>() + chunks.remainder().iter().sum::<f32>()
+}
+
+/// Dot product of a row with a per-bin table, eight lanes, f32.
+#[inline]
+fn row_dot(r: &[f32], v: &[f32]) -> f32 {
+    let mut acc = [0.0f32; 8];
+    let mut rc = r.chunks_exact(8);
+    let mut vc = v.chunks_exact(8);
+    for (q, w) in (&mut rc).zip(&mut vc) {
+        for ((a, x), y) in acc.iter_mut().zip(q).zip(w) {
+            *a += x * y;
+        }
+    }
+    let tail: f32 = rc
+        .remainder()
+        .iter()
+        .zip(vc.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    acc.iter().sum::<f32>() + tail
+}
+
 /// The (x, y) marginal on the dense grid (`layout.width x layout.height`, row-major, bottom
 /// row first): the belief summed over heading; cells without state are 0.
 pub(crate) fn marginal_xy(layout: &GridLayout, belief: &[f32], active: &[u32]) -> Vec<f32> {
@@ -14,8 +48,7 @@ pub(crate) fn marginal_xy(layout: &GridLayout, belief: &[f32], active: &[u32]) -
     for &c in active {
         let c = c as usize;
         let (ix, iy) = layout.cells[c];
-        let m: f64 = belief[c * t..(c + 1) * t].iter().map(|&v| v as f64).sum();
-        out[iy as usize * layout.width + ix as usize] = m as f32;
+        out[iy as usize * layout.width + ix as usize] = row_sum(&belief[c * t..(c + 1) * t]);
     }
     out
 }
@@ -108,50 +141,49 @@ pub(crate) fn dominant_mode(
         debug_assert_ne!(c, NO_CELL);
         c as usize
     };
+    // Per-bin tables so the per-cell sums are dot products over the heading row.
+    let sin: Vec<f32> = (0..t).map(|j| layout.bin_angle(j).sin() as f32).collect();
+    let cos: Vec<f32> = (0..t).map(|j| layout.bin_angle(j).cos() as f32).collect();
+    let row = |c: usize| &belief[c * t..(c + 1) * t];
+    let dot = |r: &[f32], v: &[f32]| row_dot(r, v) as f64;
     let (mut sw, mut sx, mut sy, mut ss, mut sc) = (0.0f64, 0.0, 0.0, 0.0, 0.0);
     for &d in &core {
         let c = cell_of(d);
         let (x, y) = layout.centre(c);
-        for j in 0..t {
-            let m = belief[c * t + j] as f64;
-            if m == 0.0 {
-                continue;
-            }
-            let th = layout.bin_angle(j);
-            sw += m;
-            sx += m * x;
-            sy += m * y;
-            ss += m * th.sin();
-            sc += m * th.cos();
-        }
+        let m = marginal[d] as f64;
+        sw += m;
+        sx += m * x;
+        sy += m * y;
+        ss += dot(row(c), &sin);
+        sc += dot(row(c), &cos);
     }
     if sw <= 0.0 {
         return None;
     }
     let mean = Pose2::new(sx / sw, sy / sw, ss.atan2(sc));
+    let dth: Vec<f32> = (0..t)
+        .map(|j| normalize_angle(layout.bin_angle(j) - mean.theta) as f32)
+        .collect();
+    let dth2: Vec<f32> = dth.iter().map(|v| v * v).collect();
     let mut cov = [[0.0f64; 3]; 3];
     let mut bw = 0.0f64;
     for &d in &basin {
         let c = cell_of(d);
         let (x, y) = layout.centre(c);
-        for j in 0..t {
-            let m = belief[c * t + j] as f64;
-            if m == 0.0 {
-                continue;
-            }
-            bw += m;
-            let e = [
-                x - mean.x,
-                y - mean.y,
-                normalize_angle(layout.bin_angle(j) - mean.theta),
-            ];
-            for (a, row) in cov.iter_mut().enumerate() {
-                for (b, v) in row.iter_mut().enumerate() {
-                    *v += m * e[a] * e[b];
-                }
-            }
-        }
+        let m = marginal[d] as f64;
+        let (ex, ey) = (x - mean.x, y - mean.y);
+        let m_th = dot(row(c), &dth);
+        bw += m;
+        cov[0][0] += m * ex * ex;
+        cov[0][1] += m * ex * ey;
+        cov[1][1] += m * ey * ey;
+        cov[0][2] += ex * m_th;
+        cov[1][2] += ey * m_th;
+        cov[2][2] += dot(row(c), &dth2);
     }
+    cov[1][0] = cov[0][1];
+    cov[2][0] = cov[0][2];
+    cov[2][1] = cov[1][2];
     let within = [
         layout.resolution * layout.resolution / 12.0,
         layout.resolution * layout.resolution / 12.0,

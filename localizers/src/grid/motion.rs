@@ -12,7 +12,7 @@ use crate::core::error::LocalizerError;
 use crate::core::pose::{OdometryControl, normalize_angle};
 
 use super::config::GridConfig;
-use super::layout::GridLayout;
+use super::layout::{GridLayout, NO_CELL};
 
 /// Standard deviations of the prediction kernel: planar (metres) and heading (radians).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,39 +74,90 @@ pub(crate) fn kernel_1d(shift: f64, sigma: f64, k: f64) -> Vec<(i32, f32)> {
         .collect()
 }
 
+/// Per-heading 1D kernels along one axis, laid out for whole-row operations: offset
+/// `lo + k` carries weight `w[k * bins + j]` for source heading bin `j` (0 where that bin's
+/// kernel does not reach), so one offset is one multiply-add over a contiguous row.
+#[derive(Debug, Clone, Default)]
+struct AxisKernel {
+    lo: i32,
+    n: usize,
+    w: Vec<f32>,
+}
+
+impl AxisKernel {
+    /// The kernels for per-bin shifts `shifts` (cells) with `sigma` cells, cut at `k`.
+    fn build(&mut self, shifts: &[f64], sigma: f64, k: f64) {
+        let bins = shifts.len();
+        let per: Vec<Vec<(i32, f32)>> = shifts.iter().map(|&s| kernel_1d(s, sigma, k)).collect();
+        let lo = per.iter().flatten().map(|(o, _)| *o).min().unwrap_or(0);
+        let hi = per.iter().flatten().map(|(o, _)| *o).max().unwrap_or(0);
+        self.lo = lo;
+        self.n = (hi - lo + 1) as usize;
+        self.w.clear();
+        self.w.resize(self.n * bins, 0.0);
+        for (j, ker) in per.iter().enumerate() {
+            for &(o, w) in ker {
+                self.w[(o - lo) as usize * bins + j] = w;
+            }
+        }
+    }
+}
+
+/// `dst[j] += src[j] * w[j]` over a row (auto-vectorized).
+#[inline]
+fn madd_row(dst: &mut [f32], src: &[f32], w: &[f32]) {
+    for ((d, s), w) in dst.iter_mut().zip(src).zip(w) {
+        *d += s * w;
+    }
+}
+
 /// Scratch and kernels of the prediction, kept between updates so a step allocates nothing.
+///
+/// The 3D kernel is separable: an x pass and a y pass (each with per-heading kernels, since
+/// the displacement depends on the source heading) into dense scratch rows, then one circular
+/// heading convolution shared by every cell. Each pass is a multiply-add of whole
+/// `yaw_bins`-long rows, and only rows that hold mass are visited (selective updating), so
+/// the cost is about (x taps + y taps + heading taps) x bins per live cell instead of their
+/// product. The dense scratch (2 x width x height x bins f32) lets mass cross a wall cell on
+/// the x pass and land in free space on the y pass, exactly as the direct 3D scatter would.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Predictor {
-    /// Belief after the (x, y) scatter, before the heading convolution; all zero between
-    /// predictions.
-    scattered: Vec<f32>,
-    /// Per (x, y) cell: 1 when it received mass this prediction.
-    touched: Vec<u8>,
-    /// The cells that received mass, in first-touch order.
-    touched_list: Vec<u32>,
-    /// Per source heading bin, the (dx, dy, weight) entries of its planar kernel.
-    xy_kernel: Vec<(i32, i32, f32)>,
-    /// `xy_kernel[xy_start[j]..xy_start[j + 1]]` belongs to bin `j`.
-    xy_start: Vec<usize>,
+    /// After the x pass, dense rows `(iy * width + ix) * bins`; zero between predictions.
+    after_x: Vec<f32>,
+    /// After the y pass; zero between predictions.
+    after_y: Vec<f32>,
+    /// Per dense (x, y) cell: 1 when its `after_x` / `after_y` row is listed.
+    mark_x: Vec<u8>,
+    mark_y: Vec<u8>,
+    /// Dense rows holding mass after each pass.
+    rows_x: Vec<u32>,
+    rows_y: Vec<u32>,
+    kx: AxisKernel,
+    ky: AxisKernel,
+    shifts: Vec<f64>,
 }
 
 impl Predictor {
     /// Scratch for a grid of `layout`'s size.
     pub fn new(layout: &GridLayout) -> Self {
+        let dense = layout.width * layout.height;
         Self {
-            scattered: vec![0.0; layout.pose_count()],
-            touched: vec![0; layout.xy_count()],
+            after_x: vec![0.0; dense * layout.yaw_bins],
+            after_y: vec![0.0; dense * layout.yaw_bins],
+            mark_x: vec![0; dense],
+            mark_y: vec![0; dense],
             ..Self::default()
         }
     }
 
     /// Heap bytes held by the scratch.
     pub fn memory_bytes(&self) -> usize {
-        self.scattered.capacity() * 4
-            + self.touched.capacity()
-            + self.touched_list.capacity() * 4
-            + self.xy_kernel.capacity() * std::mem::size_of::<(i32, i32, f32)>()
-            + self.xy_start.capacity() * std::mem::size_of::<usize>()
+        (self.after_x.capacity() + self.after_y.capacity()) * 4
+            + self.mark_x.capacity()
+            + self.mark_y.capacity()
+            + (self.rows_x.capacity() + self.rows_y.capacity()) * 4
+            + (self.kx.w.capacity() + self.ky.w.capacity()) * 4
+            + self.shifts.capacity() * 8
     }
 
     /// Moves `belief` by control `u`. Only the (x, y) cells in `active` are read; on return
@@ -123,103 +174,126 @@ impl Predictor {
         next_active: &mut Vec<u32>,
     ) -> Result<KernelSigmas, LocalizerError> {
         let sig = kernel_sigmas(u, cfg);
-        let t_bins = layout.yaw_bins;
+        let t = layout.yaw_bins;
+        let (w, h) = (layout.width as i64, layout.height as i64);
         let res = layout.resolution;
         let k = cfg.kernel_sigmas;
 
-        // Planar kernels, one per source heading (the displacement depends on it).
-        self.xy_kernel.clear();
-        self.xy_start.clear();
-        for j in 0..t_bins {
-            self.xy_start.push(self.xy_kernel.len());
-            let heading = layout.bin_angle(j) + u.rot1;
-            let kx = kernel_1d(u.trans * heading.cos() / res, sig.xy / res, k);
-            let ky = kernel_1d(u.trans * heading.sin() / res, sig.xy / res, k);
-            for &(dy, wy) in &ky {
-                for &(dx, wx) in &kx {
-                    self.xy_kernel.push((dx, dy, wx * wy));
-                }
-            }
-        }
-        self.xy_start.push(self.xy_kernel.len());
+        // Planar kernels per source heading (the displacement depends on it).
+        self.shifts.clear();
+        self.shifts
+            .extend((0..t).map(|j| u.trans * (layout.bin_angle(j) + u.rot1).cos() / res));
+        self.kx.build(&self.shifts, sig.xy / res, k);
+        self.shifts.clear();
+        self.shifts
+            .extend((0..t).map(|j| u.trans * (layout.bin_angle(j) + u.rot1).sin() / res));
+        self.ky.build(&self.shifts, sig.xy / res, k);
 
         // One heading kernel for all cells, folded onto the circle.
         let dtheta = layout.yaw_resolution;
-        let mut yaw_w = vec![0.0f32; t_bins];
-        for (o, w) in kernel_1d((u.rot1 + u.rot2) / dtheta, sig.yaw / dtheta, k) {
-            yaw_w[o.rem_euclid(t_bins as i32) as usize] += w;
+        let mut yaw_w = vec![0.0f32; t];
+        for (o, wt) in kernel_1d((u.rot1 + u.rot2) / dtheta, sig.yaw / dtheta, k) {
+            yaw_w[o.rem_euclid(t as i32) as usize] += wt;
         }
-        let yaw_kernel: Vec<(usize, f32)> = yaw_w
-            .iter()
-            .enumerate()
-            .filter(|(_, w)| **w > 0.0)
-            .map(|(o, w)| (o, *w))
-            .collect();
 
-        // (x, y) scatter, keeping each source's heading bin.
-        for &c in active.iter() {
+        // x pass: live rows of the belief into dense rows.
+        for &c in active {
             let c = c as usize;
             let (ix, iy) = layout.cells[c];
-            let src = &belief[c * t_bins..(c + 1) * t_bins];
-            for (j, &m) in src.iter().enumerate() {
-                if m == 0.0 {
-                    continue; // selective updating
+            let row = iy as i64 * w + ix as i64;
+            let src = &belief[c * t..(c + 1) * t];
+            for kk in 0..self.kx.n {
+                let ox = self.kx.lo as i64 + kk as i64;
+                if !(0..w).contains(&(ix as i64 + ox)) {
+                    continue; // off the map: the mass is dropped
                 }
-                for &(dx, dy, w) in &self.xy_kernel[self.xy_start[j]..self.xy_start[j + 1]] {
-                    let Some(d) =
-                        layout.cell_at_index(ix as i64 + dx as i64, iy as i64 + dy as i64)
-                    else {
-                        continue;
-                    };
-                    self.scattered[d * t_bins + j] += m * w;
-                    if self.touched[d] == 0 {
-                        self.touched[d] = 1;
-                        self.touched_list.push(d as u32);
-                    }
+                let dst_row = (row + ox) as usize;
+                madd_row(
+                    &mut self.after_x[dst_row * t..(dst_row + 1) * t],
+                    src,
+                    &self.kx.w[kk * t..(kk + 1) * t],
+                );
+                if self.mark_x[dst_row] == 0 {
+                    self.mark_x[dst_row] = 1;
+                    self.rows_x.push(dst_row as u32);
                 }
             }
         }
-        for &c in active.iter() {
+        for &c in active {
             let c = c as usize;
-            belief[c * t_bins..(c + 1) * t_bins].fill(0.0);
+            belief[c * t..(c + 1) * t].fill(0.0);
         }
 
-        // Heading convolution into the belief, and the new live set.
-        self.touched_list.sort_unstable();
-        let mut total = 0.0f64;
-        for &d in &self.touched_list {
-            let d = d as usize;
-            self.touched[d] = 0;
-            let row = d * t_bins;
-            for j in 0..t_bins {
-                let v = self.scattered[row + j];
-                if v == 0.0 {
+        // y pass.
+        for &r in &self.rows_x {
+            let r = r as usize;
+            self.mark_x[r] = 0;
+            let y = (r / layout.width) as i64;
+            let src = &mut self.after_x[r * t..(r + 1) * t];
+            for kk in 0..self.ky.n {
+                let oy = self.ky.lo as i64 + kk as i64;
+                if !(0..h).contains(&(y + oy)) {
                     continue;
                 }
-                self.scattered[row + j] = 0.0;
-                for &(o, w) in &yaw_kernel {
-                    let jj = j + o;
-                    let jj = if jj >= t_bins { jj - t_bins } else { jj };
-                    belief[row + jj] += v * w;
+                let dst_row = (r as i64 + oy * w) as usize;
+                madd_row(
+                    &mut self.after_y[dst_row * t..(dst_row + 1) * t],
+                    src,
+                    &self.ky.w[kk * t..(kk + 1) * t],
+                );
+                if self.mark_y[dst_row] == 0 {
+                    self.mark_y[dst_row] = 1;
+                    self.rows_y.push(dst_row as u32);
                 }
             }
-            total += belief[row..row + t_bins]
-                .iter()
-                .map(|&v| v as f64)
-                .sum::<f64>();
+            src.fill(0.0);
         }
+        self.rows_x.clear();
+
+        // Heading convolution into the free cells' rows; the new live set.
+        self.rows_y.sort_unstable();
         next_active.clear();
-        next_active.extend_from_slice(&self.touched_list);
-        self.touched_list.clear();
+        let mut total = 0.0f64;
+        for &r in &self.rows_y {
+            let r = r as usize;
+            self.mark_y[r] = 0;
+            let src = &mut self.after_y[r * t..(r + 1) * t];
+            let c = layout.index[r];
+            if c == NO_CELL {
+                src.fill(0.0); // a wall or outside the map: the robot is not there
+                continue;
+            }
+            let c = c as usize;
+            let out = &mut belief[c * t..(c + 1) * t];
+            for (o, &wt) in yaw_w.iter().enumerate() {
+                if wt == 0.0 {
+                    continue;
+                }
+                // out[(j + o) mod t] += wt * src[j], as two contiguous runs.
+                for (d, s) in out[o..].iter_mut().zip(&src[..t - o]) {
+                    *d += wt * s;
+                }
+                for (d, s) in out[..o].iter_mut().zip(&src[t - o..]) {
+                    *d += wt * s;
+                }
+            }
+            src.fill(0.0);
+            let mass: f64 = out.iter().map(|&v| v as f64).sum();
+            if mass > 0.0 {
+                total += mass;
+                next_active.push(c as u32);
+            }
+        }
+        self.rows_y.clear();
         if !(total > 0.0 && total.is_finite()) {
             return Err(LocalizerError::Diverged(format!(
                 "grid prediction left no mass in free space (total {total})"
             )));
         }
         let scale = (1.0 / total) as f32;
-        for &d in next_active.iter() {
-            let d = d as usize;
-            for v in &mut belief[d * t_bins..(d + 1) * t_bins] {
+        for &c in next_active.iter() {
+            let c = c as usize;
+            for v in &mut belief[c * t..(c + 1) * t] {
                 *v *= scale;
             }
         }

@@ -52,6 +52,8 @@ pub(crate) struct LikelihoodLookup {
     beams: usize,
     /// The effective sigma of the last prepared scan, metres.
     sigma: f64,
+    /// ln of the factor the table's normalization took out of a pose cell's likelihood.
+    log_scale: f64,
 }
 
 /// What `prepare` made of a scan.
@@ -100,6 +102,7 @@ impl LikelihoodLookup {
             table: [0.0; CODES],
             beams: 0,
             sigma: cfg.sigma_hit,
+            log_scale: 0.0,
         };
         s.repad(2);
         s
@@ -219,40 +222,58 @@ impl LikelihoodLookup {
             }
         }
         self.sigma = cfg.effective_sigma_hit();
+        // Stored divided by the largest value (distance 0), so every factor is in (0, 1] and
+        // four of them multiply safely in f32; `log_scale` restores the evidence.
         let denom = 2.0 * self.sigma * self.sigma;
+        let top = cfg.z_hit + z_rand;
         for code in 0..CODES {
             let d = code as f64 / 255.0 * self.max_dist;
-            self.table[code] = (cfg.z_hit * (-d * d / denom).exp() + z_rand) as f32;
+            self.table[code] = ((cfg.z_hit * (-d * d / denom).exp() + z_rand) / top) as f32;
         }
+        self.log_scale = used.len() as f64 * top.ln();
         Ok(PreparedScan { beams: used.len() })
     }
 
-    /// Likelihood p(z | cell c, bin j) of the prepared scan for every bin of (x, y) cell `c`,
-    /// written to `out[j]` (f64: a product of many small factors).
+    /// ln of the constant factor by which [`Self::likelihood`] is scaled down from
+    /// p(z | x, m) (it cancels in the normalization; the evidence needs it back).
+    pub fn log_scale(&self) -> f64 {
+        self.log_scale
+    }
+
+    /// The scaled likelihood of beams `deltas` at padded base index `base`: products of four
+    /// factors in f32 (each >= the smallest normalized factor, so no underflow), chained in
+    /// f64.
+    #[inline]
+    fn product(&self, base: usize, deltas: &[i32]) -> f64 {
+        let codes = &self.codes;
+        let at = |d: i32| self.table[codes[(base as isize + d as isize) as usize] as usize];
+        let mut p = 1.0f64;
+        let mut chunks = deltas.chunks_exact(4);
+        for q in &mut chunks {
+            p *= (at(q[0]) * at(q[1]) * (at(q[2]) * at(q[3]))) as f64;
+        }
+        for &d in chunks.remainder() {
+            p *= at(d) as f64;
+        }
+        p
+    }
+
+    /// Scaled likelihood (see [`Self::log_scale`]) of the prepared scan for every bin of (x, y)
+    /// cell `c`, written to `out[j]`.
     #[inline]
     pub fn cell_likelihoods(&self, c: usize, out: &mut [f64]) {
-        let base = self.base[c] as i64;
+        let base = self.base[c] as usize;
         let k = self.beams;
-        for (j, o) in out.iter_mut().enumerate() {
-            let deltas = &self.deltas[j * k..(j + 1) * k];
-            let mut p = 1.0f64;
-            for &d in deltas {
-                p *= self.table[self.codes[(base + d as i64) as usize] as usize] as f64;
-            }
-            *o = p;
+        for (o, deltas) in out.iter_mut().zip(self.deltas.chunks_exact(k)) {
+            *o = self.product(base, deltas);
         }
     }
 
-    /// Likelihood of one pose cell `(c, j)` of the prepared scan.
+    /// Scaled likelihood of one pose cell `(c, j)` of the prepared scan.
     #[inline]
     pub fn likelihood(&self, c: usize, j: usize) -> f64 {
-        let base = self.base[c] as i64;
         let k = self.beams;
-        let mut p = 1.0f64;
-        for &d in &self.deltas[j * k..(j + 1) * k] {
-            p *= self.table[self.codes[(base + d as i64) as usize] as usize] as f64;
-        }
-        p
+        self.product(self.base[c] as usize, &self.deltas[j * k..(j + 1) * k])
     }
 }
 
@@ -315,11 +336,11 @@ mod tests {
             let code_d = (d / 2.0 * 255.0).round() / 255.0 * 2.0;
             expected *= 0.5 * (-code_d * code_d / (2.0 * sigma * sigma)).exp() + 0.5 / 8.0;
         }
-        let got = lk.likelihood(c, j);
+        let got = lk.likelihood(c, j) * lk.log_scale().exp();
         assert!((got / expected - 1.0).abs() < 1e-5, "{got} vs {expected}");
         let mut all = vec![0.0; layout.yaw_bins];
         lk.cell_likelihoods(c, &mut all);
-        assert_eq!(all[j], got);
+        assert_eq!(all[j], lk.likelihood(c, j));
     }
 
     #[test]
