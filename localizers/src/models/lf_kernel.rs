@@ -117,6 +117,7 @@ impl LfTable {
     }
 
     /// `G` groups of 8 particles (`qs.len() == out.len() == 8 G`), lanes = particles.
+    #[allow(clippy::needless_range_loop)] // g indexes five parallel register arrays
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn sum_avx2<const G: usize>(
