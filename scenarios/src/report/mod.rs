@@ -1,5 +1,12 @@
 //! Reports: `summary.json`, the terminal scorecard, CSV and TUM files, compare.
 
+pub mod compare;
+pub mod files;
+pub mod merge;
+pub mod scorecard;
 pub mod summary;
 
 pub use summary::{Aggregate, SCHEMA_VERSION, Summary, aggregate};
+pub use compare::{Comparison, Tolerances, compare};
+pub use merge::merge;
+pub use scorecard::scorecard;

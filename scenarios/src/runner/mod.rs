@@ -2,7 +2,16 @@
 //! score, and report through events.
 
 pub mod evaluate;
+pub mod events;
+pub mod execute;
+pub mod follow;
+pub mod partition;
 pub mod result;
+pub mod simulate;
 
 pub use evaluate::{Replay, region_masses, replay};
 pub use result::{RunKey, RunResult};
+pub use simulate::{Prepared, SimError, prepare, simulate};
+pub use events::{ProgressReporter, Reporter, RunnerEvent, Silent};
+pub use execute::{Meta, RunError, RunOptions, config_digest, run, run_dir};
+pub use partition::Partition;

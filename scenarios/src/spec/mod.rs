@@ -1,7 +1,10 @@
 //! Scenario files: the format, its validation, sweeps and the built-in suite.
 
+pub mod builtin;
 pub mod error;
+pub mod load;
 pub mod scenario;
+pub mod sweep;
 pub mod types;
 pub mod validate;
 
@@ -9,3 +12,6 @@ pub use error::{At, SpecError};
 pub use scenario::ScenarioSpec;
 pub use types::*;
 pub use validate::{FreeSpace, is_valid_label, validate_geometry, validate_values};
+pub use load::{LoadedScenario, default_localizers, load_file, load_str};
+pub use sweep::{SetArg, apply_set, expand_file_sweeps, parse_set};
+pub use builtin::{BUILTIN, builtin, builtin_suite};

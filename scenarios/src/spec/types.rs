@@ -40,6 +40,10 @@ pub struct RobotSpec {
     /// A URDF file; `None` is the built-in Rusty.
     #[serde(default)]
     pub urdf: Option<PathBuf>,
+    /// Motor, tyre and encoder parameters (the robots crate's `DriveConfig`); its `odometry`
+    /// part is replaced by the scenario's `odometry` block.
+    #[serde(default)]
+    pub drive: Option<robots::DriveConfig>,
 }
 
 /// Odometry calibration error: what the encoders' integration believes about the wheels,

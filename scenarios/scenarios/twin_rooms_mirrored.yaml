@@ -1,0 +1,22 @@
+# Twin rooms with the initial particles seeded in exactly mirrored pairs about x = 6: every
+# hypothesis in room A has its twin in room C from the first step.
+name: twin_rooms_mirrored
+description: twin rooms, initial particles in mirrored pairs about x = 6
+trials: 3
+duration_s: 40
+lidar: {noise: {sigma_hit: 0.01}}
+start: {x: 0.8, y: 6.2, yaw_deg: 0}
+route:
+  waypoints: [[3.1, 6.2], [3.1, 7.1], [1.95, 6.3], [1.95, 4.75], [3.75, 4.75], [6.0, 4.75]]
+  max_speed_mps: 0.4
+task:
+  type: global
+  seeding: {mirrored_pairs: {axis_x: 6.0, particles: 2000}}
+regions:
+  - {name: room_a, rect: [0.0, 5.5, 4.0, 9.0]}
+  - {name: room_c, rect: [8.0, 5.5, 12.0, 9.0]}
+localizers:
+  - name: mcl
+    spec: {type: mcl, max_particles: 2000}
+  - name: amcl
+    spec: {type: amcl, max_particles: 2000, min_particles: 300}

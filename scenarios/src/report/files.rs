@@ -1,0 +1,124 @@
+//! Files of a results directory, all written atomically (a temp file in the same directory,
+//! then a rename), so an interrupted run never leaves a half-written file that looks done.
+
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::Path;
+
+use crate::scoring::{LocalizedCriterion, StepRecord};
+
+/// Writes `contents` to `path` atomically, creating parent directories.
+pub fn write_atomic(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("out");
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(contents)?;
+        f.sync_all()?;
+    }
+    std::fs::rename(&tmp, path)
+}
+
+fn quat_z(yaw: f64) -> (f64, f64) {
+    ((yaw / 2.0).sin(), (yaw / 2.0).cos())
+}
+
+/// TUM trajectory lines `t x y z qx qy qz qw` (what `evo_ape tum truth.tum estimate.tum`
+/// reads): the truth of every step, and the estimate of every step that had one.
+pub fn tum(steps: &[StepRecord]) -> (String, String) {
+    let mut truth = String::new();
+    let mut est = String::new();
+    for s in steps {
+        let p = s.true_pose;
+        let (qz, qw) = quat_z(p.theta);
+        let _ = writeln!(truth, "{:.6} {:.6} {:.6} 0 0 0 {:.9} {:.9}", s.t, p.x, p.y, qz, qw);
+        if let Some(e) = s.estimate {
+            let (qz, qw) = quat_z(e.theta);
+            let _ = writeln!(est, "{:.6} {:.6} {:.6} 0 0 0 {:.9} {:.9}", s.t, e.x, e.y, qz, qw);
+        }
+    }
+    (truth, est)
+}
+
+/// The per-step CSV time series of a run.
+pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion) -> String {
+    let mut out = String::from(
+        "t_s,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,pos_err_m,heading_err_deg,mass,localized,p_inject,lost_signal,particles,update_ms\n",
+    );
+    let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.6}"));
+    for s in steps {
+        let _ = writeln!(
+            out,
+            "{:.3},{:.6},{:.6},{:.6},{},{},{},{},{},{:.4},{},{},{},{},{:.4}",
+            s.t,
+            s.true_pose.x,
+            s.true_pose.y,
+            s.true_pose.theta,
+            opt(s.estimate.map(|e| e.x)),
+            opt(s.estimate.map(|e| e.y)),
+            opt(s.estimate.map(|e| e.theta)),
+            opt(s.position_error()),
+            opt(s.heading_error().map(f64::to_degrees)),
+            s.mass,
+            u8::from(c.is_localized(s)),
+            opt(s.p_inject),
+            u8::from(s.lost_signal),
+            s.particle_count,
+            s.update_ms
+        );
+    }
+    out
+}
+
+/// `git rev-parse HEAD` in the current directory, or "unknown".
+pub fn git_revision() -> String {
+    std::process::Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .and_then(|o| String::from_utf8(o.stdout).ok())
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "unknown".into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use localizers::Pose2;
+
+    #[test]
+    fn tum_quaternion_of_a_quarter_turn() {
+        let s = StepRecord {
+            t: 1.5,
+            true_pose: Pose2::new(1.0, 2.0, std::f64::consts::FRAC_PI_2),
+            estimate: None,
+            mass: 0.0,
+            p_inject: None,
+            lost_signal: false,
+            update_ms: 0.0,
+            particle_count: 0,
+            region_mass: None,
+        };
+        let (truth, est) = tum(&[s]);
+        // yaw pi/2: qz = sin(pi/4) = 0.707106781, qw = cos(pi/4).
+        assert_eq!(truth, "1.500000 1.000000 2.000000 0 0 0 0.707106781 0.707106781\n");
+        assert!(est.is_empty());
+    }
+
+    #[test]
+    fn atomic_write_leaves_only_the_final_file() {
+        let dir = std::env::temp_dir().join(format!("locbench-atomic-{}", std::process::id()));
+        let p = dir.join("a/b.json");
+        write_atomic(&p, b"{}").unwrap();
+        write_atomic(&p, b"[1]").unwrap();
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "[1]");
+        let names: Vec<_> = std::fs::read_dir(dir.join("a")).unwrap().map(|e| e.unwrap().file_name()).collect();
+        assert_eq!(names.len(), 1, "{names:?}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

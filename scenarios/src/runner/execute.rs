@@ -1,0 +1,228 @@
+//! Running a set of prepared scenarios: rayon over (scenario, trial) simulations and, inside
+//! each, over its localizers replaying the one shared log. Results do not depend on the thread
+//! count or the order rayon picks: every stream is seeded from the run's key, and the summary
+//! sorts runs by key.
+
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+
+use super::evaluate::replay;
+use super::events::{Reporter, RunnerEvent};
+use super::partition::Partition;
+use super::result::{RunKey, RunResult};
+use super::simulate::{Prepared, simulate};
+use crate::report::files::{git_revision, timeseries_csv, tum, write_atomic};
+use crate::report::summary::{SCHEMA_VERSION, Summary};
+use crate::scoring::StepRecord;
+use crate::seed::{derive_seed, stable_hash};
+use crate::spec::LocalizerEntry;
+
+/// How to run.
+#[derive(Debug, Clone, Default)]
+pub struct RunOptions {
+    /// The master seed every stream derives from.
+    pub master_seed: u64,
+    /// Only this share of the simulations (`--partition hash:M/N`).
+    pub partition: Option<Partition>,
+    /// Results directory; `None` keeps everything in memory.
+    pub out_dir: Option<PathBuf>,
+    /// Reuse finished runs found in `out_dir` whose configuration digest matches.
+    pub resume: bool,
+    /// Write per-run CSV time series and TUM trajectories (with `out_dir`).
+    pub write_series: bool,
+    /// Git revision to record; `None` asks git.
+    pub git_revision: Option<String>,
+}
+
+/// Why a run could not proceed (a localizer failing is never one of these: it is scored).
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// Writing the results directory failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
+    move |source| RunError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
+/// Hash of everything a run's result depends on: the scenario variant, the localizer and the
+/// master seed (and the schema).
+pub fn config_digest(p: &Prepared, entry: &LocalizerEntry, master_seed: u64) -> String {
+    let sc = serde_json::to_string(&p.scenario).unwrap_or_default();
+    let loc = serde_json::to_string(entry).unwrap_or_default();
+    let h = stable_hash(&[&sc, &loc, &master_seed.to_string(), &SCHEMA_VERSION.to_string()]);
+    format!("{h:016x}")
+}
+
+/// The directory of one run's files.
+pub fn run_dir(out: &Path, key: &RunKey) -> PathBuf {
+    out.join("runs").join(&key.scenario).join(key.trial.to_string()).join(&key.localizer)
+}
+
+fn reuse(out: &Path, key: &RunKey, digest: &str) -> Option<RunResult> {
+    let text = std::fs::read_to_string(run_dir(out, key).join("result.json")).ok()?;
+    let r: RunResult = serde_json::from_str(&text).ok()?;
+    (r.config_digest == digest && &r.key == key).then_some(r)
+}
+
+fn write_run(out: &Path, r: &RunResult, steps: &[StepRecord], p: &Prepared, series: bool) -> Result<(), RunError> {
+    let dir = run_dir(out, &r.key);
+    if series {
+        let c = &p.scenario.spec.criterion;
+        let csv = dir.join("timeseries.csv");
+        write_atomic(&csv, timeseries_csv(steps, c).as_bytes()).map_err(io(&csv))?;
+        let (truth, est) = tum(steps);
+        let t = dir.join("truth.tum");
+        write_atomic(&t, truth.as_bytes()).map_err(io(&t))?;
+        let e = dir.join("estimate.tum");
+        write_atomic(&e, est.as_bytes()).map_err(io(&e))?;
+    }
+    // result.json last: its presence marks the run finished for resume.
+    let path = dir.join("result.json");
+    let json = serde_json::to_vec_pretty(r).unwrap_or_default();
+    write_atomic(&path, &json).map_err(io(&path))
+}
+
+/// The metadata file of a results directory.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Meta {
+    /// Schema version of the directory's JSON files.
+    pub schema_version: u32,
+    /// locbench version.
+    pub locbench_version: String,
+    /// The master seed.
+    pub master_seed: u64,
+    /// Git revision or "unknown".
+    pub git_revision: String,
+    /// Partition, if any.
+    pub partition: Option<String>,
+}
+
+/// Runs every trial of every prepared scenario in this partition, on the current rayon pool.
+pub fn run(prepared: &[Prepared], opts: &RunOptions, reporter: &dyn Reporter) -> Result<Summary, RunError> {
+    let git = opts.git_revision.clone().unwrap_or_else(git_revision);
+    let jobs: Vec<(usize, u32)> = prepared
+        .iter()
+        .enumerate()
+        .flat_map(|(i, p)| (0..p.scenario.spec.trial_count()).map(move |t| (i, t)))
+        .filter(|&(i, t)| opts.partition.is_none_or(|part| part.contains(&prepared[i].scenario.spec.name, t)))
+        .collect();
+    // Resume: which runs are already done?
+    let mut reused = Vec::new();
+    let mut todo = Vec::new();
+    let mut total_runs = 0;
+    for &(i, t) in &jobs {
+        let p = &prepared[i];
+        let mut done = Vec::new();
+        for e in p.scenario.localizers() {
+            total_runs += 1;
+            let key = RunKey { scenario: p.scenario.spec.name.clone(), trial: t, localizer: e.name.clone() };
+            if opts.resume
+                && let Some(out) = &opts.out_dir
+                && let Some(r) = reuse(out, &key, &config_digest(p, e, opts.master_seed))
+            {
+                done.push(r);
+            }
+        }
+        if done.len() == p.scenario.localizers().len() {
+            reused.extend(done);
+        } else {
+            todo.push((i, t, done));
+        }
+    }
+    reporter.on_event(&RunnerEvent::Planned { simulations: todo.len(), runs: total_runs, reused: reused.len() });
+    for r in &reused {
+        reporter.on_event(&RunnerEvent::RunFinished { result: Box::new(r.clone()), reused: true });
+    }
+    if let Some(out) = &opts.out_dir {
+        let meta = Meta {
+            schema_version: SCHEMA_VERSION,
+            locbench_version: env!("CARGO_PKG_VERSION").into(),
+            master_seed: opts.master_seed,
+            git_revision: git.clone(),
+            partition: opts.partition.map(|p| p.to_string()),
+        };
+        let path = out.join("meta.json");
+        write_atomic(&path, &serde_json::to_vec_pretty(&meta).unwrap_or_default()).map_err(io(&path))?;
+        let scenarios: Vec<_> = prepared.iter().map(|p| &p.scenario).collect();
+        let config = serde_json::json!({"master_seed": opts.master_seed, "partition": meta.partition, "scenarios": scenarios});
+        let path = out.join("config.json");
+        write_atomic(&path, &serde_json::to_vec_pretty(&config).unwrap_or_default()).map_err(io(&path))?;
+    }
+    let fresh: Vec<Result<Vec<RunResult>, RunError>> = todo
+        .par_iter()
+        .map(|(i, t, done)| run_simulation(&prepared[*i], *t, done, opts, reporter))
+        .collect();
+    let mut runs = reused;
+    for f in fresh {
+        runs.extend(f?);
+    }
+    let successes = runs.iter().filter(|r| r.success()).count();
+    reporter.on_event(&RunnerEvent::Finished { runs: runs.len(), successes });
+    let summary = Summary::from_runs(runs, opts.master_seed, git, opts.partition.map(|p| p.to_string()));
+    if let Some(out) = &opts.out_dir {
+        let path = out.join("summary.json");
+        write_atomic(&path, &serde_json::to_vec_pretty(&summary).unwrap_or_default()).map_err(io(&path))?;
+    }
+    Ok(summary)
+}
+
+/// Simulates one (scenario, trial) and replays it into each localizer not already `done`.
+fn run_simulation(
+    p: &Prepared,
+    trial: u32,
+    done: &[RunResult],
+    opts: &RunOptions,
+    reporter: &dyn Reporter,
+) -> Result<Vec<RunResult>, RunError> {
+    let s = &p.scenario.spec;
+    let sim = simulate(p, opts.master_seed, trial);
+    reporter.on_event(&RunnerEvent::Simulated {
+        scenario: s.name.clone(),
+        trial,
+        ticks: sim.as_ref().map_or(0, |l| l.ticks.len()),
+        error: sim.as_ref().err().map(|e| e.to_string()),
+    });
+    let entries: Vec<&LocalizerEntry> = p
+        .scenario
+        .localizers()
+        .iter()
+        .filter(|e| !done.iter().any(|d| d.key.localizer == e.name))
+        .collect();
+    let seed = derive_seed(opts.master_seed, &p.scenario.seed_name, trial, "localizer");
+    let results: Vec<Result<RunResult, RunError>> = entries
+        .par_iter()
+        .map(|e| {
+            let key = RunKey { scenario: s.name.clone(), trial, localizer: e.name.clone() };
+            let digest = config_digest(p, e, opts.master_seed);
+            let (steps, failure, mem, kidnap_t) = match &sim {
+                Ok(log) => {
+                    let r = replay(log, &e.spec, seed, &s.regions);
+                    (r.steps, r.failure, r.memory_bytes, log.kidnap_t)
+                }
+                Err(err) => (Vec::new(), Some(format!("simulation failed: {err}")), None, None),
+            };
+            let r = RunResult::score(key, s.task.kind, e.spec.kind(), digest, &steps, failure, mem, kidnap_t, &s.criterion);
+            if let Some(out) = &opts.out_dir {
+                write_run(out, &r, &steps, p, opts.write_series)?;
+            }
+            reporter.on_event(&RunnerEvent::RunFinished { result: Box::new(r.clone()), reused: false });
+            Ok(r)
+        })
+        .collect();
+    let mut out = done.to_vec();
+    for r in results {
+        out.push(r?);
+    }
+    Ok(out)
+}

@@ -1,0 +1,476 @@
+//! The world/robot stepping loop: simulate one (scenario, trial) into a [`SensorLog`].
+//!
+//! Per physics step (the world's `dt`, 5 ms by default): due events (doors, people, the
+//! kidnap) are applied, a scan is recorded when a scan period starts, the route follower
+//! (driven from the true pose, 50 Hz) sets the twist, then `robot.pre_step`, `world.step`,
+//! `robot.post_step`. Every random stream is seeded by [`derive_seed`] from the master seed,
+//! the scenario, the trial and a purpose: `world` (people), `lidar` (noise), `route`
+//! (random tour and start), `kidnap` (time and target), `init` (initial belief).
+
+use std::sync::Arc;
+
+use localizers::{CellState, Initialization, OccupancyGrid, Pose2 as LPose, SensorMount};
+use rand::{RngExt, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use robots::{DriveConfig, Robot, RobotModel, UrdfOptions};
+use world::people::{Behaviour, CrowdSpec as WorldCrowd, NavGrid, PersonId, PersonSpec};
+use world::{MapSpec, Pose2, World, WorldConfig};
+
+use super::follow::{FollowerConfig, PurePursuit};
+use crate::log::{LogEvent, SensorLog, StartBelief, Tick};
+use crate::seed::derive_seed;
+use crate::spec::error::{At, SpecError, invalid};
+use crate::spec::load::LoadedScenario;
+use crate::spec::validate::{DEFAULT_MIN_KIDNAP_DISTANCE_M, FreeSpace, validate_geometry};
+use crate::spec::{MapSource, Seeding, TaskKind};
+
+/// Control rate of the route follower, Hz.
+const CONTROL_HZ: f64 = 50.0;
+/// Stop distance of the follower: free space needed ahead of the footprint, metres.
+const STOP_DISTANCE_M: f64 = 0.25;
+/// Extra clearance around the footprint for random starts, goals and kidnap targets, metres.
+const PLACEMENT_MARGIN_M: f64 = 0.1;
+
+/// Why a simulation could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    /// The world refused something (an event's door, a person's start...).
+    #[error("world: {0}")]
+    World(#[from] world::WorldError),
+    /// The robot refused something.
+    #[error("robot: {0}")]
+    Robot(#[from] robots::RobotError),
+    /// No valid placement or plan was found.
+    #[error("{0}")]
+    Setup(String),
+}
+
+/// What every trial of a scenario shares: the map and the robot, loaded and checked once.
+#[derive(Debug, Clone)]
+pub struct Prepared {
+    /// The scenario.
+    pub scenario: LoadedScenario,
+    /// The world map with the scenario's friction zones added.
+    pub map: MapSpec,
+    /// The robot.
+    pub model: RobotModel,
+    /// The drive, with the scenario's odometry calibration.
+    pub drive: DriveConfig,
+}
+
+struct WorldFree<'a>(&'a World);
+impl FreeSpace for WorldFree<'_> {
+    fn is_free(&self, x: f64, y: f64, clearance: f64) -> bool {
+        self.0.is_free(x, y, clearance)
+    }
+    fn has_door(&self, id: &str) -> bool {
+        self.0.door_open(id).is_some()
+    }
+}
+
+/// Loads the map and robot of a scenario and checks its poses and routes against the world,
+/// so a scenario that cannot run is refused before anything runs.
+pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
+    let file = sc.source.as_str();
+    let s = &sc.spec;
+    let mut map = match &s.map {
+        MapSource::Apartment => MapSpec::apartment(),
+        MapSource::File(p) | MapSource::Ros(p) => MapSpec::from_any_file(p)
+            .map_err(|e| invalid(file, At::default(), "map", "a loadable map", e.to_string()))?,
+    };
+    for (i, z) in s.friction_zones.iter().enumerate() {
+        let rect = world::Rect::new(z.rect[0], z.rect[1], z.rect[2], z.rect[3]);
+        // Scenario zones come first: the first zone containing a point wins.
+        map.friction_zones.insert(
+            i,
+            world::FrictionZone {
+                id: format!("scenario_zone_{i}"),
+                rect,
+                friction: z.friction,
+            },
+        );
+    }
+    let model = match &s.robot.urdf {
+        None => RobotModel::rusty(),
+        Some(p) => RobotModel::from_urdf_file(p, &UrdfOptions::default())
+            .map_err(|e| invalid(file, At::default(), "robot.urdf", "a usable URDF", e.to_string()))?,
+    };
+    let mut drive = s.robot.drive.clone().unwrap_or_default();
+    drive.odometry = robots::OdometryCalibration {
+        wheel_radius_factor: s.odometry.wheel_radius_factor,
+        wheel_separation_factor: s.odometry.wheel_separation_factor,
+        ticks_per_rev: s.odometry.ticks_per_rev,
+    };
+    let mut w = World::new(&map, WorldConfig::default())
+        .map_err(|e| invalid(file, At::default(), "map", "a valid world", e.to_string()))?;
+    for (id, st) in &s.doors {
+        w.set_door(id, st.is_open())
+            .map_err(|e| invalid(file, At::default(), &format!("doors.{id}"), "a door of the map", e.to_string()))?;
+    }
+    validate_geometry(s, file, &WorldFree(&w), model.footprint.reach())?;
+    Ok(Prepared {
+        scenario: sc.clone(),
+        map,
+        model,
+        drive,
+    })
+}
+
+/// Converts the world's rasterized grid to the localizers' grid (0 free, 100 occupied,
+/// -1 unknown; anything else by map_server's 0.65 / 0.196 thresholds on a 0..100 scale).
+pub fn to_localizer_grid(g: &world::OccupancyGrid) -> Result<OccupancyGrid, SimError> {
+    if g.origin.yaw.abs() > 1e-12 {
+        return Err(SimError::Setup("a rasterized grid with a yawed origin".into()));
+    }
+    let cells = g
+        .data
+        .iter()
+        .map(|&v| match v {
+            v if v < 0 => CellState::Unknown,
+            v if v >= 65 => CellState::Occupied,
+            v if v <= 19 => CellState::Free,
+            _ => CellState::Unknown,
+        })
+        .collect();
+    OccupancyGrid::new(g.width, g.height, g.resolution, g.origin.x, g.origin.y, cells)
+        .map_err(|e| SimError::Setup(format!("localizer map: {e}")))
+}
+
+fn lpose(p: Pose2) -> LPose {
+    LPose::new(p.x, p.y, p.yaw)
+}
+
+fn gaussian(rng: &mut Xoshiro256PlusPlus) -> f64 {
+    // Box-Muller; 1 - u keeps the logarithm finite.
+    let u: f64 = rng.random::<f64>();
+    let v: f64 = rng.random::<f64>();
+    (-2.0 * (1.0 - u).ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+}
+
+/// A uniformly drawn cell centre where a disc of `r` fits, with a uniform heading.
+fn random_free_pose(nav: &NavGrid, r: f64, rng: &mut Xoshiro256PlusPlus) -> Option<Pose2> {
+    let cells = nav.passable_cells(r);
+    if cells.is_empty() {
+        return None;
+    }
+    let (cx, cy) = cells[rng.random_range(0..cells.len())];
+    let (x, y) = nav.center(cx, cy);
+    Some(Pose2::new(x, y, rng.random_range(-std::f64::consts::PI..std::f64::consts::PI)))
+}
+
+/// 8-connected A* on the nav grid for a disc of radius `r` (a stand-in until the world crate
+/// exports its planner); returns cell-centre waypoints ending at the goal cell.
+fn plan(nav: &NavGrid, a: (f64, f64), b: (f64, f64), r: f64) -> Option<Vec<(f64, f64)>> {
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+    let s = nav.cell(a.0, a.1)?;
+    let t = nav.cell(b.0, b.1)?;
+    let w = nav.width;
+    let idx = |c: (usize, usize)| c.1 * w + c.0;
+    let mut cost = vec![f64::INFINITY; w * nav.height];
+    let mut prev = vec![usize::MAX; w * nav.height];
+    let mut heap = BinaryHeap::new();
+    cost[idx(s)] = 0.0;
+    // Integer keys (micrometres) keep the heap order total and platform-independent.
+    heap.push(Reverse((0u64, idx(s))));
+    let h = |i: usize| {
+        let (dx, dy) = ((i % w).abs_diff(t.0) as f64, (i / w).abs_diff(t.1) as f64);
+        dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
+    };
+    while let Some(Reverse((_, i))) = heap.pop() {
+        if i == idx(t) {
+            break;
+        }
+        let (cx, cy) = ((i % w) as i64, (i / w) as i64);
+        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+            let (nx, ny) = (cx + dx, cy + dy);
+            if nx < 0 || ny < 0 || nx as usize >= w || ny as usize >= nav.height {
+                continue;
+            }
+            if !nav.passable(nx as usize, ny as usize, r) {
+                continue;
+            }
+            let j = ny as usize * w + nx as usize;
+            let c = cost[i] + if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
+            if c < cost[j] {
+                cost[j] = c;
+                prev[j] = i;
+                heap.push(Reverse((((c + h(j)) * 1e6) as u64, j)));
+            }
+        }
+    }
+    if !cost[idx(t)].is_finite() {
+        return None;
+    }
+    let mut cells = vec![idx(t)];
+    while let Some(&c) = cells.last() {
+        if prev[c] == usize::MAX {
+            break;
+        }
+        cells.push(prev[c]);
+    }
+    cells.reverse();
+    // Keep every 4th cell centre (0.4 m on a 0.1 m grid) plus the goal: pure pursuit smooths.
+    let mut pts: Vec<(f64, f64)> = cells
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| k % 4 == 0 && *k > 0)
+        .map(|(_, &c)| nav.center(c % w, c / w))
+        .collect();
+    pts.push(b);
+    Some(pts)
+}
+
+/// The kidnap time of a trial: fixed, or uniform in the window (seeded by `kidnap`).
+pub fn kidnap_time(sc: &LoadedScenario, rng: &mut Xoshiro256PlusPlus) -> Option<f64> {
+    let t = &sc.spec.task;
+    if t.kind != TaskKind::Kidnapped {
+        return None;
+    }
+    match (&t.kidnap_at_s, &t.kidnap_window_s) {
+        (Some(k), _) => Some(k.value),
+        (None, Some(w)) => Some(w.value[0] + rng.random::<f64>() * (w.value[1] - w.value[0])),
+        _ => None,
+    }
+}
+
+/// Mirrored particle pairs over the free cells of `map`: (x, y, th) and (2a - x, y, pi - th),
+/// both free; `n` particles in all.
+pub fn mirrored_pairs(map: &OccupancyGrid, axis_x: f64, n: u32, rng: &mut Xoshiro256PlusPlus) -> Vec<LPose> {
+    let free = map.free_cells();
+    let mut out = Vec::with_capacity(n as usize);
+    let res = map.resolution();
+    let o = map.origin();
+    let mut tries = 0u64;
+    while out.len() + 1 < n as usize && !free.is_empty() && tries < 100 * u64::from(n) {
+        tries += 1;
+        let (cx, cy) = free[rng.random_range(0..free.len())];
+        let x = o.x + (f64::from(cx) + rng.random::<f64>()) * res;
+        let y = o.y + (f64::from(cy) + rng.random::<f64>()) * res;
+        let th = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+        let mx = 2.0 * axis_x - x;
+        if map.state_at(mx, y) != CellState::Free {
+            continue;
+        }
+        out.push(LPose::new(x, y, th));
+        out.push(LPose::new(mx, y, localizers::normalize_angle(std::f64::consts::PI - th)));
+    }
+    out
+}
+
+/// Simulates trial `trial` of a prepared scenario into a sensor log.
+pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog, SimError> {
+    let s = &p.scenario.spec;
+    let name = s.name.as_str();
+    let seed_name = p.scenario.seed_name.as_str();
+    let seed = |purpose: &str| derive_seed(master_seed, seed_name, trial, purpose);
+    let mut route_rng = Xoshiro256PlusPlus::seed_from_u64(seed("route"));
+    let mut lidar_rng = Xoshiro256PlusPlus::seed_from_u64(seed("lidar"));
+    let mut kidnap_rng = Xoshiro256PlusPlus::seed_from_u64(seed("kidnap"));
+    let mut init_rng = Xoshiro256PlusPlus::seed_from_u64(seed("init"));
+
+    let mut world = World::new(&p.map, WorldConfig { seed: seed("world"), ..WorldConfig::default() })?;
+    for (id, st) in &s.doors {
+        world.set_door(id, st.is_open())?;
+    }
+    let overrides: Vec<(String, bool)> =
+        s.localizer_map.doors.iter().map(|(k, v)| (k.clone(), v.is_open())).collect();
+    let map = Arc::new(to_localizer_grid(&world.rasterize(s.localizer_map.resolution_m, &overrides)?)?);
+
+    let reach = p.model.footprint.reach();
+    let clearance = reach + PLACEMENT_MARGIN_M;
+    let nav = world.nav_grid();
+    // The route and the start pose.
+    let (start, path) = if let Some(w) = &s.route.waypoints {
+        let pts: Vec<(f64, f64)> = w.value.iter().map(|p| (p[0], p[1])).collect();
+        let start = match &s.start {
+            Some(sp) => Pose2::new(sp.value.x, sp.value.y, sp.value.yaw_deg.to_radians()),
+            None => Pose2::new(pts[0].0, pts[0].1, (pts[1].1 - pts[0].1).atan2(pts[1].0 - pts[0].0)),
+        };
+        (start, pts)
+    } else {
+        let tour = s.route.random_tour.expect("validated: waypoints or random_tour");
+        let r = tour.clearance_m.max(reach);
+        let start = match &s.start {
+            Some(sp) => Pose2::new(sp.value.x, sp.value.y, sp.value.yaw_deg.to_radians()),
+            None => random_free_pose(&nav, r, &mut route_rng)
+                .ok_or_else(|| SimError::Setup("no free start pose for the random tour".into()))?,
+        };
+        let mut path = Vec::new();
+        let mut at = (start.x, start.y);
+        for _ in 0..tour.goals {
+            let mut leg = None;
+            for _ in 0..50 {
+                let g = random_free_pose(&nav, r, &mut route_rng)
+                    .ok_or_else(|| SimError::Setup("no free goal for the random tour".into()))?;
+                if let Some(l) = plan(&nav, at, (g.x, g.y), r) {
+                    leg = Some(l);
+                    break;
+                }
+            }
+            let leg = leg.ok_or_else(|| SimError::Setup("no reachable goal for the random tour".into()))?;
+            at = *leg.last().unwrap_or(&at);
+            path.extend(leg);
+        }
+        (start, path)
+    };
+
+    let mut robot = Robot::spawn(&mut world, &p.model, start, &p.drive)?;
+    if s.crowd.people > 0 {
+        world.add_crowd(&WorldCrowd {
+            count: s.crowd.people as usize,
+            radius: 0.22,
+            speed: s.crowd.speed_mps,
+            pause: [0.5, 3.0],
+            keep_clear: vec![[start.x, start.y, reach + 0.6]],
+        })?;
+    }
+    let (mx, my, myaw) = p.model.laser_mount.planar();
+    let mount = SensorMount {
+        pose: LPose::new(mx, my, myaw),
+        inverted: p.model.laser_mount.inverted(),
+    };
+
+    let mut follower = PurePursuit::new(
+        path,
+        FollowerConfig {
+            max_speed: s.route.max_speed_mps.value,
+            max_accel: s.route.max_accel_mps2.value,
+            max_omega: s.route.max_omega_radps.value,
+            lookahead: 0.35,
+            stop_distance: STOP_DISTANCE_M,
+            looped: s.route.looped,
+        },
+    );
+
+    // The initial belief.
+    let task = &s.task;
+    let start_belief = match task.kind {
+        TaskKind::Global => match task.seeding.unwrap_or_default() {
+            Seeding::Uniform => StartBelief::Init(Initialization::Global),
+            Seeding::MirroredPairs { axis_x, particles } => {
+                StartBelief::Particles(mirrored_pairs(&map, axis_x, particles, &mut init_rng))
+            }
+        },
+        TaskKind::Tracking | TaskKind::Kidnapped => {
+            let sxy = task.initial_sigma_xy_m;
+            let sth = task.initial_sigma_yaw_deg.to_radians();
+            let mean = LPose::new(
+                start.x + sxy * gaussian(&mut init_rng),
+                start.y + sxy * gaussian(&mut init_rng),
+                localizers::normalize_angle(start.yaw + sth * gaussian(&mut init_rng)),
+            );
+            StartBelief::Init(Initialization::Tracking {
+                mean,
+                covariance: [[sxy * sxy, 0.0, 0.0], [0.0, sxy * sxy, 0.0], [0.0, 0.0, sth * sth]],
+            })
+        }
+    };
+    let kidnap_at = kidnap_time(&p.scenario, &mut kidnap_rng);
+    let min_kidnap = task
+        .min_distance_m
+        .as_ref()
+        .map_or(DEFAULT_MIN_KIDNAP_DISTANCE_M, |d| d.value);
+
+    // Events in time order (stable: file order among equal times).
+    let mut events: Vec<_> = s.events.iter().collect();
+    events.sort_by(|a, b| a.at_s.value.total_cmp(&b.at_s.value));
+    let mut next_event = 0;
+    let mut people: Vec<(String, PersonId)> = Vec::new();
+
+    let dt = world.dt();
+    let total = (s.duration_s.value / dt).round() as u64;
+    let scan_every = ((1.0 / (s.lidar.rate_hz * dt)).round() as u64).max(1);
+    let control_every = ((1.0 / (CONTROL_HZ * dt)).round() as u64).max(1);
+    let mut ticks = Vec::with_capacity((total / scan_every + 1) as usize);
+    let mut pending: Vec<LogEvent> = Vec::new();
+    let mut kidnap_t = None;
+    for k in 0..total {
+        let t = k as f64 * dt;
+        while next_event < events.len() && events[next_event].at_s.value <= t + 1e-9 {
+            let e = events[next_event];
+            next_event += 1;
+            if let (Some(id), Some(st)) = (&e.door, e.state) {
+                world.set_door(id, st.is_open())?;
+                pending.push(LogEvent::Door { id: id.clone(), open: st.is_open() });
+            }
+            if let Some(ps) = &e.person_appears {
+                let spec = PersonSpec {
+                    speed: ps.speed_mps,
+                    behaviour: Behaviour::Route { waypoints: ps.route.clone() },
+                    ..PersonSpec::random_tour()
+                };
+                let id = world.add_person(spec)?;
+                people.push((ps.name.clone(), id));
+                pending.push(LogEvent::PersonAppeared { name: ps.name.clone() });
+            }
+            if let Some(n) = &e.person_leaves
+                && let Some(i) = people.iter().position(|(pn, _)| pn == n)
+            {
+                let (_, id) = people.remove(i);
+                world.remove_person(id)?;
+                pending.push(LogEvent::PersonLeft { name: n.clone() });
+            }
+        }
+        if let Some(kt) = kidnap_at
+            && kidnap_t.is_none()
+            && t >= kt - 1e-9
+        {
+            let from = robot.true_pose(&world)?;
+            let nav_now = world.nav_grid();
+            let mut to = None;
+            for _ in 0..2000 {
+                let c = random_free_pose(&nav_now, clearance, &mut kidnap_rng)
+                    .ok_or_else(|| SimError::Setup("no free kidnap target".into()))?;
+                if (c.x - from.x).hypot(c.y - from.y) >= min_kidnap {
+                    to = Some(c);
+                    break;
+                }
+            }
+            let to = to.ok_or_else(|| {
+                SimError::Setup(format!("no free kidnap target {min_kidnap} m away after 2000 draws"))
+            })?;
+            robot.teleport(&mut world, to)?;
+            kidnap_t = Some(t);
+            pending.push(LogEvent::Kidnap { from: lpose(from), to: lpose(to) });
+        }
+        if k % scan_every == 0 {
+            let (sensor_pose, inverted) = robot.laser_pose(&world)?;
+            let scan = world.scan(sensor_pose, inverted, &s.lidar, Some(robot.body()), &mut lidar_rng)?;
+            ticks.push(Tick {
+                t,
+                odom_pose: lpose(robot.odom_pose()),
+                scan: localizers::LaserScan {
+                    angle_min: scan.angle_min,
+                    angle_increment: scan.angle_increment,
+                    range_min: scan.range_min,
+                    range_max: scan.range_max,
+                    ranges: scan.ranges,
+                },
+                true_pose: lpose(robot.true_pose(&world)?),
+                events: std::mem::take(&mut pending),
+            });
+        }
+        if k % control_every == 0 {
+            let pose = robot.true_pose(&world)?;
+            let ahead = world
+                .cast_ray(pose.x, pose.y, pose.yaw, reach + 2.0, Some(robot.body()))
+                .map_or(f64::INFINITY, |d| d - reach);
+            let (v, omega) = follower.command(pose, dt * control_every as f64, ahead);
+            robot.set_twist(v, omega);
+        }
+        robot.pre_step(&mut world)?;
+        world.step();
+        robot.post_step(&world)?;
+    }
+    Ok(SensorLog {
+        scenario: name.to_string(),
+        trial,
+        mount,
+        map,
+        start: start_belief,
+        kidnap_t,
+        ticks,
+        physics_steps: total,
+    })
+}

@@ -1,0 +1,123 @@
+//! Loading a scenario file: parse, resolve relative paths against the file's directory,
+//! check that named files exist, fill the default localizers, validate the values.
+
+use std::path::{Path, PathBuf};
+
+use super::error::{At, SpecError, invalid};
+use super::scenario::ScenarioSpec;
+use super::types::{LocalizerEntry, MapSource};
+use super::validate::validate_values;
+
+/// The suite's standard localizers, used by every scenario that names none.
+const DEFAULT_LOCALIZERS: &str = include_str!("../../scenarios/localizers.yaml");
+
+/// A scenario ready for the runner: values valid, paths absolute, localizers filled in.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct LoadedScenario {
+    /// Where it came from (a path, or `<builtin:name>`), for error messages.
+    pub source: String,
+    /// The name seeds are derived from: the scenario's own name, shared by all its sweep
+    /// variants so that variants replay the same world streams (paired across the sweep).
+    pub seed_name: String,
+    /// The scenario; `localizers` is always `Some`.
+    pub spec: ScenarioSpec,
+}
+
+impl LoadedScenario {
+    /// The localizers (never empty after loading).
+    pub fn localizers(&self) -> &[LocalizerEntry] {
+        self.spec.localizers.as_deref().unwrap_or(&[])
+    }
+}
+
+/// The standard localizer set.
+pub fn default_localizers() -> Vec<LocalizerEntry> {
+    #[derive(serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct File {
+        localizers: Vec<LocalizerEntry>,
+    }
+    // The embedded file is part of the build; a test pins that it parses.
+    match serde_saphyr::from_str::<File>(DEFAULT_LOCALIZERS) {
+        Ok(f) => f.localizers,
+        Err(_) => Vec::new(),
+    }
+}
+
+fn resolve(base: Option<&Path>, p: &Path) -> PathBuf {
+    match base {
+        Some(b) if p.is_relative() => b.join(p),
+        _ => p.to_path_buf(),
+    }
+}
+
+/// Finishes a parsed scenario: relative paths resolved against `base` (the file's directory),
+/// missing files refused, default localizers filled in, values validated.
+pub fn finish(
+    mut spec: ScenarioSpec,
+    source: &str,
+    base: Option<&Path>,
+) -> Result<LoadedScenario, SpecError> {
+    let missing = |field: &str, p: &Path| {
+        invalid(source, At::default(), field, "an existing file", format!("{} (no such file)", p.display()))
+    };
+    match &mut spec.map {
+        MapSource::Apartment => {}
+        MapSource::File(p) | MapSource::Ros(p) => {
+            *p = resolve(base, p);
+            if !p.is_file() {
+                return Err(missing("map", p));
+            }
+        }
+    }
+    if let Some(u) = &mut spec.robot.urdf {
+        *u = resolve(base, u);
+        if !u.is_file() {
+            return Err(missing("robot.urdf", u));
+        }
+    }
+    if spec.localizers.is_none() {
+        spec.localizers = Some(default_localizers());
+    }
+    validate_values(&spec, source)?;
+    Ok(LoadedScenario {
+        source: source.to_string(),
+        seed_name: spec.name.clone(),
+        spec,
+    })
+}
+
+/// Loads a scenario file.
+pub fn load_file(path: &Path) -> Result<LoadedScenario, SpecError> {
+    let spec = ScenarioSpec::from_yaml_file(path)?;
+    finish(spec, &path.display().to_string(), path.parent())
+}
+
+/// Loads a scenario from text (`source` names it; relative paths resolve against `base`).
+pub fn load_str(text: &str, source: &str, base: Option<&Path>) -> Result<LoadedScenario, SpecError> {
+    let spec = ScenarioSpec::from_yaml_str(text, source)?;
+    finish(spec, source, base)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_localizers_parse_and_are_distinct() {
+        let l = default_localizers();
+        assert!(l.len() >= 3, "{l:?}");
+        let mut names: Vec<_> = l.iter().map(|e| e.name.clone()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), l.len());
+    }
+
+    #[test]
+    fn missing_map_file_is_refused_by_name() {
+        let text = "name: m\nduration_s: 5\nmap: {ros: no_such_map.yaml}\nroute:\n  waypoints: [[1, 1], [2, 1]]\ntask: {type: tracking}\n";
+        let e = load_str(text, "m.yaml", Some(Path::new("/nonexistent-dir"))).unwrap_err();
+        assert_eq!(e.field(), Some("map"));
+        assert!(e.to_string().contains("/nonexistent-dir/no_such_map.yaml"), "{e}");
+    }
+}
