@@ -126,6 +126,11 @@ impl MixtureRecovery {
         self.last_sensor
     }
 
+    /// Approximate heap bytes of the precomputed proposal tables.
+    pub fn memory_bytes(&self) -> usize {
+        self.proposal.memory_bytes()
+    }
+
     /// The KDE bandwidth of the last update.
     pub fn last_bandwidth(&self) -> Option<super::bandwidth::Bandwidth> {
         self.last_bandwidth
@@ -199,12 +204,8 @@ impl Recovery for MixtureRecovery {
 
     fn report(&self, d: &mut Diagnostics) {
         // The sensor stream is mixed in before resampling rather than injected after it;
-        // `injected` reports its size and `p_inject` its share so plots read the same way.
+        // `injected` reports its size. There is no surprise detector, so `p_inject`, `w_fast`
+        // and `w_slow` stay `None` (a constant phi would read as a detection at every step).
         d.injected = self.last_sensor;
-        d.p_inject = Some(if self.last_sensor > 0 {
-            self.params.phi
-        } else {
-            0.0
-        });
     }
 }

@@ -53,6 +53,11 @@ impl FromSensorInjector {
         &self.proposal
     }
 
+    /// Approximate heap bytes of the precomputed proposal tables.
+    pub fn memory_bytes(&self) -> usize {
+        self.proposal.memory_bytes()
+    }
+
     /// Poses the last call took from the sensor proposal and from the uniform fallback.
     pub fn last_counts(&self) -> (usize, usize) {
         (self.last_from_sensor, self.last_fallback)
