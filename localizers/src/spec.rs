@@ -236,6 +236,8 @@ pub enum LocalizerSpec {
     Amcl(AmclConfig),
     /// Mixture-MCL.
     MixtureMcl(MixtureMclConfig),
+    /// Grid localization (Table 8.1); deterministic, so the seed is unused.
+    Grid(crate::grid::GridConfig),
 }
 
 impl LocalizerSpec {
@@ -245,6 +247,7 @@ impl LocalizerSpec {
             LocalizerSpec::Mcl(_) => "mcl",
             LocalizerSpec::Amcl(_) => "amcl",
             LocalizerSpec::MixtureMcl(_) => "mixture_mcl",
+            LocalizerSpec::Grid(_) => "grid",
         }
     }
 }
@@ -401,6 +404,11 @@ pub fn build(
 ) -> Result<Box<dyn Localizer>, LocalizerError> {
     let free = Arc::new(FreeSpace::new(&map)?);
     match spec {
+        LocalizerSpec::Grid(c) => Ok(Box::new(crate::grid::GridLocalizer::new(
+            map,
+            mount,
+            c.clone(),
+        )?)),
         LocalizerSpec::Mcl(c) => {
             assemble("mcl", shared_of!(c), NoRecovery, &map, mount, free, seed)
         }
