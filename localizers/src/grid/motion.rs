@@ -345,4 +345,102 @@ mod tests {
         assert!((s.xy - (0.0009f64 / 2.0).sqrt()).abs() < 1e-12);
         assert_eq!(s.yaw, 0.0);
     }
+
+    /// The separable row passes equal the direct 3D scatter of Table 8.1's line 2 with the
+    /// same kernels, including mass that crosses a wall cell and mass dropped into walls.
+    #[test]
+    fn separable_passes_equal_the_direct_scatter() {
+        use crate::core::grid_map::{CellState, OccupancyGrid};
+        // 4 x 3 m at 0.1 m with a wall segment at x in [1.5, 1.7), y < 2.
+        let (w, h) = (40, 30);
+        let cells = (0..w * h)
+            .map(|i| {
+                let (ix, iy) = (i % w, i / w);
+                if (15..17).contains(&ix) && iy < 20 {
+                    CellState::Occupied
+                } else {
+                    CellState::Free
+                }
+            })
+            .collect();
+        let map = OccupancyGrid::new(w, h, 0.1, 0.0, 0.0, cells).unwrap();
+        let cfg = GridConfig::with_resolution(0.2, 30.0);
+        let g = GridLayout::new(&map, 0.2, cfg.yaw_bins()).unwrap();
+        let t = g.yaw_bins;
+        let mut belief = vec![0.0f32; g.pose_count()];
+        let mut active = Vec::new();
+        // A few cells next to the wall, several headings each, deterministic masses.
+        for (k, (x, y)) in [(1.3, 1.1), (1.1, 1.3), (1.3, 0.5), (2.1, 2.5)]
+            .iter()
+            .enumerate()
+        {
+            let c = g.cell_at(*x, *y).unwrap();
+            active.push(c as u32);
+            for j in 0..t {
+                belief[c * t + j] = ((k * t + j) % 7) as f32 + 0.5;
+            }
+        }
+        active.sort_unstable();
+        let total: f32 = belief.iter().sum();
+        belief.iter_mut().for_each(|v| *v /= total);
+        let u = OdometryControl {
+            rot1: 0.3,
+            trans: 0.35,
+            rot2: -0.9,
+        };
+
+        // Direct scatter, pose cell by pose cell.
+        let sig = kernel_sigmas(&u, &cfg);
+        let yaw_k = kernel_1d(
+            (u.rot1 + u.rot2) / g.yaw_resolution,
+            sig.yaw / g.yaw_resolution,
+            2.5,
+        );
+        let mut direct = vec![0.0f64; g.pose_count()];
+        for &c in &active {
+            let c = c as usize;
+            let (ix, iy) = g.cells[c];
+            for j in 0..t {
+                let m = belief[c * t + j] as f64;
+                let heading = g.bin_angle(j) + u.rot1;
+                let kx = kernel_1d(u.trans * heading.cos() / 0.2, sig.xy / 0.2, 2.5);
+                let ky = kernel_1d(u.trans * heading.sin() / 0.2, sig.xy / 0.2, 2.5);
+                for &(dx, wx) in &kx {
+                    for &(dy, wy) in &ky {
+                        let Some(d) = g.cell_at_index(ix as i64 + dx as i64, iy as i64 + dy as i64)
+                        else {
+                            continue;
+                        };
+                        for &(o, wo) in &yaw_k {
+                            let jj = (j as i32 + o).rem_euclid(t as i32) as usize;
+                            direct[d * t + jj] += m * (wx * wy * wo) as f64;
+                        }
+                    }
+                }
+            }
+        }
+        let kept: f64 = direct.iter().sum();
+        assert!(kept < 0.999, "some mass must land in the wall ({kept})");
+
+        let mut p = Predictor::new(&g);
+        let mut next = Vec::new();
+        p.predict(&g, &cfg, &u, &mut belief, &active, &mut next)
+            .unwrap();
+        for (k, (&a, &b)) in belief.iter().zip(&direct).enumerate() {
+            assert!(
+                (a as f64 - b / kept).abs() < 1e-6,
+                "pose cell {k}: {a} vs {}",
+                b / kept
+            );
+        }
+        // The live set is exactly the cells that received mass, sorted.
+        let mut want: Vec<u32> = (0..g.xy_count())
+            .filter(|&c| direct[c * t..(c + 1) * t].iter().any(|&v| v > 0.0))
+            .map(|c| c as u32)
+            .collect();
+        want.sort_unstable();
+        assert_eq!(next, want);
+        // The scratch is clean for the next prediction.
+        assert!(p.after_x.iter().chain(&p.after_y).all(|&v| v == 0.0));
+    }
 }

@@ -1,0 +1,142 @@
+//! The grid localizer's contract: refusals, the delayed-update gate, the diagnostics, and the
+//! marginal export and memory figures.
+
+mod grid_support;
+
+use std::sync::Arc;
+
+use grid_support::{apartment, mount, odom_of, scan_at};
+use localizers::{
+    GridConfig, GridLocalizer, Initialization, Localizer, LocalizerError, OdometryControl, Pose2,
+};
+
+fn grid(cfg: GridConfig) -> GridLocalizer {
+    GridLocalizer::new(Arc::new(apartment()), mount(), cfg).expect("grid")
+}
+
+#[test]
+fn refuses_to_run_uninitialized_and_bad_inputs() {
+    let map = apartment();
+    let mut loc = grid(GridConfig::with_resolution(0.3, 15.0));
+    let p = Pose2::new(5.5, 3.0, 0.0);
+    let scan = scan_at(&map, &mount(), &p);
+    assert!(matches!(
+        loc.update(&odom_of(&p), &scan, false),
+        Err(LocalizerError::InvalidParameter { name, .. }) if name == "initialization"
+    ));
+    // A tracking prior in the middle of the bed (0.1..2.0 x 6.5..8.9) with no spread has no
+    // free cell within 3.5 sigma (sigma: half a cell once the cell's extent is added).
+    let in_sofa = Initialization::Tracking {
+        mean: Pose2::new(1.0, 7.7, 0.0),
+        covariance: [[1e-6, 0.0, 0.0], [0.0, 1e-6, 0.0], [0.0, 0.0, 1e-6]],
+    };
+    assert!(loc.initialize(&in_sofa).is_err());
+    let not_pd = Initialization::Tracking {
+        mean: p,
+        covariance: [[0.1, 0.0, 0.0], [0.0, -0.1, 0.0], [0.0, 0.0, 0.1]],
+    };
+    assert!(loc.initialize(&not_pd).is_err());
+    loc.initialize(&Initialization::Global).unwrap();
+    let nan = Pose2::new(f64::NAN, 0.0, 0.0);
+    assert!(loc.update(&nan, &scan, false).is_err());
+    let mut bad_scan = scan.clone();
+    bad_scan.range_max = f64::INFINITY;
+    assert!(loc.update(&odom_of(&p), &bad_scan, false).is_err());
+    let bad_mount = localizers::SensorMount {
+        pose: Pose2::new(f64::NAN, 0.0, 0.0),
+        inverted: false,
+    };
+    assert!(GridLocalizer::new(Arc::new(map), bad_mount, GridConfig::default()).is_err());
+}
+
+#[test]
+fn delayed_updates_gate_prediction_and_correction() {
+    let map = apartment();
+    let cfg = GridConfig::with_resolution(0.3, 15.0);
+    assert_eq!(cfg.effective_update_min_d(), 0.2);
+    let mut loc = grid(cfg);
+    let start = Pose2::new(5.5, 3.0, std::f64::consts::PI);
+    loc.initialize(&Initialization::Tracking {
+        mean: start,
+        covariance: [[0.01, 0.0, 0.0], [0.0, 0.01, 0.0], [0.0, 0.0, 0.01]],
+    })
+    .unwrap();
+    let m = mount();
+    let corrected: Vec<bool> = (0..9)
+        .map(|k| {
+            // 0.06 m per scan westwards: updates at 0 (first), 0.24 m and 0.48 m.
+            let p = Pose2::new(start.x - 0.06 * k as f64, start.y, start.theta);
+            let d = loc
+                .update(&odom_of(&p), &scan_at(&map, &m, &p), false)
+                .unwrap();
+            // Between updates the estimate is carried by odometry: it moves with the robot.
+            let e = loc.estimate().unwrap().pose;
+            assert!(e.distance(&p) < 0.2, "scan {k}: estimate {e:?} vs {p:?}");
+            d.corrected
+        })
+        .collect();
+    assert_eq!(
+        corrected,
+        vec![true, false, false, false, true, false, false, false, true]
+    );
+    // A turn alone triggers too (15 degree bins: one bin).
+    let p = Pose2::new(start.x - 0.48, start.y, start.theta + 16f64.to_radians());
+    let d = loc
+        .update(&odom_of(&p), &scan_at(&map, &m, &p), false)
+        .unwrap();
+    assert!(d.corrected);
+}
+
+#[test]
+fn diagnostics_marginal_and_memory() {
+    let map = apartment();
+    let mut loc = grid(GridConfig::with_resolution(0.3, 15.0));
+    // 12 x 9 m at 0.3 m: 40 x 30 planar cells, 24 headings, only free centres stored.
+    assert_eq!(loc.yaw_bins(), 24);
+    assert!(loc.xy_cell_count() < 1200 && loc.xy_cell_count() > 800);
+    assert_eq!(loc.pose_cell_count(), loc.xy_cell_count() * 24);
+    loc.initialize(&Initialization::Global).unwrap();
+    let (w, h, m) = loc.marginal_xy();
+    assert_eq!((w, h), (40, 30));
+    let uniform = 24.0 / loc.pose_cell_count() as f32;
+    assert!(
+        m.iter()
+            .all(|&v| v == 0.0 || (v - uniform).abs() < 1e-6 * uniform.max(1.0))
+    );
+    // Memory: at least the f32 belief plus the two dense prediction rows per planar cell.
+    let floor_bytes = loc.pose_cell_count() * 4 + 2 * 40 * 30 * 24 * 4;
+    assert!(loc.memory_bytes() > floor_bytes, "{}", loc.memory_bytes());
+    let p = Pose2::new(5.5, 3.0, std::f64::consts::PI);
+    let d = loc
+        .update(&odom_of(&p), &scan_at(&map, &mount(), &p), true)
+        .unwrap();
+    assert!(d.corrected);
+    assert!(d.ess.is_none() && d.w_fast.is_none() && d.p_inject.is_none());
+    let w_avg = d.w_avg.unwrap();
+    assert!(
+        w_avg > 0.0 && w_avg <= 0.5 + 0.5 / 12.0,
+        "per-beam evidence {w_avg}"
+    );
+    // One correction from uniform already prunes part of the grid.
+    println!(
+        "after one correction from uniform: {} of {} pose cells live",
+        d.particle_count,
+        loc.pose_cell_count()
+    );
+    assert!(d.particle_count < loc.pose_cell_count());
+    let particles = d.particles.unwrap();
+    let total: f64 = particles.iter().map(|q| q.weight).sum();
+    assert!((total - 1.0).abs() < 1e-4);
+    // Stepping directly bypasses the gate.
+    let u = OdometryControl {
+        rot1: 0.0,
+        trans: 0.01,
+        rot2: 0.0,
+    };
+    assert!(
+        loc.step(&u, &scan_at(&map, &mount(), &p))
+            .unwrap()
+            .corrected
+    );
+    assert!(loc.mass_at(&p) > 0.0);
+}
