@@ -140,3 +140,30 @@ fn diagnostics_marginal_and_memory() {
     );
     assert!(loc.mass_at(&p) > 0.0);
 }
+
+#[test]
+fn memory_at_the_operating_points() {
+    let map = apartment();
+    let p = Pose2::new(5.5, 3.0, std::f64::consts::PI);
+    let scan = scan_at(&map, &mount(), &p);
+    for (xy, yaw) in [(0.8, 45.0), (0.3, 15.0), (0.15, 5.0)] {
+        let mut loc = grid(GridConfig::with_resolution(xy, yaw));
+        loc.initialize(&Initialization::Global).unwrap();
+        loc.update(&odom_of(&p), &scan, false).unwrap();
+        let dense = loc.marginal_xy();
+        let pose = loc.pose_cell_count();
+        let bytes = loc.memory_bytes();
+        println!(
+            "{xy} m x {yaw} deg: {pose} pose cells of {} dense, {bytes} bytes ({:.1} bytes per pose cell)",
+            dense.0 * dense.1 * loc.yaw_bins(),
+            bytes as f64 / pose as f64
+        );
+        // Belief (4) + correction scratch (8) per stored pose cell, two dense f32 prediction
+        // rows per dense cell, plus the per-map lookup (about 0.5 MB for a 12 m sensor).
+        let expected = pose * 12 + dense.0 * dense.1 * loc.yaw_bins() * 8;
+        assert!(
+            bytes >= expected && bytes < expected + 700_000,
+            "{bytes} vs {expected}"
+        );
+    }
+}

@@ -51,7 +51,7 @@ impl Belief {
             values: vec![0.0; layout.pose_count()],
             active: Vec::new(),
             live: vec![0; layout.xy_count()],
-            weights: Vec::new(),
+            weights: Vec::with_capacity(layout.pose_count()),
             lik: vec![0.0; layout.yaw_bins],
             swept: Vec::new(),
             sweep_phase: 0,

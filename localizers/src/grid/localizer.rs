@@ -21,10 +21,17 @@ use super::sensor::LikelihoodLookup;
 /// bounded-kernel scatter (selective updating), delayed motion updates, a likelihood field
 /// looked up from per-map tables, the chapter's coarsening correction, and a kidnap floor.
 ///
-/// Memory is about `4 N` bytes of belief plus `4 N` of prediction scratch and `8 N` of
-/// correction scratch when lost (N pose cells: 345 600 at 0.15 m x 5 deg on 12 x 9 m), plus
-/// the per-map lookup (one byte per map cell, padded by the sensor's reach); see
-/// [`GridLocalizer::memory_bytes`].
+/// Memory ([`GridLocalizer::memory_bytes`]): 4 bytes of belief and 8 of correction scratch
+/// per stored pose cell, 8 bytes of prediction scratch per dense pose cell (two f32 rows per
+/// planar cell, so mass can cross a wall cell between the x and y passes), and the per-map
+/// lookup (one byte per map cell, padded by the sensor's reach: 0.5 MB for 12 m on a 12 x 9 m
+/// map at 0.05 m). On that map: 0.24 MB at 0.8 m x 45 deg, 0.76 MB at 0.3 m x 15 deg, 6.4 MB
+/// at 0.15 m x 5 deg (274 032 free of 345 600 pose cells; the belief itself is 1.1 MB).
+///
+/// Cost per update: the prediction is about (x taps + y taps + heading taps) x bins
+/// multiply-adds per live planar cell, the correction `max_beams` gathers per live pose cell,
+/// and the kidnap floor adds `max_beams` gathers for one in `floor_sweep_stride` of the dead
+/// pose cells (about N / 8 x 8 lookups, 0.3 ms at 0.15 m x 5 deg, whether lost or not).
 #[derive(Debug, Clone)]
 pub struct GridLocalizer {
     name: String,
