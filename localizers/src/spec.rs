@@ -129,8 +129,10 @@ pf_config! {
 }
 
 pf_config! {
-    /// Augmented MCL (Table 8.3) with Nav2 AMCL's defaults: KLD on (500..2000 particles),
-    /// `recovery_alpha_slow` 0.001, `recovery_alpha_fast` 0.1, uniform injection.
+    /// Augmented MCL (Table 8.3) with Nav2 AMCL's defaults where Nav2 has them (KLD on,
+    /// 500..2000 particles) and recovery *on*: `recovery_alpha_slow` 0.001,
+    /// `recovery_alpha_fast` 0.1 (the values ROS AMCL's documentation suggests; Nav2 ships
+    /// 0.0 / 0.0, i.e. recovery off), uniform injection.
     AmclConfig {
         /// Long-term gain (Nav2 `recovery_alpha_slow`).
         recovery_alpha_slow: f64,

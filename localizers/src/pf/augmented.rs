@@ -1,5 +1,17 @@
 //! Augmented MCL's recovery part (Table 8.3): a [`SurpriseDetector`] fed with `w_avg` and an
 //! [`Injector`] for the slots it frees.
+//!
+//! Two behaviours of Table 8.3 worth knowing when choosing the gains (both measured on the
+//! synthetic map in `tests/pf_filter.rs`, neither a bug of this port):
+//! - `w_avg` averages over *all* particles, including those injected last update, which
+//!   mostly score badly. Injecting a share p lowers `w_avg` to about
+//!   `(1 - p) w_good + p w_random`, which keeps `p_inject` near p until `w_slow` has adapted,
+//!   i.e. for about `1 / recovery_alpha_slow` updates. With 0.1 / 0.001 a filter that has
+//!   re-localized can keep injecting a large share for hundreds of updates; the chapter's
+//!   0.5 / 0.05 extinguishes in tens.
+//! - The detector is seeded with the first update's `w_avg`. If that value is unrepresentative
+//!   (e.g. a tight tracking start before any motion noise), `w_slow` remembers it for
+//!   `1 / recovery_alpha_slow` updates and `p_inject` stays a few percent above zero.
 
 use crate::core::error::LocalizerError;
 use crate::core::localizer::Diagnostics;
