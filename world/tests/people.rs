@@ -196,3 +196,60 @@ fn people_avoid_a_closed_door() {
         assert!(p.y < 5.45 - 0.2, "walked through the closed door: {p:?}");
     }
 }
+
+/// A robot (0.4 x 0.3 m box) standing at `robot_at` on a person's straight route from `a` to `b`;
+/// returns (whether the person reached `b` within 15 s, closest gap to the robot in metres).
+fn walk_past_robot(robot_at: (f32, f32), a: [f64; 2], b: [f64; 2]) -> (bool, f64) {
+    use world::rapier2d::prelude::*;
+    let mut w = world(12);
+    let (robot, _) = w.physics_mut().insert(
+        RigidBodyBuilder::dynamic()
+            .translation(Vector::new(robot_at.0, robot_at.1))
+            .linear_damping(50.0),
+        ColliderBuilder::cuboid(0.2, 0.15).density(200.0),
+    );
+    w.step(); // the robot's collider reaches the broad phase
+    let id = w
+        .add_person(PersonSpec {
+            pause: [0.0, 0.0],
+            ..PersonSpec::route(vec![a, b])
+        })
+        .unwrap();
+    let mut closest = f64::INFINITY;
+    let mut reached = false;
+    for _ in 0..(15.0 / w.dt()) as usize {
+        w.step();
+        let p = w.person(id).unwrap();
+        let r = w.body_pose(robot).unwrap();
+        // Gap between the person's disc and the robot's (possibly turned) box.
+        let (s, c) = r.yaw.sin_cos();
+        let (lx, ly) = (
+            c * (p.x - r.x) + s * (p.y - r.y),
+            -s * (p.x - r.x) + c * (p.y - r.y),
+        );
+        let (dx, dy) = ((lx.abs() - 0.2).max(0.0), (ly.abs() - 0.15).max(0.0));
+        closest = closest.min(dx.hypot(dy) - p.radius);
+        reached |= (p.x - b[0]).hypot(p.y - b[1]) < 0.3;
+    }
+    (reached, closest)
+}
+
+/// Head-on with a standing robot: the pass-on-the-right part of the social force takes the
+/// person around it (a purely radial push would stop them nose to nose).
+#[test]
+fn people_walk_around_a_standing_robot() {
+    // Open floor in the living room: around without touching.
+    let (reached, closest) = walk_past_robot((4.0, 3.0), [2.0, 3.0], [6.0, 3.0]);
+    eprintln!("living room: reached {reached}, closest gap {closest:.3} m");
+    assert!(
+        reached && closest > 0.1,
+        "reached {reached}, closest gap {closest}"
+    );
+    // The corridor leaves 0.55 m on either side for a 0.44 m person: they squeeze past.
+    let (reached, closest) = walk_past_robot((6.0, 4.75), [3.5, 4.75], [9.0, 4.75]);
+    eprintln!("corridor: reached {reached}, closest gap {closest:.3} m");
+    assert!(
+        reached && closest > -0.01,
+        "reached {reached}, closest gap {closest}"
+    );
+}

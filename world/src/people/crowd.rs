@@ -8,7 +8,7 @@ use rapier2d::prelude::*;
 
 use super::navgrid::NavGrid;
 use super::person::Person;
-use super::social_force::{Neighbour, acceleration};
+use super::social_force::{Neighbour, Surroundings, acceleration};
 use super::spec::{PersonId, PersonState, SocialForceParams};
 use crate::map::MapSpec;
 use crate::physics::{ColliderKind, DoorStates};
@@ -119,16 +119,13 @@ impl Crowd {
                     radius: o.radius,
                 })
                 .collect();
-            let obstacles = obstacle_points(physics, pos, params.obstacle_range);
-            let a = acceleration(
-                &params,
-                pos,
-                (me.vx, me.vy),
-                me.radius,
-                desired,
-                &neighbours,
-                &obstacles,
-            );
+            let (obstacles, movers) = obstacle_points(physics, pos, &params);
+            let around = Surroundings {
+                neighbours: &neighbours,
+                obstacles: &obstacles,
+                movers: &movers,
+            };
+            let a = acceleration(&params, pos, (me.vx, me.vy), me.radius, desired, &around);
             let (mut vx, mut vy) = (me.vx + a.0 * dt, me.vy + a.1 * dt);
             let vmax = MAX_SPEED_FACTOR * person.spec.speed;
             let v = vx.hypot(vy);
@@ -151,20 +148,32 @@ impl Crowd {
     }
 }
 
-/// Nearest points of every non-person solid within `range` of `pos`: walls, furniture, closed
-/// doors and robots. Uses rapier's broad phase as refreshed by the last step.
-fn obstacle_points(physics: &PhysicsWorld, pos: (f64, f64), range: f64) -> Vec<(f64, f64)> {
+/// Nearest points of every non-person solid within `range` of `pos`, split into static ones
+/// (walls, furniture, closed doors: no parent body) and moving ones (robots and anything else
+/// on a body). Uses rapier's broad phase as refreshed by the last step.
+fn obstacle_points(
+    physics: &PhysicsWorld,
+    pos: (f64, f64),
+    params: &SocialForceParams,
+) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
     let p = Vector::new(pos.0 as f32, pos.1 as f32);
-    let probe = Ball::new(range as f32);
+    let probe = Ball::new(params.obstacle_range.max(params.mover_range) as f32);
     let not_person = |_: ColliderHandle, c: &Collider| {
         c.is_enabled() && !c.is_sensor() && !matches!(ColliderKind::of(c), ColliderKind::Person(_))
     };
     let filter = QueryFilter::default().predicate(&not_person);
-    physics
-        .intersect_shape(Pose::from_translation(p), &probe, filter)
-        .map(|(_, c)| {
-            let proj = c.shape().project_point(c.position(), p, true);
-            (proj.point.x as f64, proj.point.y as f64)
-        })
-        .collect()
+    let (mut fixed, mut moving) = (Vec::new(), Vec::new());
+    for (_, c) in physics.intersect_shape(Pose::from_translation(p), &probe, filter) {
+        let proj = c.shape().project_point(c.position(), p, true);
+        let pt = (proj.point.x as f64, proj.point.y as f64);
+        let d = (pt.0 - pos.0).hypot(pt.1 - pos.1);
+        if c.parent().is_some() {
+            if d <= params.mover_range {
+                moving.push(pt);
+            }
+        } else if d <= params.obstacle_range {
+            fixed.push(pt);
+        }
+    }
+    (fixed, moving)
 }

@@ -168,6 +168,16 @@ pub struct SocialForceParams {
     pub lambda: f64,
     /// Neighbourhood searched for obstacles, metres.
     pub obstacle_range: f64,
+    /// Strength of the repulsion from robots and other non-person bodies, m/s².
+    pub force_factor_mover: f64,
+    /// Range of the repulsion from robots, metres (longer than between people: a robot does
+    /// not step aside).
+    pub mover_sigma: f64,
+    /// Neighbourhood searched for robots, metres.
+    pub mover_range: f64,
+    /// Sideways (pass-on-the-right) part of the repulsion from people and robots ahead, as a
+    /// fraction of its size.
+    pub side_bias: f64,
 }
 
 impl Default for SocialForceParams {
@@ -181,6 +191,10 @@ impl Default for SocialForceParams {
             social_sigma: 0.3,
             lambda: 0.35,
             obstacle_range: 1.0,
+            force_factor_mover: 3.0,
+            mover_sigma: 0.5,
+            mover_range: 3.0,
+            side_bias: 1.0,
         }
     }
 }
