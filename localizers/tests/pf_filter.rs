@@ -510,3 +510,55 @@ fn corrections_wait_for_update_min_d_or_update_min_a() {
     let d = loc.update(&odom(0.0, 0.0), &scan, true).unwrap();
     assert_eq!(d.particle_count, 300, "resampled back to max_particles");
 }
+
+#[test]
+fn range_test_rejects_beams_blocked_by_a_person_and_reports_them() {
+    // Tracking at the truth with chi_rej = 0.6 (beam mixture z_hit 0.7, z_short 0.2, z_max
+    // 0.05, z_rand 0.05). A person 0.6 m in front of the robot shortens the beams within
+    // +-12 degrees of straight ahead; those beams (and only those) are rejected.
+    let map = Arc::new(pf_support::asymmetric_map(0.05));
+    let mount = pf_support::mount();
+    let truth = Pose2::new(5.5, 4.0, 0.0);
+    let spec = LocalizerSpec::Mcl(MclConfig {
+        max_particles: 500,
+        max_beams: 180,
+        update_min_d: 0.0,
+        update_min_a: 0.0,
+        chi_rej: Some(0.6),
+        z_hit: 0.7,
+        z_short: 0.2,
+        z_max: 0.05,
+        z_rand: 0.05,
+        ..MclConfig::default()
+    });
+    let mut loc = build(&spec, map.clone(), mount, 12).unwrap();
+    let c = 0.05f64 * 0.05;
+    loc.initialize(&Initialization::Tracking {
+        mean: truth,
+        covariance: [[c, 0.0, 0.0], [0.0, c, 0.0], [0.0, 0.0, 0.001]],
+    })
+    .unwrap();
+    let clear = pf_support::synth_scan(&map, &mount, &truth, 180, 0.0, None);
+    let d = loc.update(&Pose2::default(), &clear, false).unwrap();
+    assert_eq!(
+        d.rejected_beams, 0,
+        "nothing unexpected in an unchanged world"
+    );
+    let mut blocked = clear.clone();
+    let mut shortened = 0;
+    for (i, r) in blocked.ranges.iter_mut().enumerate() {
+        if blocked_bearing(clear.bearing(i)) {
+            *r = 0.6;
+            shortened += 1;
+        }
+    }
+    let d = loc.update(&Pose2::default(), &blocked, false).unwrap();
+    println!("shortened {shortened}, rejected {}", d.rejected_beams);
+    assert_eq!(d.rejected_beams, shortened);
+    let e = loc.estimate().unwrap();
+    assert!(e.pose.distance(&truth) < 0.1, "{e:?}");
+}
+
+fn blocked_bearing(b: f64) -> bool {
+    normalize_angle(b).abs() <= 12f64.to_radians()
+}
