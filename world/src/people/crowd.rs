@@ -148,6 +148,9 @@ impl Crowd {
     }
 }
 
+/// A list of world points, metres.
+type Points = Vec<(f64, f64)>;
+
 /// Nearest points of every non-person solid within `range` of `pos`, split into static ones
 /// (walls, furniture, closed doors: no parent body) and moving ones (robots and anything else
 /// on a body). Uses rapier's broad phase as refreshed by the last step.
@@ -155,7 +158,7 @@ fn obstacle_points(
     physics: &PhysicsWorld,
     pos: (f64, f64),
     params: &SocialForceParams,
-) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+) -> (Points, Points) {
     let p = Vector::new(pos.0 as f32, pos.1 as f32);
     let probe = Ball::new(params.obstacle_range.max(params.mover_range) as f32);
     let not_person = |_: ColliderHandle, c: &Collider| {

@@ -1,11 +1,12 @@
 //! The social-force model (Helbing & Molnár 1995, "Social force model for pedestrian
 //! dynamics"; parameter names after pedsim). A person's acceleration is
 //!
-//!   a = force_factor_desired * (v0 e - v) / relaxation_time
-//!     + sum_j  w(phi_j) force_factor_social   exp((r_i + r_j - d_ij) / social_sigma)   n_ji
-//!     + sum_k           force_factor_obstacle exp((r_i - d_ik) / obstacle_sigma)       n_ki
-//!
-//!     + sum_m  w(phi_m) force_factor_mover    exp((r_i - d_im) / mover_sigma)          n_mi
+//! ```text
+//! a = force_factor_desired * (v0 e - v) / relaxation_time
+//!   + sum_j  w(phi_j) force_factor_social   exp((r_i + r_j - d_ij) / social_sigma)   n_ji
+//!   + sum_k           force_factor_obstacle exp((r_i - d_ik) / obstacle_sigma)       n_ki
+//!   + sum_m  w(phi_m) force_factor_mover    exp((r_i - d_im) / mover_sigma)          n_mi
+//! ```
 //!
 //! with n pointing away from the other person / the nearest point of obstacle k / of moving
 //! body m (a robot), and the anisotropy w(phi) = lambda + (1 - lambda)(1 + cos phi) / 2
