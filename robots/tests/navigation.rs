@@ -216,3 +216,36 @@ fn stops_for_a_closed_door_in_its_way() {
     assert!(free > 0.15 && free < 0.3, "free ahead {free}");
     assert!(driver.follower().blocked_time() > 2.0);
 }
+
+#[test]
+fn random_tours_in_the_apartment_are_driven_to_the_end() {
+    // Three seeds, four goals each (legs of at least 3 m), no people: the robot must reach the
+    // last goal without colliding or deadlocking at a corner (a waypoint 0.3 m from a wall puts
+    // the wall within the stop distance ahead until the robot turns).
+    let grid = World::apartment().rasterize(0.05, &[]).unwrap();
+    let planner = Planner::new(&grid, 0.3).unwrap();
+    for seed in 0..3u64 {
+        let start = Pose2::new(3.5, 3.0, 0.0);
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let tour = random_tour(&planner, (start.x, start.y), &mut rng, 4, 3.0).unwrap();
+        let mut world = World::apartment();
+        let mut robot = Robot::spawn(
+            &mut world,
+            &RobotModel::rusty(),
+            start,
+            &DriveConfig::default(),
+        )
+        .unwrap();
+        let mut driver =
+            Driver::new(tour.waypoints.clone(), FollowerConfig::default(), 20.0).unwrap();
+        let state = drive(&mut world, &mut robot, &mut driver, 240.0);
+        let p = robot.true_pose(&world).unwrap();
+        let goal = *tour.goals.last().unwrap();
+        println!(
+            "seed {seed}: {state:?} at {p:?} after {:.1} s (goal {goal:?})",
+            world.time()
+        );
+        assert_eq!(state, FollowerState::Finished, "seed {seed} at {p:?}");
+        assert!((p.x - goal.0).hypot(p.y - goal.1) < 0.15);
+    }
+}

@@ -35,6 +35,7 @@ pub struct Robot {
     odometry: DiffDriveOdometry,
     slip: SlipStats,
     warm: WarmStart,
+    casters: Vec<CasterContact>,
 }
 
 /// The previous step's impulses, the next solve's starting point.
@@ -42,7 +43,6 @@ pub struct Robot {
 struct WarmStart {
     motor: [f64; 2],
     tyre: [[f64; 2]; 2],
-    caster: Vec<[f64; 2]>,
 }
 
 impl Robot {
@@ -82,6 +82,14 @@ impl Robot {
             ),
             slip: SlipStats::default(),
             warm: WarmStart::default(),
+            casters: vec![
+                CasterContact {
+                    r: [0.0; 2],
+                    max_impulse: 0.0,
+                    impulse: [0.0; 2],
+                };
+                model.casters.len()
+            ],
         })
     }
 
@@ -141,48 +149,42 @@ impl Robot {
             inv_inertia: 1.0 / self.model.yaw_inertia,
         };
         let forward = [yaw_c, yaw_s];
-        let mut wheels = [&self.model.left_wheel, &self.model.right_wheel]
-            .into_iter()
-            .enumerate()
-            .map(|(i, w)| {
-                let at = to_world(w.x, w.y);
-                let mu = world.friction_at(at[0], at[1]);
-                WheelContact {
-                    r: [at[0] - com[0], at[1] - com[1]],
-                    forward,
-                    radius: w.radius,
-                    inv_wheel_inertia: 1.0 / d.wheel_inertia,
-                    spin: self.spins[i],
-                    spin_ref: self.motors[i].ramp(d.max_spin_acceleration * dt),
-                    max_motor_impulse: d.max_torque * dt,
-                    max_tyre_impulse: mu * d.wheel_load * dt,
-                    motor_impulse: self.warm.motor[i],
-                    tyre_impulse: self.warm.tyre[i],
-                }
-            })
-            .collect::<Vec<_>>();
-        let mut casters: Vec<CasterContact> = self
-            .model
-            .casters
-            .iter()
-            .enumerate()
-            .map(|(k, c)| {
-                let at = to_world(c[0], c[1]);
-                CasterContact {
-                    r: [at[0] - com[0], at[1] - com[1]],
-                    max_impulse: d.caster_rolling_resistance * d.caster_load * dt,
-                    impulse: self.warm.caster.get(k).copied().unwrap_or([0.0; 2]),
-                }
-            })
-            .collect();
-        solve_contacts(&mut chassis, &mut wheels, &mut casters, d.solver_iterations);
+        let specs = [&self.model.left_wheel, &self.model.right_wheel];
+        let mut wheels: [WheelContact; 2] = std::array::from_fn(|i| {
+            let w = specs[i];
+            let at = to_world(w.x, w.y);
+            let mu = world.friction_at(at[0], at[1]);
+            WheelContact {
+                r: [at[0] - com[0], at[1] - com[1]],
+                forward,
+                radius: w.radius,
+                inv_wheel_inertia: 1.0 / d.wheel_inertia,
+                spin: self.spins[i],
+                spin_ref: self.motors[i].ramp(d.max_spin_acceleration * dt),
+                max_motor_impulse: d.max_torque * dt,
+                max_tyre_impulse: mu * d.wheel_load * dt,
+                motor_impulse: self.warm.motor[i],
+                tyre_impulse: self.warm.tyre[i],
+            }
+        });
+        // The caster contacts persist between steps: their impulses are the warm start.
+        for (c, p) in self.casters.iter_mut().zip(&self.model.casters) {
+            let at = to_world(p[0], p[1]);
+            c.r = [at[0] - com[0], at[1] - com[1]];
+            c.max_impulse = d.caster_rolling_resistance * d.caster_load * dt;
+        }
+        solve_contacts(
+            &mut chassis,
+            &mut wheels,
+            &mut self.casters,
+            d.solver_iterations,
+        );
         self.spins = [wheels[0].spin, wheels[1].spin];
-        self.contacts = Some([wheels[0], wheels[1]]);
+        self.contacts = Some(wheels);
         self.before_step = Some(([wheels[0].r, wheels[1].r], forward));
         self.warm = WarmStart {
             motor: [wheels[0].motor_impulse, wheels[1].motor_impulse],
             tyre: [wheels[0].tyre_impulse, wheels[1].tyre_impulse],
-            caster: casters.iter().map(|c| c.impulse).collect(),
         };
         let rb = self.rigid_body_mut(world)?;
         rb.set_linvel(Vector::new(chassis.v[0] as f32, chassis.v[1] as f32), true);
@@ -249,7 +251,9 @@ impl Robot {
         world.teleport(self.body, true_pose)?;
         // The chassis is at rest now: last step's ground impulses no longer apply.
         self.warm.tyre = [[0.0; 2]; 2];
-        self.warm.caster.clear();
+        for c in &mut self.casters {
+            c.impulse = [0.0; 2];
+        }
         Ok(())
     }
 

@@ -9,6 +9,8 @@
 //! `max_yaw_rate / |kappa|`, and a linear slow-down from `slow_distance` to zero at
 //! `stop_distance` of free space ahead; then ramped by `max_accel` / `max_decel`. When the
 //! goal point is behind (`|alpha| > rotate_in_place_angle`) the robot turns on the spot first.
+//! Stopped by something ahead, it turns on the spot towards the goal point if the path bends
+//! away (a corner close to a wall), and otherwise waits for the way to clear.
 
 use serde::{Deserialize, Serialize};
 use world::Pose2;
@@ -46,6 +48,9 @@ fn d_slow_distance() -> f64 {
 fn d_rotate_angle() -> f64 {
     1.2
 }
+
+/// Bearing of the goal point beyond which a blocked robot turns towards it, rad.
+const BLOCKED_TURN_ANGLE: f64 = 0.15;
 
 /// Follower parameters (m, m/s, m/s^2, rad/s, rad/s^2). Serde, all optional, unknown refused.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -265,6 +270,13 @@ impl RouteFollower {
         };
         if self.state == FollowerState::Blocked {
             self.blocked_time += dt;
+            // Something is close straight ahead. If the path bends away from it (a corner
+            // waypoint near a wall), turn towards the goal point on the spot; if the goal point
+            // is straight ahead, the obstacle is on the path: wait.
+            if alpha.abs() > BLOCKED_TURN_ANGLE {
+                let omega = c.max_yaw_rate.copysign(alpha) * (alpha.abs() / 1.5).min(1.0);
+                return self.ramp(Twist { v: 0.0, omega }, dt);
+            }
         }
         let v = v.clamp(
             self.last.v - c.max_decel * dt,

@@ -1,0 +1,134 @@
+//! Simulated seconds per wall second: Rusty driving a random tour through the Apartment with
+//! 10 people walking and a 360-beam scan at 10 Hz (issue 3's target: >= 1000x real time on
+//! one core). One iteration simulates SIM_SECONDS; the speed-up is printed after the run.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use rand::SeedableRng;
+use robots::navigation::{Driver, FollowerConfig, Planner, random_tour};
+use robots::{DriveConfig, Robot, RobotModel};
+use world::people::CrowdSpec;
+use world::{LidarNoise, LidarSpec, MapSpec, Pose2, World, WorldConfig, Xoshiro256PlusPlus};
+
+const SIM_SECONDS: f64 = 10.0;
+
+struct Setup {
+    world: World,
+    robot: Robot,
+    driver: Driver,
+    rng: Xoshiro256PlusPlus,
+}
+
+fn setup(seed: u64) -> Setup {
+    let start = Pose2::new(3.5, 3.0, 0.0);
+    let mut world = World::new(
+        &MapSpec::apartment(),
+        WorldConfig {
+            seed,
+            ..WorldConfig::default()
+        },
+    )
+    .unwrap();
+    let grid = world.rasterize(0.05, &[]).unwrap();
+    let planner = Planner::new(&grid, 0.3).unwrap();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let tour = random_tour(&planner, (start.x, start.y), &mut rng, 6, 3.0).unwrap();
+    world
+        .add_crowd(&CrowdSpec {
+            count: 10,
+            radius: 0.22,
+            speed: 1.0,
+            pause: [0.5, 3.0],
+            keep_clear: vec![[start.x, start.y, 0.8]],
+        })
+        .unwrap();
+    let robot = Robot::spawn(
+        &mut world,
+        &RobotModel::rusty(),
+        start,
+        &DriveConfig::default(),
+    )
+    .unwrap();
+    let driver = Driver::new(tour.waypoints, FollowerConfig::default(), 20.0).unwrap();
+    Setup {
+        world,
+        robot,
+        driver,
+        rng,
+    }
+}
+
+/// Simulates `seconds`: driver + robot + world every step, a scan every 0.1 s.
+fn simulate(s: &mut Setup, seconds: f64, lidar: &LidarSpec) -> usize {
+    let steps = (seconds / s.world.dt()).round() as usize;
+    let scan_every = (1.0 / (lidar.rate_hz * s.world.dt())).round() as usize;
+    let mut beams = 0;
+    for k in 0..steps {
+        s.driver.update(&s.world, &mut s.robot).unwrap();
+        s.robot.step(&mut s.world).unwrap();
+        if k % scan_every == 0 {
+            let (pose, inverted) = s.robot.laser_pose(&s.world).unwrap();
+            let scan = s
+                .world
+                .scan(pose, inverted, lidar, Some(s.robot.body()), &mut s.rng)
+                .unwrap();
+            beams += scan.ranges.len();
+        }
+    }
+    beams
+}
+
+fn drive_route(c: &mut Criterion) {
+    let lidar = LidarSpec {
+        noise: LidarNoise::typical(),
+        ..LidarSpec::default()
+    };
+    assert_eq!(lidar.beams, 360);
+    assert_eq!(lidar.rate_hz, 10.0);
+    let mut group = c.benchmark_group("robot_route_10_people_scan_10hz");
+    group.sample_size(10);
+    group.bench_function("simulate_10_s", |b| {
+        b.iter_batched(
+            || setup(7),
+            |mut s| black_box(simulate(&mut s, SIM_SECONDS, &lidar)),
+            BatchSize::LargeInput,
+        )
+    });
+    group.finish();
+    // The figure the issue asks for, measured directly over 60 simulated seconds.
+    let mut s = setup(11);
+    let t0 = Instant::now();
+    simulate(&mut s, 60.0, &lidar);
+    let wall = t0.elapsed().as_secs_f64();
+    eprintln!(
+        "robot_route_10_people_scan_10hz: {:.0} simulated s per wall s (60 s simulated in {:.3} s; driver {:?})",
+        60.0 / wall,
+        wall,
+        s.driver.follower().state()
+    );
+}
+
+/// The robot's own share: one physics step (pre_step + rapier + post_step) of Rusty alone in
+/// the Apartment, and the tyre solve alone.
+fn robot_step(c: &mut Criterion) {
+    let mut world = World::apartment();
+    let mut robot = Robot::spawn(
+        &mut world,
+        &RobotModel::rusty(),
+        Pose2::new(3.5, 3.0, 0.0),
+        &DriveConfig::default(),
+    )
+    .unwrap();
+    robot.set_twist(0.2, 0.3);
+    c.bench_function("robot_step_apartment_no_people", |b| {
+        b.iter(|| robot.step(&mut world).unwrap())
+    });
+    c.bench_function("robot_pre_step", |b| {
+        b.iter(|| robot.pre_step(&mut world).unwrap())
+    });
+}
+
+criterion_group!(benches, drive_route, robot_step);
+criterion_main!(benches);
