@@ -562,3 +562,56 @@ fn range_test_rejects_beams_blocked_by_a_person_and_reports_them() {
 fn blocked_bearing(b: f64) -> bool {
     normalize_angle(b).abs() <= 12f64.to_radians()
 }
+
+#[test]
+fn nav2_aggregation_tracks_coarser_and_recovers_less_than_the_product() {
+    // Nav2's `likelihood_field` score 1 + sum pz^3 against the proper product
+    // (`likelihood_field_prob`), same seeds, same everything else.
+    // Measured when this test was written: tracking the tour with 500 particles (seed 1), mean
+    // error 0.106 m (worst 0.265 m) for Nav2's score against 0.019 m for the product; on the 8
+    // kidnaps of `plain_mcl_rarely_recovers...`, AMCL re-localized 0 of 8 times with Nav2's
+    // score within the 70 steps and 8 of 8 with the product. The score is far flatter: a
+    // particle explaining every beam scores about 1 + 30 * 0.15 = 5.5 against 1.0 for one
+    // explaining none, so an injected particle at the truth barely outweighs a wrong cluster.
+    let nav2 = localizers::LaserModelType::LikelihoodField;
+    let truth = pf_support::tour(0.25);
+    let odom = pf_support::odometry(&truth, None);
+    let mean_err = |spec: LocalizerSpec| {
+        let err = run(&spec, &truth, &odom, 1);
+        let worst = err.iter().skip(2).fold(0.0f64, |a, e| a.max(e.0));
+        (
+            err.iter().map(|e| e.0).sum::<f64>() / err.len() as f64,
+            worst,
+        )
+    };
+    let (nav2_mean, nav2_worst) = mean_err(LocalizerSpec::Mcl(MclConfig {
+        laser_model_type: nav2,
+        ..mcl_spec(500)
+    }));
+    let (prob_mean, _) = mean_err(LocalizerSpec::Mcl(mcl_spec(500)));
+    println!(
+        "tracking mean error: nav2 {nav2_mean:.3} m (worst {nav2_worst:.3}), product {prob_mean:.3} m"
+    );
+    assert!(
+        nav2_worst < 0.35,
+        "Nav2's score still tracks: worst {nav2_worst}"
+    );
+    assert!(nav2_mean > 2.0 * prob_mean, "{nav2_mean} vs {prob_mean}");
+    let recovered = |model| {
+        (1..=8u64)
+            .filter(|&s| {
+                let spec = LocalizerSpec::Amcl(AmclConfig {
+                    laser_model_type: model,
+                    ..amcl_spec(2000)
+                });
+                kidnap_recovered(&spec, s).0
+            })
+            .count()
+    };
+    let (n, p) = (
+        recovered(nav2),
+        recovered(localizers::LaserModelType::LikelihoodFieldProb),
+    );
+    println!("AMCL kidnap recoveries over 8 seeds: nav2 {n}, product {p}");
+    assert!(n + 4 <= p, "nav2 {n} vs product {p}");
+}
