@@ -8,9 +8,10 @@ use std::f64::consts::PI;
 
 use common::{apartment_with_rusty, run};
 use rand::{RngExt, SeedableRng};
+use robots::navigation::{Driver, FollowerConfig, Planner, random_tour};
 use robots::{DriveConfig, Robot, RobotModel};
 use world::people::CrowdSpec;
-use world::{Pose2, World, WorldConfig, Xoshiro256PlusPlus};
+use world::{LidarNoise, LidarSpec, Pose2, World, WorldConfig, Xoshiro256PlusPlus};
 
 const RUSTY_RADIUS: f64 = 0.18;
 
@@ -192,6 +193,8 @@ fn the_chassis_collides_with_a_person_and_cannot_push_through() {
 }
 
 fn trajectory(seed: u64) -> Vec<u64> {
+    // Five walkers, Rusty on a seeded random tour at 20 Hz control, a noisy 360-beam scan every
+    // 0.1 s: every random thing in a scenario run, all from `seed`.
     let mut world = World::new(
         &world::MapSpec::apartment(),
         WorldConfig {
@@ -200,28 +203,35 @@ fn trajectory(seed: u64) -> Vec<u64> {
         },
     )
     .unwrap();
+    let start = Pose2::new(2.0, 2.0, 0.3);
+    let grid = world.rasterize(0.05, &[]).unwrap();
+    let planner = Planner::new(&grid, 0.3).unwrap();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let tour = random_tour(&planner, (start.x, start.y), &mut rng, 3, 2.0).unwrap();
     world
         .add_crowd(&CrowdSpec {
             count: 5,
             radius: 0.22,
             speed: 1.0,
             pause: [0.5, 2.0],
-            keep_clear: vec![[2.0, 2.0, 1.0]],
+            keep_clear: vec![[start.x, start.y, 1.0]],
         })
         .unwrap();
     let mut robot = Robot::spawn(
         &mut world,
         &RobotModel::rusty(),
-        Pose2::new(2.0, 2.0, 0.3),
+        start,
         &DriveConfig::default(),
     )
     .unwrap();
+    let mut driver = Driver::new(tour.waypoints, FollowerConfig::default(), 20.0).unwrap();
+    let lidar = LidarSpec {
+        noise: LidarNoise::typical(),
+        ..LidarSpec::default()
+    };
     let mut out = Vec::new();
-    run(&mut world, &mut robot, 8.0, |t, r| {
-        r.set_twist(0.6, (t * 0.9).sin())
-    });
-    for _ in 0..400 {
-        robot.set_twist(0.8, -0.4);
+    for k in 0..2000 {
+        driver.update(&world, &mut robot).unwrap();
         robot.step(&mut world).unwrap();
         let p = robot.true_pose(&world).unwrap();
         let o = robot.odom_pose();
@@ -232,18 +242,27 @@ fn trajectory(seed: u64) -> Vec<u64> {
                 .iter()
                 .flat_map(|s| [s.x.to_bits(), s.y.to_bits()]),
         );
+        if k % 20 == 0 {
+            let (pose, inverted) = robot.laser_pose(&world).unwrap();
+            let scan = world
+                .scan(pose, inverted, &lidar, Some(robot.body()), &mut rng)
+                .unwrap();
+            out.extend(scan.ranges.iter().map(|r| r.to_bits() as u64));
+        }
     }
     out
 }
 
 #[test]
 fn same_seed_same_trajectory_bit_for_bit() {
+    // Twice in this thread and once on another thread at the same time.
+    let other = std::thread::spawn(|| trajectory(7));
     let a = trajectory(7);
     let b = trajectory(7);
-    assert_eq!(a.len(), b.len());
     assert!(a == b, "two runs with seed 7 differ");
     assert!(
-        trajectory(8) != a,
-        "a different world seed moves the people differently"
+        other.join().unwrap() == a,
+        "the run on another thread differs"
     );
+    assert!(trajectory(8) != a, "a different seed gives a different run");
 }

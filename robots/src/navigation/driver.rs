@@ -2,7 +2,8 @@
 
 use world::World;
 
-use super::follower::{FollowerConfig, FollowerState, RouteFollower, Twist};
+use super::follower::{FollowerState, RouteFollower, Twist};
+use super::follower_config::FollowerConfig;
 use super::obstacle::obstacle_ahead;
 use crate::drive::Robot;
 use crate::error::RobotError;

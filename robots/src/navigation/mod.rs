@@ -4,13 +4,15 @@
 mod clearance;
 mod driver;
 mod follower;
+mod follower_config;
 mod obstacle;
 mod planner;
 mod tour;
 
 pub use clearance::{OCCUPIED_THRESHOLD, blocks, squared_distance_cells};
 pub use driver::{Driver, DriverStatus};
-pub use follower::{FollowerConfig, FollowerState, RouteFollower, Twist};
+pub use follower::{FollowerState, RouteFollower, Twist};
+pub use follower_config::FollowerConfig;
 pub use obstacle::{obstacle_ahead, obstacle_ahead_in_scan};
 pub use planner::{Planner, plan_path};
 pub use tour::{Tour, random_tour};
