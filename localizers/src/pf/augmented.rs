@@ -70,6 +70,10 @@ impl<I: Injector> Recovery for AugmentedRecovery<I> {
         self.injector.inject(count, scan, rng, out);
     }
 
+    fn memory_bytes(&self) -> usize {
+        self.injector.memory_bytes()
+    }
+
     fn report(&self, d: &mut Diagnostics) {
         d.w_fast = Some(self.detector.w_fast);
         d.w_slow = Some(self.detector.w_slow);

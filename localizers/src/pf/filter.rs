@@ -198,6 +198,7 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         (self.poses.capacity() + self.prior.capacity() + self.next.capacity()) * pose
             + (self.weights.capacity() + self.log_q.capacity() + self.log_w.capacity()) * f
             + self.sensor.memory_bytes()
+            + self.recovery.memory_bytes()
             + self.free.len() * 8
     }
 

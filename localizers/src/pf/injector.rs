@@ -22,6 +22,11 @@ pub trait Injector: Send {
         rng: &mut FilterRng,
         out: &mut Vec<Pose2>,
     );
+
+    /// Approximate heap bytes of the injector's precomputed tables (for cost scoring).
+    fn memory_bytes(&self) -> usize {
+        0
+    }
 }
 
 /// The free cells of a map, for sampling poses uniformly over free space.
@@ -109,5 +114,9 @@ impl Injector for Box<dyn Injector> {
         out: &mut Vec<Pose2>,
     ) {
         (**self).inject(count, scan, rng, out)
+    }
+
+    fn memory_bytes(&self) -> usize {
+        (**self).memory_bytes()
     }
 }

@@ -86,6 +86,11 @@ pub trait Recovery: Send {
 
     /// Fills the fields it knows (`w_fast`, `w_slow`, `p_inject`) of this update's report.
     fn report(&self, diagnostics: &mut Diagnostics);
+
+    /// Approximate heap bytes of the part's precomputed tables (for cost scoring).
+    fn memory_bytes(&self) -> usize {
+        0
+    }
 }
 
 /// Plain MCL: no recovery at all.
