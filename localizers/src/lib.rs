@@ -4,8 +4,8 @@
 //! keeps the suite's scores honest.
 
 pub mod core;
-pub mod mixture;
 pub mod grid;
+pub mod mixture;
 pub mod models;
 pub mod pf;
 pub mod proposal;
