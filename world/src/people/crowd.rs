@@ -3,7 +3,7 @@
 
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
-use rapier2d::parry::shape::Ball;
+use rapier2d::parry::shape::{Ball, SharedShape};
 use rapier2d::prelude::*;
 
 use super::navgrid::NavGrid;
@@ -106,6 +106,7 @@ impl Crowd {
         let states = self.states(physics);
         let params = self.params;
         let nav = &self.nav.as_ref().expect("built above").1;
+        let movers = movers(physics);
         let mut velocities = Vec::with_capacity(self.people.len());
         for (person, me) in self.people.iter_mut().zip(&states) {
             let pos = (me.x, me.y);
@@ -119,11 +120,12 @@ impl Crowd {
                     radius: o.radius,
                 })
                 .collect();
-            let (obstacles, movers) = obstacle_points(physics, pos, &params);
+            let obstacles = obstacle_points(physics, pos, params.obstacle_range);
+            let near_movers = mover_points(&movers, pos, params.mover_range);
             let around = Surroundings {
                 neighbours: &neighbours,
                 obstacles: &obstacles,
-                movers: &movers,
+                movers: &near_movers,
             };
             let a = acceleration(&params, pos, (me.vx, me.vy), me.radius, desired, &around);
             let (mut vx, mut vy) = (me.vx + a.0 * dt, me.vy + a.1 * dt);
@@ -151,32 +153,51 @@ impl Crowd {
 /// A list of world points, metres.
 type Points = Vec<(f64, f64)>;
 
-/// Nearest points of every non-person solid within `range` of `pos`, split into static ones
-/// (walls, furniture, closed doors: no parent body) and moving ones (robots and anything else
-/// on a body). Uses rapier's broad phase as refreshed by the last step.
-fn obstacle_points(
-    physics: &PhysicsWorld,
-    pos: (f64, f64),
-    params: &SocialForceParams,
-) -> (Points, Points) {
+/// Nearest points of the walls, furniture and closed doors (parentless colliders) within
+/// `range` of `pos`, through rapier's broad phase as refreshed by the last step.
+fn obstacle_points(physics: &PhysicsWorld, pos: (f64, f64), range: f64) -> Points {
     let p = Vector::new(pos.0 as f32, pos.1 as f32);
-    let probe = Ball::new(params.obstacle_range.max(params.mover_range) as f32);
-    let not_person = |_: ColliderHandle, c: &Collider| {
-        c.is_enabled() && !c.is_sensor() && !matches!(ColliderKind::of(c), ColliderKind::Person(_))
-    };
-    let filter = QueryFilter::default().predicate(&not_person);
-    let (mut fixed, mut moving) = (Vec::new(), Vec::new());
-    for (_, c) in physics.intersect_shape(Pose::from_translation(p), &probe, filter) {
-        let proj = c.shape().project_point(c.position(), p, true);
-        let pt = (proj.point.x as f64, proj.point.y as f64);
-        let d = (pt.0 - pos.0).hypot(pt.1 - pos.1);
-        if c.parent().is_some() {
-            if d <= params.mover_range {
-                moving.push(pt);
+    let probe = Ball::new(range as f32);
+    let fixed =
+        |_: ColliderHandle, c: &Collider| c.parent().is_none() && c.is_enabled() && !c.is_sensor();
+    let filter = QueryFilter::default().predicate(&fixed);
+    physics
+        .intersect_shape(Pose::from_translation(p), &probe, filter)
+        .map(|(_, c)| {
+            let proj = c.shape().project_point(c.position(), p, true);
+            (proj.point.x as f64, proj.point.y as f64)
+        })
+        .collect()
+}
+
+/// Every collider on a body that is not a person (robots, pushed boxes), at its current pose.
+/// There are few, so they are listed once per step instead of searched per person.
+fn movers(physics: &PhysicsWorld) -> Vec<(SharedShape, Pose)> {
+    let mut out = Vec::new();
+    for (_, rb) in physics.bodies.iter() {
+        for ch in rb.colliders() {
+            if let Some(c) = physics.colliders.get(*ch)
+                && c.is_enabled()
+                && !c.is_sensor()
+                && !matches!(ColliderKind::of(c), ColliderKind::Person(_))
+            {
+                let local = c.position_wrt_parent().copied().unwrap_or(Pose::IDENTITY);
+                out.push((c.shared_shape().clone(), *rb.position() * local));
             }
-        } else if d <= params.obstacle_range {
-            fixed.push(pt);
         }
     }
-    (fixed, moving)
+    out
+}
+
+/// Nearest points of the movers within `range` of `pos`.
+fn mover_points(movers: &[(SharedShape, Pose)], pos: (f64, f64), range: f64) -> Points {
+    let p = Vector::new(pos.0 as f32, pos.1 as f32);
+    movers
+        .iter()
+        .map(|(shape, pose)| {
+            let proj = shape.project_point(pose, p, true);
+            (proj.point.x as f64, proj.point.y as f64)
+        })
+        .filter(|q| (q.0 - pos.0).hypot(q.1 - pos.1) <= range)
+        .collect()
 }
