@@ -44,10 +44,32 @@ fn tour() -> Drive {
     }
 }
 
+/// This thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`), so the figure does not depend on how
+/// many other processes share the two cores; `None` if the clock is unavailable.
+fn thread_cpu() -> Option<Duration> {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, exclusively borrowed out pointer for clock_gettime.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    (rc == 0).then(|| Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32))
+}
+
+/// What a sample measures.
+#[derive(Clone, Copy)]
+enum Clock {
+    /// Elapsed wall time.
+    Wall,
+    /// This thread's CPU time (falls back to wall time where unavailable).
+    ThreadCpu,
+}
+
 /// Times `step` only; `reset` (untimed) brings the localizer back to the state to measure, so
 /// the localizer's scratch is reused as in steady operation (a clone per sample would time
 /// page faults of fresh buffers instead).
 fn timed(
+    clock: Clock,
     iters: u64,
     loc: &mut GridLocalizer,
     mut reset: impl FnMut(&mut GridLocalizer),
@@ -56,21 +78,40 @@ fn timed(
     let mut total = Duration::ZERO;
     for _ in 0..iters {
         reset(loc);
-        let t0 = Instant::now();
-        step(loc);
-        total += t0.elapsed();
+        match (clock, thread_cpu()) {
+            (Clock::ThreadCpu, Some(c0)) => {
+                step(loc);
+                total += thread_cpu().unwrap_or(c0).saturating_sub(c0);
+            }
+            _ => {
+                let t0 = Instant::now();
+                step(loc);
+                total += t0.elapsed();
+            }
+        }
     }
     total
 }
 
 fn updates(c: &mut Criterion) {
+    // Wall time is what a user waits; on a shared machine it also counts other processes'
+    // turns, so the thread's CPU time is reported alongside.
+    for (group_name, clock) in [
+        ("grid_update", Clock::Wall),
+        ("grid_update_cpu_time", Clock::ThreadCpu),
+    ] {
+        updates_with(c, group_name, clock);
+    }
+}
+
+fn updates_with(c: &mut Criterion, group_name: &str, clock: Clock) {
     let map = Arc::new(apartment());
     let d = tour();
     // The timed step: 0.2 m along the first leg (lost), or the step from scan 244 to 248 in
     // the corridor after tracking from scan 200 (converged).
     let u_lost = OdometryControl::between(&d.odom[0], &d.odom[4]);
     let u_conv = OdometryControl::between(&d.odom[244], &d.odom[248]);
-    let mut group = c.benchmark_group("grid_update");
+    let mut group = c.benchmark_group(group_name);
     group.sample_size(20);
     for &(label, xy, yaw) in POINTS {
         let cfg = GridConfig::with_resolution(xy, yaw);
@@ -89,6 +130,7 @@ fn updates(c: &mut Criterion) {
         group.bench_function(format!("{label}/lost"), |b| {
             b.iter_custom(|iters| {
                 timed(
+                    clock,
                     iters,
                     &mut loc,
                     |l| l.initialize(&Initialization::Global).unwrap(),
@@ -128,7 +170,7 @@ fn updates(c: &mut Criterion) {
             );
             group.bench_function(format!("{label}/converged_{floor_label}"), |b| {
                 b.iter_custom(|iters| {
-                    timed(iters, &mut loc, reset, |l| {
+                    timed(clock, iters, &mut loc, reset, |l| {
                         black_box(l.step(&u_conv, &d.scans[248]).unwrap());
                     })
                 })
