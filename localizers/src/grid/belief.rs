@@ -23,8 +23,6 @@ pub(crate) struct Belief {
     live: Vec<u8>,
     /// Correction scratch: unnormalized posterior of the live pose cells, in `active` order.
     weights: Vec<f64>,
-    /// Correction scratch: likelihoods of one (x, y) cell's bins.
-    lik: Vec<f64>,
     /// Correction scratch: background pose cells evaluated by the floor sweep.
     swept: Vec<(u32, f64)>,
     /// Which residue class of background cells the next sweep evaluates.
@@ -52,7 +50,6 @@ impl Belief {
             active: Vec::new(),
             live: vec![0; layout.xy_count()],
             weights: Vec::with_capacity(layout.pose_count()),
-            lik: vec![0.0; layout.yaw_bins],
             swept: Vec::new(),
             sweep_phase: 0,
             spare: Vec::new(),
@@ -65,7 +62,6 @@ impl Belief {
             + self.active.capacity() * 4
             + self.live.capacity()
             + self.weights.capacity() * 8
-            + self.lik.capacity() * 8
             + self.swept.capacity() * 16
             + self.spare.capacity() * 4
     }
@@ -209,19 +205,22 @@ impl Belief {
         let n = layout.pose_count() as f64;
         let eps = cfg.kidnap_floor;
         let floor_cell = eps / n;
-        self.weights.clear();
+        // Sized once (truncating or growing only by the difference), written row by row.
+        self.weights.resize(self.active.len() * t, 0.0);
         let (mut z, mut prior_sum) = (0.0f64, 0.0f64);
         let keep_prior = 1.0 - eps;
-        for &c in &self.active {
+        for (&c, wrow) in self.active.iter().zip(self.weights.chunks_exact_mut(t)) {
             let c = c as usize;
-            lookup.cell_likelihoods(c, &mut self.lik);
-            for (&v, &l) in self.values[c * t..(c + 1) * t].iter().zip(&self.lik) {
+            lookup.cell_likelihoods(c, wrow);
+            let (mut zc, mut pc) = (0.0f64, 0.0f64);
+            for (w, &v) in wrow.iter_mut().zip(&self.values[c * t..(c + 1) * t]) {
                 let prior = v as f64 * keep_prior + floor_cell;
-                let w = prior * l;
-                self.weights.push(w);
-                z += w;
-                prior_sum += prior;
+                *w *= prior;
+                zc += *w;
+                pc += prior;
             }
+            z += zc;
+            prior_sum += pc;
         }
         self.swept.clear();
         if eps > 0.0 {
@@ -252,12 +251,13 @@ impl Belief {
             )));
         }
         let keep = cfg.prune_below / n * z;
-        let kept: f64 = self
-            .weights
-            .iter()
-            .chain(self.swept.iter().map(|(_, w)| w))
-            .filter(|&&w| w >= keep)
-            .sum();
+        let kept = kept_sum(&self.weights, keep)
+            + self
+                .swept
+                .iter()
+                .map(|&(_, w)| w)
+                .filter(|&w| w >= keep)
+                .sum::<f64>();
         if kept <= 0.0 || kept.is_nan() {
             return Err(LocalizerError::Diverged(
                 "grid correction: every cell fell below prune_below".into(),
@@ -266,14 +266,16 @@ impl Belief {
         let above = floor_cell;
         let mut above_floor = 0usize;
         let mut next_active = Vec::with_capacity(self.active.len());
-        let mut idx = 0;
-        for &c in &self.active {
+        let inv_kept = 1.0 / kept;
+        for (&c, wrow) in self.active.iter().zip(self.weights.chunks_exact(t)) {
             let cu = c as usize;
             let mut any = false;
-            for v in &mut self.values[cu * t..(cu + 1) * t] {
-                let w = self.weights[idx];
-                idx += 1;
-                *v = if w >= keep { (w / kept) as f32 } else { 0.0 };
+            for (v, &w) in self.values[cu * t..(cu + 1) * t].iter_mut().zip(wrow) {
+                *v = if w >= keep {
+                    (w * inv_kept) as f32
+                } else {
+                    0.0
+                };
                 any |= *v > 0.0;
                 above_floor += (*v as f64 > above) as usize;
             }
@@ -288,7 +290,7 @@ impl Belief {
             if w < keep {
                 continue;
             }
-            let v = (w / kept) as f32;
+            let v = (w * inv_kept) as f32;
             self.values[k as usize] = v;
             above_floor += (v as f64 > above) as usize;
             reactivated += 1;
@@ -341,6 +343,19 @@ impl Belief {
             })
             .sum()
     }
+}
+
+/// Sum of the weights at or above `keep`, four lanes so the adds overlap.
+fn kept_sum(weights: &[f64], keep: f64) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let mut chunks = weights.chunks_exact(4);
+    for q in &mut chunks {
+        for (a, &w) in acc.iter_mut().zip(q) {
+            *a += if w >= keep { w } else { 0.0 };
+        }
+    }
+    let tail: f64 = chunks.remainder().iter().filter(|&&w| w >= keep).sum();
+    acc.iter().sum::<f64>() + tail
 }
 
 /// Inverse of a symmetric positive definite 3x3 matrix, `None` when it is not.

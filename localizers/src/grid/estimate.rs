@@ -5,40 +5,7 @@ use crate::core::localizer::Estimate;
 use crate::core::pose::{Pose2, normalize_angle};
 
 use super::layout::{GridLayout, NO_CELL};
-
-/// Sum of a row with eight independent lanes (so it vectorizes), in f32: a heading row has at
-/// most a few hundred entries, far from f32's precision limits.
-#[inline]
-fn row_sum(r: &[f32]) -> f32 {
-    let mut acc = [0.0f32; 8];
-    let mut chunks = r.chunks_exact(8);
-    for q in &mut chunks {
-        for (a, v) in acc.iter_mut().zip(q) {
-            *a += v;
-        }
-    }
-    acc.iter().sum::<f32>() + chunks.remainder().iter().sum::<f32>()
-}
-
-/// Dot product of a row with a per-bin table, eight lanes, f32.
-#[inline]
-fn row_dot(r: &[f32], v: &[f32]) -> f32 {
-    let mut acc = [0.0f32; 8];
-    let mut rc = r.chunks_exact(8);
-    let mut vc = v.chunks_exact(8);
-    for (q, w) in (&mut rc).zip(&mut vc) {
-        for ((a, x), y) in acc.iter_mut().zip(q).zip(w) {
-            *a += x * y;
-        }
-    }
-    let tail: f32 = rc
-        .remainder()
-        .iter()
-        .zip(vc.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    acc.iter().sum::<f32>() + tail
-}
+use super::rows::{row_dot, row_sum};
 
 /// The (x, y) marginal on the dense grid (`layout.width x layout.height`, row-major, bottom
 /// row first): the belief summed over heading; cells without state are 0.

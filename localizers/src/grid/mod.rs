@@ -8,6 +8,7 @@ mod estimate;
 mod layout;
 pub mod localizer;
 mod motion;
+mod rows;
 mod sensor;
 
 pub use config::GridConfig;

@@ -13,6 +13,7 @@ use crate::core::pose::{OdometryControl, normalize_angle};
 
 use super::config::GridConfig;
 use super::layout::{GridLayout, NO_CELL};
+use super::rows::{madd_row, row_sum};
 
 /// Standard deviations of the prediction kernel: planar (metres) and heading (radians).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -100,14 +101,6 @@ impl AxisKernel {
                 self.w[(o - lo) as usize * bins + j] = w;
             }
         }
-    }
-}
-
-/// `dst[j] += src[j] * w[j]` over a row (auto-vectorized).
-#[inline]
-fn madd_row(dst: &mut [f32], src: &[f32], w: &[f32]) {
-    for ((d, s), w) in dst.iter_mut().zip(src).zip(w) {
-        *d += s * w;
     }
 }
 
@@ -278,7 +271,7 @@ impl Predictor {
                 }
             }
             src.fill(0.0);
-            let mass: f64 = out.iter().map(|&v| v as f64).sum();
+            let mass = row_sum(out) as f64;
             if mass > 0.0 {
                 total += mass;
                 next_active.push(c as u32);
