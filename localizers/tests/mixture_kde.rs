@@ -194,7 +194,7 @@ fn silverman_bandwidth_with_floors_and_ceilings() {
     assert!((h.x - 0.1 * factor).abs() < 1e-12);
     let spread: Vec<Pose2> = (0..100).map(|i| Pose2::new(i as f64, 0.0, 0.0)).collect();
     let h = Bandwidth::silverman(&spread, &[1.0; 100], &KdeConfig::default());
-    assert_eq!((h.x, h.y, h.theta), (0.5, 0.05, 2f64.to_radians()));
+    assert_eq!((h.x, h.y, h.theta), (0.3, 0.05, 2f64.to_radians()));
 }
 
 #[test]

@@ -5,9 +5,11 @@
 //! deviation (for the heading, the circular one `sqrt(-2 ln R)`, `R` the mean resultant length)
 //! and `n_eff = (sum w)^2 / sum w^2`. The rule is optimal for a unimodal Gaussian belief; a
 //! global-localization belief is many modes and the rule would smear them into one, so the
-//! result is clamped into `[floor, ceiling]` per axis. The floors stop a converged cloud from
-//! giving a kernel narrower than the map cell and the motion noise can resolve; the ceilings keep
-//! the kernel "narrow", as the chapter asks, and keep `cutoff * h_theta < pi` so the wrapped
+//! result is clamped into `[floor, ceiling]` per axis (defaults 5 cm to 30 cm, 2 to 10 degrees).
+//! The floors stop a converged cloud from giving a kernel narrower than the map cell and the
+//! motion noise can resolve; the ceilings keep the kernel "narrow", as the chapter asks, bind
+//! for multimodal beliefs (where the global spread says nothing about a mode's width), bound
+//! the number of neighbours a query visits, and keep `cutoff * h_theta < pi` so the wrapped
 //! heading is handled by one extra query at most.
 
 use serde::{Deserialize, Serialize};
@@ -36,9 +38,9 @@ impl Default for KdeConfig {
     fn default() -> Self {
         Self {
             min_bandwidth_xy: 0.05,
-            max_bandwidth_xy: 0.5,
+            max_bandwidth_xy: 0.3,
             min_bandwidth_theta: 2f64.to_radians(),
-            max_bandwidth_theta: 15f64.to_radians(),
+            max_bandwidth_theta: 10f64.to_radians(),
             cutoff: 3.0,
         }
     }

@@ -202,12 +202,13 @@ impl PoseKde {
         poses.iter().map(|p| self.density(p)).collect()
     }
 
-    /// `sum_i w_i exp(-d_i^2 / 2)` over the stored points within scaled radius sqrt(r2) of `q`,
-    /// summed in item order so the result does not depend on the tree's traversal order.
+    /// `sum_i w_i exp(-d_i^2 / 2)` over the stored points within scaled radius sqrt(r2) of `q`.
+    /// The summation order is the tree's traversal order, a pure function of the tree and
+    /// the query, so the result is reproducible (no threads are involved).
     fn kernel_sum(&self, q: [f64; 3], r2: f64) -> f64 {
-        let mut hits = self.tree.within_unsorted::<SquaredEuclidean>(&q, r2);
-        hits.sort_unstable_by_key(|n| n.item);
-        hits.iter()
+        self.tree
+            .within_unsorted::<SquaredEuclidean>(&q, r2)
+            .iter()
             .map(|n| self.weights[n.item as usize] * (-0.5 * n.distance).exp())
             .sum()
     }
