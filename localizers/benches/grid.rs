@@ -125,7 +125,7 @@ fn updates_with(c: &mut Criterion, group_name: &str, clock: Clock) {
             loc.pose_cell_count(),
             loc.xy_cell_count(),
             loc.yaw_bins(),
-            loc.memory_bytes()
+            loc.memory_bytes().unwrap()
         );
         group.bench_function(format!("{label}/lost"), |b| {
             b.iter_custom(|iters| {

@@ -105,7 +105,11 @@ fn diagnostics_marginal_and_memory() {
     );
     // Memory: at least the f32 belief plus the two dense prediction rows per planar cell.
     let floor_bytes = loc.pose_cell_count() * 4 + 2 * 40 * 30 * 24 * 4;
-    assert!(loc.memory_bytes() > floor_bytes, "{}", loc.memory_bytes());
+    assert!(
+        loc.memory_bytes().unwrap() > floor_bytes,
+        "{}",
+        loc.memory_bytes().unwrap()
+    );
     let p = Pose2::new(5.5, 3.0, std::f64::consts::PI);
     let d = loc
         .update(&odom_of(&p), &scan_at(&map, &mount(), &p), true)
@@ -152,7 +156,7 @@ fn memory_at_the_operating_points() {
         loc.update(&odom_of(&p), &scan, false).unwrap();
         let dense = loc.marginal_xy();
         let pose = loc.pose_cell_count();
-        let bytes = loc.memory_bytes();
+        let bytes = loc.memory_bytes().unwrap();
         println!(
             "{xy} m x {yaw} deg: {pose} pose cells of {} dense, {bytes} bytes ({:.1} bytes per pose cell)",
             dense.0 * dense.1 * loc.yaw_bins(),
@@ -166,4 +170,27 @@ fn memory_at_the_operating_points() {
             "{bytes} vs {expected}"
         );
     }
+}
+
+#[test]
+fn particle_initialization_puts_equal_mass_on_the_named_cells() {
+    let map = apartment();
+    let mut loc = grid(GridConfig::with_resolution(0.3, 15.0));
+    let poses = grid_support::route(grid_support::TOUR, 0.05, 10f64.to_radians());
+    // The true start and a wrong twin in the study, same heading.
+    let truth = poses[0];
+    let twin = Pose2::new(9.0, 7.0, truth.theta);
+    loc.initialize_particles(&[twin, truth]).unwrap();
+    assert!((loc.mass_at(&truth) - 0.5).abs() < 1e-6);
+    assert!((loc.mass_at(&twin) - 0.5).abs() < 1e-6);
+    let e = loc.estimate().unwrap();
+    assert!((e.mass - 0.5).abs() < 1e-6);
+    let odom: Vec<_> = poses[..60].iter().map(odom_of).collect();
+    let steps = grid_support::drive(&mut loc, &map, &poses[..60], &odom);
+    let last = steps.last().unwrap();
+    assert!(last.error < 0.3 && last.mass > 0.9, "{last:?}");
+    // A pose on the bed (0.1..2.0 x 6.5..8.9) is in a cell without state.
+    let wall = Pose2::new(1.0, 7.7, 0.0);
+    assert!(loc.initialize_particles(&[truth, wall]).is_err());
+    assert!(loc.initialize_particles(&[]).is_err());
 }

@@ -190,6 +190,45 @@ impl Belief {
         Ok(())
     }
 
+    /// Equal mass on the cell of each of `poses` (duplicates add up).
+    pub fn set_cells(
+        &mut self,
+        layout: &GridLayout,
+        poses: &[Pose2],
+    ) -> Result<(), LocalizerError> {
+        let t = layout.yaw_bins;
+        let mut slots = Vec::with_capacity(poses.len());
+        for p in poses {
+            let c = (p.is_finite())
+                .then(|| layout.cell_at(p.x, p.y))
+                .flatten()
+                .ok_or_else(|| LocalizerError::InvalidParameter {
+                    name: "initialize_particles".into(),
+                    expected: "poses in free grid cells".into(),
+                    got: format!("{p:?}"),
+                })?;
+            slots.push((c, c * t + layout.bin_of(p.theta)));
+        }
+        if slots.is_empty() {
+            return Err(LocalizerError::InvalidParameter {
+                name: "initialize_particles".into(),
+                expected: "at least one pose".into(),
+                got: "none".into(),
+            });
+        }
+        self.clear(layout);
+        let m = 1.0 / slots.len() as f32;
+        for (c, k) in slots {
+            self.values[k] += m;
+            if self.live[c] == 0 {
+                self.live[c] = 1;
+                self.active.push(c as u32);
+            }
+        }
+        self.active.sort_unstable();
+        Ok(())
+    }
+
     /// Line 3 of Table 8.1 with the kidnap floor: every live pose cell's prior is mixed with
     /// the uniform floor, `(1 - eps) p + eps / N`, multiplied by its looked-up likelihood and
     /// normalized. Background cells (dead, so holding only the floor) are evaluated one in

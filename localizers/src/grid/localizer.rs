@@ -21,7 +21,7 @@ use super::sensor::LikelihoodLookup;
 /// bounded-kernel scatter (selective updating), delayed motion updates, a likelihood field
 /// looked up from per-map tables, the chapter's coarsening correction, and a kidnap floor.
 ///
-/// Memory ([`GridLocalizer::memory_bytes`]): 4 bytes of belief and 8 of correction scratch
+/// Memory ([`Localizer::memory_bytes`]): 4 bytes of belief and 8 of correction scratch
 /// per stored pose cell, 8 bytes of prediction scratch per dense pose cell (two f32 rows per
 /// planar cell, so mass can cross a wall cell between the x and y passes), and the per-map
 /// lookup (one byte per map cell, padded by the sensor's reach: 0.5 MB for 12 m on a 12 x 9 m
@@ -140,15 +140,6 @@ impl GridLocalizer {
             }
             None => 0.0,
         }
-    }
-
-    /// Heap bytes held by the localizer: belief, scratch, layout and the likelihood lookup
-    /// (the map itself is shared and not counted).
-    pub fn memory_bytes(&self) -> usize {
-        self.layout.memory_bytes()
-            + self.lookup.memory_bytes()
-            + self.predictor.memory_bytes()
-            + self.belief.memory_bytes()
     }
 
     /// Runs one prediction with control `u` and one correction with `scan`, bypassing the
@@ -280,6 +271,28 @@ impl Localizer for GridLocalizer {
     /// The dominant mode at the last filter update, carried forward by the odometry
     /// accumulated since (as Nav2 publishes map -> odom, so a delayed update does not make
     /// the published pose lag the robot by up to `update_min_d`).
+    /// Equal mass on the pose cell containing each pose (a cell named twice gets twice the
+    /// mass); refuses a pose in a cell without state.
+    fn initialize_particles(&mut self, poses: &[Pose2]) -> Result<(), LocalizerError> {
+        self.belief.set_cells(&self.layout, poses)?;
+        self.initialized = true;
+        self.last_odom = None;
+        self.latest_odom = None;
+        self.refresh_estimate();
+        Ok(())
+    }
+
+    /// Heap bytes held by the localizer: belief, scratch, layout and the likelihood lookup
+    /// (the map itself is shared and not counted).
+    fn memory_bytes(&self) -> Option<usize> {
+        Some(
+            self.layout.memory_bytes()
+                + self.lookup.memory_bytes()
+                + self.predictor.memory_bytes()
+                + self.belief.memory_bytes(),
+        )
+    }
+
     fn estimate(&self) -> Option<Estimate> {
         let mut e = self.estimate?;
         if let (Some(at), Some(now)) = (self.last_odom, self.latest_odom) {
