@@ -25,8 +25,9 @@ use super::sensor::LikelihoodLookup;
 /// per stored pose cell, 8 bytes of prediction scratch per dense pose cell (two f32 rows per
 /// planar cell, so mass can cross a wall cell between the x and y passes), and the per-map
 /// lookup (one byte per map cell, padded by the sensor's reach: 0.5 MB for 12 m on a 12 x 9 m
-/// map at 0.05 m). On that map: 0.24 MB at 0.8 m x 45 deg, 0.76 MB at 0.3 m x 15 deg, 6.4 MB
-/// at 0.15 m x 5 deg (274 032 free of 345 600 pose cells; the belief itself is 1.1 MB).
+/// map at 0.05 m). On that map with a 12 m LiDAR: 0.56 MB at 0.8 m x 45 deg, 1.08 MB at
+/// 0.3 m x 15 deg, 6.7 MB at 0.15 m x 5 deg (274 032 free of 345 600 pose cells; the belief
+/// itself is 1.1 MB).
 ///
 /// Cost per update: the prediction is about (x taps + y taps + heading taps) x bins
 /// multiply-adds per live planar cell, the correction `max_beams` gathers per live pose cell,

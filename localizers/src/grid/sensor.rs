@@ -185,14 +185,10 @@ impl LikelihoodLookup {
             return Ok(PreparedScan { beams: 0 });
         }
 
-        // Reach of the longest used beam from a cell centre, in map cells, plus the centre's
-        // fraction and rounding: pad once for it (rounded up to whole metres).
-        let reach = used
-            .iter()
-            .map(|&i| scan.ranges[i] as f64)
-            .fold(0.0, f64::max)
-            + mount.pose.x.hypot(mount.pose.y);
-        let need = ((reach.ceil() + 1.0) / self.map_resolution).ceil() as usize + 2;
+        // The sensor's reach from a cell centre (a valid return is shorter than range_max), in
+        // map cells, plus the centre's fraction and rounding: padded once per sensor.
+        let reach = scan.range_max + mount.pose.x.hypot(mount.pose.y);
+        let need = (reach / self.map_resolution).ceil() as usize + 2;
         if need > self.pad {
             self.repad(need);
         }
