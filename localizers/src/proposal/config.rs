@@ -7,6 +7,12 @@ use crate::core::error::LocalizerError;
 
 /// How the [`FromSensor`](super::from_sensor::FromSensor) proposal samples, scores and keeps
 /// candidate poses. All lengths in metres, angles in radians.
+///
+/// The sweep defaults (`coarse_beams` 12, `band_cells` 1.0, `fine_candidates` 128) were chosen
+/// on 200 noisy World scans of the Apartment at random free poses (60 prepared beams, 20 poses
+/// asked): the truth was among the proposals for 197 of 200 with both rooms A and C proposed
+/// for 18 of 18 scans taken in A; 8 coarse beams gave 192/200 and 16/18, a 1.5-cell band
+/// 198/200 at 1.5x the swept cells.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct FromSensorConfig {
