@@ -12,7 +12,8 @@ use crate::core::error::LocalizerError;
 /// on 200 noisy World scans of the Apartment at random free poses (60 prepared beams, 20 poses
 /// asked): the truth was among the proposals for 197 of 200 with both rooms A and C proposed
 /// for 18 of 18 scans taken in A; 8 coarse beams gave 192/200 and 16/18, a 1.5-cell band
-/// 198/200 at 1.5x the swept cells.
+/// 198/200 at 1.5x the swept cells; 4 refinement iterations matched 6 (197/200, 18/18) at
+/// 12% less time, and no refinement lost 2 scans and one A/C pair.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct FromSensorConfig {
@@ -83,7 +84,7 @@ impl Default for FromSensorConfig {
             coarse_budget: 8192,
             fine_candidates: 128,
             refine_top: 16,
-            refine_iterations: 6,
+            refine_iterations: 4,
             trim_fraction: 0.1,
             kappa: 3.0,
             jitter_xy: 0.02,
