@@ -7,7 +7,7 @@ duration_s: 40
 lidar: {noise: {sigma_hit: 0.01}}
 start: {x: 0.8, y: 6.2, yaw_deg: 0}
 route:
-  waypoints: [[3.1, 6.2], [3.1, 7.1], [1.95, 6.3], [1.95, 4.75], [3.75, 4.75], [6.0, 4.75]]
+  waypoints: [[3.1, 6.2], [3.1, 6.9], [3.1, 6.2], [1.95, 6.2], [1.95, 4.75], [3.75, 4.75], [6.0, 4.75]]
   max_speed_mps: 0.4
 task: {type: global}
 regions:

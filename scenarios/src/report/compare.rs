@@ -26,7 +26,11 @@ pub struct Tolerances {
 
 impl Default for Tolerances {
     fn default() -> Self {
-        Self { rmse_share: 0.2, time_share: 0.5, cost_share: None }
+        Self {
+            rmse_share: 0.2,
+            time_share: 0.5,
+            cost_share: None,
+        }
     }
 }
 
@@ -54,28 +58,56 @@ impl Comparison {
         if self.regressions.is_empty() {
             s.push_str("no regression beyond tolerance\n");
         } else {
-            s.push_str(&format!("{} regression(s) beyond tolerance\n", self.regressions.len()));
+            s.push_str(&format!(
+                "{} regression(s) beyond tolerance\n",
+                self.regressions.len()
+            ));
         }
         s
     }
 }
 
 fn rel(old: f64, new: f64) -> f64 {
-    if old.abs() < 1e-12 { if new.abs() < 1e-12 { 0.0 } else { f64::INFINITY } } else { (new - old) / old.abs() }
+    if old.abs() < 1e-12 {
+        if new.abs() < 1e-12 {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    } else {
+        (new - old) / old.abs()
+    }
 }
 
-fn metric(c: &mut Comparison, id: &str, what: &str, old: Option<f64>, new: Option<f64>, share: f64, abs_floor: f64) {
+fn metric(
+    c: &mut Comparison,
+    id: &str,
+    what: &str,
+    old: Option<f64>,
+    new: Option<f64>,
+    share: f64,
+    abs_floor: f64,
+) {
     match (old, new) {
         (Some(o), Some(n)) => {
             let r = rel(o, n);
             if r > share && n - o > abs_floor {
-                c.regressions.push(format!("{id}: {what} {o:.3} -> {n:.3} (+{:.0}%, tolerance {:.0}%)", 100.0 * r, 100.0 * share));
+                c.regressions.push(format!(
+                    "{id}: {what} {o:.3} -> {n:.3} (+{:.0}%, tolerance {:.0}%)",
+                    100.0 * r,
+                    100.0 * share
+                ));
             } else if -r > share && o - n > abs_floor {
-                c.improvements.push(format!("{id}: {what} {o:.3} -> {n:.3} ({:.0}%)", 100.0 * r));
+                c.improvements
+                    .push(format!("{id}: {what} {o:.3} -> {n:.3} ({:.0}%)", 100.0 * r));
             }
         }
-        (Some(o), None) => c.regressions.push(format!("{id}: {what} {o:.3} -> never/none")),
-        (None, Some(n)) => c.improvements.push(format!("{id}: {what} never/none -> {n:.3}")),
+        (Some(o), None) => c
+            .regressions
+            .push(format!("{id}: {what} {o:.3} -> never/none")),
+        (None, Some(n)) => c
+            .improvements
+            .push(format!("{id}: {what} never/none -> {n:.3}")),
         (None, None) => {}
     }
 }
@@ -89,20 +121,58 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
             n.success.successes, n.success.trials, n.success.lo95, n.success.hi95
         ));
     } else if b.success.clearly_below(&n.success) {
-        c.improvements.push(format!("{id}: success {:.2} -> {:.2}", b.success.rate, n.success.rate));
+        c.improvements.push(format!(
+            "{id}: success {:.2} -> {:.2}",
+            b.success.rate, n.success.rate
+        ));
     }
     if n.failures > b.failures {
-        c.regressions.push(format!("{id}: failed runs {} -> {}", b.failures, n.failures));
+        c.regressions.push(format!(
+            "{id}: failed runs {} -> {}",
+            b.failures, n.failures
+        ));
     }
-    metric(c, &id, "rmse_position_m", b.rmse_position_m.median, n.rmse_position_m.median, t.rmse_share, 0.01);
+    metric(
+        c,
+        &id,
+        "rmse_position_m",
+        b.rmse_position_m.median,
+        n.rmse_position_m.median,
+        t.rmse_share,
+        0.01,
+    );
     if let (Some(bs), Some(ns)) = (&b.converge_time_s, &n.converge_time_s) {
-        metric(c, &id, "converge_time_s (median)", bs.median, ns.median, t.time_share, 1.0);
+        metric(
+            c,
+            &id,
+            "converge_time_s (median)",
+            bs.median,
+            ns.median,
+            t.time_share,
+            1.0,
+        );
     }
     if let (Some(bs), Some(ns)) = (&b.recovery_time_s, &n.recovery_time_s) {
-        metric(c, &id, "recovery_time_s (median)", bs.median, ns.median, t.time_share, 1.0);
+        metric(
+            c,
+            &id,
+            "recovery_time_s (median)",
+            bs.median,
+            ns.median,
+            t.time_share,
+            1.0,
+        );
     }
     if let Some(share) = t.cost_share {
-        metric(c, &id, "ms_per_update (median)", b.ms_per_update_median, n.ms_per_update_median, share, 0.05);
+        metric(
+            c,
+            &id,
+            "ms_per_update (median)",
+            b.ms_per_update_median,
+            n.ms_per_update_median,
+            share,
+            0.05,
+        );
     }
 }
 
@@ -111,7 +181,9 @@ pub fn compare(baseline: &Summary, new: &Summary, t: &Tolerances) -> Comparison 
     let mut c = Comparison::default();
     for b in &baseline.aggregates {
         match new.aggregate(&b.scenario, &b.localizer) {
-            None => c.regressions.push(format!("{} / {}: missing in NEW", b.scenario, b.localizer)),
+            None => c
+                .regressions
+                .push(format!("{} / {}: missing in NEW", b.scenario, b.localizer)),
             Some(n) => {
                 c.compared += 1;
                 compare_pair(&mut c, b, n, t);

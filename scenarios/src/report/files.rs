@@ -34,10 +34,18 @@ pub fn tum(steps: &[StepRecord]) -> (String, String) {
     for s in steps {
         let p = s.true_pose;
         let (qz, qw) = quat_z(p.theta);
-        let _ = writeln!(truth, "{:.6} {:.6} {:.6} 0 0 0 {:.9} {:.9}", s.t, p.x, p.y, qz, qw);
+        let _ = writeln!(
+            truth,
+            "{:.6} {:.6} {:.6} 0 0 0 {:.9} {:.9}",
+            s.t, p.x, p.y, qz, qw
+        );
         if let Some(e) = s.estimate {
             let (qz, qw) = quat_z(e.theta);
-            let _ = writeln!(est, "{:.6} {:.6} {:.6} 0 0 0 {:.9} {:.9}", s.t, e.x, e.y, qz, qw);
+            let _ = writeln!(
+                est,
+                "{:.6} {:.6} {:.6} 0 0 0 {:.9} {:.9}",
+                s.t, e.x, e.y, qz, qw
+            );
         }
     }
     (truth, est)
@@ -106,7 +114,10 @@ mod tests {
         };
         let (truth, est) = tum(&[s]);
         // yaw pi/2: qz = sin(pi/4) = 0.707106781, qw = cos(pi/4).
-        assert_eq!(truth, "1.500000 1.000000 2.000000 0 0 0 0.707106781 0.707106781\n");
+        assert_eq!(
+            truth,
+            "1.500000 1.000000 2.000000 0 0 0 0.707106781 0.707106781\n"
+        );
         assert!(est.is_empty());
     }
 
@@ -117,7 +128,10 @@ mod tests {
         write_atomic(&p, b"{}").unwrap();
         write_atomic(&p, b"[1]").unwrap();
         assert_eq!(std::fs::read_to_string(&p).unwrap(), "[1]");
-        let names: Vec<_> = std::fs::read_dir(dir.join("a")).unwrap().map(|e| e.unwrap().file_name()).collect();
+        let names: Vec<_> = std::fs::read_dir(dir.join("a"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
         assert_eq!(names.len(), 1, "{names:?}");
         std::fs::remove_dir_all(&dir).unwrap();
     }

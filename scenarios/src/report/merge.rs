@@ -36,5 +36,10 @@ pub fn merge(parts: &[Summary]) -> Result<Summary, String> {
     } else {
         "mixed".into()
     };
-    Ok(Summary::from_runs(runs.into_values().collect(), first.master_seed, git, None))
+    Ok(Summary::from_runs(
+        runs.into_values().collect(),
+        first.master_seed,
+        git,
+        None,
+    ))
 }

@@ -6,7 +6,7 @@ pub mod merge;
 pub mod scorecard;
 pub mod summary;
 
-pub use summary::{Aggregate, SCHEMA_VERSION, Summary, aggregate};
 pub use compare::{Comparison, Tolerances, compare};
 pub use merge::merge;
 pub use scorecard::scorecard;
+pub use summary::{Aggregate, SCHEMA_VERSION, Summary, aggregate};

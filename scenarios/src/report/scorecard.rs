@@ -41,8 +41,14 @@ pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
             .collect();
         let _ = writeln!(out, "  {}", parts.join("  ").trim_end());
     };
-    line(&header.iter().map(|h| h.to_string()).collect::<Vec<_>>(), &mut out);
-    line(&w.iter().map(|&n| "-".repeat(n)).collect::<Vec<_>>(), &mut out);
+    line(
+        &header.iter().map(|h| h.to_string()).collect::<Vec<_>>(),
+        &mut out,
+    );
+    line(
+        &w.iter().map(|&n| "-".repeat(n)).collect::<Vec<_>>(),
+        &mut out,
+    );
     for r in rows {
         line(r, &mut out);
     }
@@ -60,10 +66,14 @@ fn cost(a: &Aggregate) -> String {
 /// The scorecard of a summary: a tracking, a global and a kidnapped table (those present).
 pub fn scorecard(s: &Summary) -> String {
     let mut out = String::new();
-    let pick = |t: TaskKind| -> Vec<&Aggregate> { s.aggregates.iter().filter(|a| a.task == t).collect() };
+    let pick =
+        |t: TaskKind| -> Vec<&Aggregate> { s.aggregates.iter().filter(|a| a.task == t).collect() };
     let tr = pick(TaskKind::Tracking);
     if !tr.is_empty() {
-        let _ = writeln!(out, "TRACKING (success = localized >= 95% of steps; medians across seeds)");
+        let _ = writeln!(
+            out,
+            "TRACKING (success = localized >= 95% of steps; medians across seeds)"
+        );
         let rows: Vec<Vec<String>> = tr
             .iter()
             .map(|a| {
@@ -80,24 +90,45 @@ pub fn scorecard(s: &Summary) -> String {
             })
             .collect();
         out.push_str(&table(
-            &["scenario", "localizer", "runs", "success [95% CI]", "rmse m", "rmse deg", "lost s", "fail", "ms/upd"],
+            &[
+                "scenario",
+                "localizer",
+                "runs",
+                "success [95% CI]",
+                "rmse m",
+                "rmse deg",
+                "lost s",
+                "fail",
+                "ms/upd",
+            ],
             &rows,
         ));
         out.push('\n');
     }
     let gl = pick(TaskKind::Global);
     if !gl.is_empty() {
-        let _ = writeln!(out, "GLOBAL (converged = localized and staying so 2 s; times med / p90 / max)");
+        let _ = writeln!(
+            out,
+            "GLOBAL (converged = localized and staying so 2 s; times med / p90 / max)"
+        );
         let rows: Vec<Vec<String>> = gl
             .iter()
             .map(|a| {
                 let mut r = common(a);
                 r.extend([
                     rate(&a.success),
-                    a.converge_time_s.as_ref().map_or("-".into(), |s| times(s, 1)),
-                    a.converge_steps.as_ref().map_or("-".into(), |s| num(s.median, 0)),
-                    a.wrong_mode.as_ref().map_or("-".into(), |w| format!("{}/{}", w.successes, w.trials)),
-                    a.bimodal_s.as_ref().map_or("-".into(), |s| num(s.median, 1)),
+                    a.converge_time_s
+                        .as_ref()
+                        .map_or("-".into(), |s| times(s, 1)),
+                    a.converge_steps
+                        .as_ref()
+                        .map_or("-".into(), |s| num(s.median, 0)),
+                    a.wrong_mode
+                        .as_ref()
+                        .map_or("-".into(), |w| format!("{}/{}", w.successes, w.trials)),
+                    a.bimodal_s
+                        .as_ref()
+                        .map_or("-".into(), |s| num(s.median, 1)),
                     a.failures.to_string(),
                     cost(a),
                 ]);
@@ -105,14 +136,28 @@ pub fn scorecard(s: &Summary) -> String {
             })
             .collect();
         out.push_str(&table(
-            &["scenario", "localizer", "runs", "converged [95% CI]", "time s", "steps", "wrong mode", "bimodal s", "fail", "ms/upd"],
+            &[
+                "scenario",
+                "localizer",
+                "runs",
+                "converged [95% CI]",
+                "time s",
+                "steps",
+                "wrong mode",
+                "bimodal s",
+                "fail",
+                "ms/upd",
+            ],
             &rows,
         ));
         out.push('\n');
     }
     let kd = pick(TaskKind::Kidnapped);
     if !kd.is_empty() {
-        let _ = writeln!(out, "KIDNAPPED (recovered = localized again and staying so 2 s; never = censored)");
+        let _ = writeln!(
+            out,
+            "KIDNAPPED (recovered = localized again and staying so 2 s; never = censored)"
+        );
         let rows: Vec<Vec<String>> = kd
             .iter()
             .map(|a| {
@@ -121,17 +166,39 @@ pub fn scorecard(s: &Summary) -> String {
                 r.extend([
                     rate(&a.success),
                     rec.map_or("-".into(), |s| times(s, 1)),
-                    a.recovery_steps.as_ref().map_or("-".into(), |s| times(s, 0)),
-                    rec.map_or("-".into(), |s| format!("{:.0}%", 100.0 * f64::from(s.censored) / f64::from(s.n.max(1)))),
-                    a.detected.as_ref().map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials)),
-                    a.detection_latency_s.as_ref().map_or("-".into(), |s| num(s.median, 1)),
+                    a.recovery_steps
+                        .as_ref()
+                        .map_or("-".into(), |s| times(s, 0)),
+                    rec.map_or("-".into(), |s| {
+                        format!(
+                            "{:.0}%",
+                            100.0 * f64::from(s.censored) / f64::from(s.n.max(1))
+                        )
+                    }),
+                    a.detected
+                        .as_ref()
+                        .map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials)),
+                    a.detection_latency_s
+                        .as_ref()
+                        .map_or("-".into(), |s| num(s.median, 1)),
                     cost(a),
                 ]);
                 r
             })
             .collect();
         out.push_str(&table(
-            &["scenario", "localizer", "runs", "recovered [95% CI]", "time s", "steps", "never", "detected", "detect s", "ms/upd"],
+            &[
+                "scenario",
+                "localizer",
+                "runs",
+                "recovered [95% CI]",
+                "time s",
+                "steps",
+                "never",
+                "detected",
+                "detect s",
+                "ms/upd",
+            ],
             &rows,
         ));
     }

@@ -87,12 +87,19 @@ impl Reporter for ProgressReporter {
             RunnerEvent::Planned { runs, reused, .. } => {
                 self.bar.set_length(*runs as u64);
                 if *reused > 0 {
-                    self.bar.println(format!("resuming: {reused} finished runs reused"));
+                    self.bar
+                        .println(format!("resuming: {reused} finished runs reused"));
                 }
             }
-            RunnerEvent::Simulated { scenario, trial, error, .. } => {
+            RunnerEvent::Simulated {
+                scenario,
+                trial,
+                error,
+                ..
+            } => {
                 if let Some(e) = error {
-                    self.bar.println(format!("simulation {scenario}/{trial} failed: {e}"));
+                    self.bar
+                        .println(format!("simulation {scenario}/{trial} failed: {e}"));
                 }
                 self.bar.set_message(format!("{scenario}/{trial}"));
             }

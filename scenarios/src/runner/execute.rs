@@ -60,13 +60,21 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
 pub fn config_digest(p: &Prepared, entry: &LocalizerEntry, master_seed: u64) -> String {
     let sc = serde_json::to_string(&p.scenario).unwrap_or_default();
     let loc = serde_json::to_string(entry).unwrap_or_default();
-    let h = stable_hash(&[&sc, &loc, &master_seed.to_string(), &SCHEMA_VERSION.to_string()]);
+    let h = stable_hash(&[
+        &sc,
+        &loc,
+        &master_seed.to_string(),
+        &SCHEMA_VERSION.to_string(),
+    ]);
     format!("{h:016x}")
 }
 
 /// The directory of one run's files.
 pub fn run_dir(out: &Path, key: &RunKey) -> PathBuf {
-    out.join("runs").join(&key.scenario).join(key.trial.to_string()).join(&key.localizer)
+    out.join("runs")
+        .join(&key.scenario)
+        .join(key.trial.to_string())
+        .join(&key.localizer)
 }
 
 fn reuse(out: &Path, key: &RunKey, digest: &str) -> Option<RunResult> {
@@ -75,7 +83,13 @@ fn reuse(out: &Path, key: &RunKey, digest: &str) -> Option<RunResult> {
     (r.config_digest == digest && &r.key == key).then_some(r)
 }
 
-fn write_run(out: &Path, r: &RunResult, steps: &[StepRecord], p: &Prepared, series: bool) -> Result<(), RunError> {
+fn write_run(
+    out: &Path,
+    r: &RunResult,
+    steps: &[StepRecord],
+    p: &Prepared,
+    series: bool,
+) -> Result<(), RunError> {
     let dir = run_dir(out, &r.key);
     if series {
         let c = &p.scenario.spec.criterion;
@@ -109,13 +123,20 @@ pub struct Meta {
 }
 
 /// Runs every trial of every prepared scenario in this partition, on the current rayon pool.
-pub fn run(prepared: &[Prepared], opts: &RunOptions, reporter: &dyn Reporter) -> Result<Summary, RunError> {
+pub fn run(
+    prepared: &[Prepared],
+    opts: &RunOptions,
+    reporter: &dyn Reporter,
+) -> Result<Summary, RunError> {
     let git = opts.git_revision.clone().unwrap_or_else(git_revision);
     let jobs: Vec<(usize, u32)> = prepared
         .iter()
         .enumerate()
         .flat_map(|(i, p)| (0..p.scenario.spec.trial_count()).map(move |t| (i, t)))
-        .filter(|&(i, t)| opts.partition.is_none_or(|part| part.contains(&prepared[i].scenario.spec.name, t)))
+        .filter(|&(i, t)| {
+            opts.partition
+                .is_none_or(|part| part.contains(&prepared[i].scenario.spec.name, t))
+        })
         .collect();
     // Resume: which runs are already done?
     let mut reused = Vec::new();
@@ -126,7 +147,11 @@ pub fn run(prepared: &[Prepared], opts: &RunOptions, reporter: &dyn Reporter) ->
         let mut done = Vec::new();
         for e in p.scenario.localizers() {
             total_runs += 1;
-            let key = RunKey { scenario: p.scenario.spec.name.clone(), trial: t, localizer: e.name.clone() };
+            let key = RunKey {
+                scenario: p.scenario.spec.name.clone(),
+                trial: t,
+                localizer: e.name.clone(),
+            };
             if opts.resume
                 && let Some(out) = &opts.out_dir
                 && let Some(r) = reuse(out, &key, &config_digest(p, e, opts.master_seed))
@@ -140,9 +165,20 @@ pub fn run(prepared: &[Prepared], opts: &RunOptions, reporter: &dyn Reporter) ->
             todo.push((i, t, done));
         }
     }
-    reporter.on_event(&RunnerEvent::Planned { simulations: todo.len(), runs: total_runs, reused: reused.len() });
-    for r in &reused {
-        reporter.on_event(&RunnerEvent::RunFinished { result: Box::new(r.clone()), reused: true });
+    let n_reused = reused.len() + todo.iter().map(|(_, _, d)| d.len()).sum::<usize>();
+    reporter.on_event(&RunnerEvent::Planned {
+        simulations: todo.len(),
+        runs: total_runs,
+        reused: n_reused,
+    });
+    for r in reused
+        .iter()
+        .chain(todo.iter().flat_map(|(_, _, d)| d.iter()))
+    {
+        reporter.on_event(&RunnerEvent::RunFinished {
+            result: Box::new(r.clone()),
+            reused: true,
+        });
     }
     if let Some(out) = &opts.out_dir {
         let meta = Meta {
@@ -153,11 +189,16 @@ pub fn run(prepared: &[Prepared], opts: &RunOptions, reporter: &dyn Reporter) ->
             partition: opts.partition.map(|p| p.to_string()),
         };
         let path = out.join("meta.json");
-        write_atomic(&path, &serde_json::to_vec_pretty(&meta).unwrap_or_default()).map_err(io(&path))?;
+        write_atomic(&path, &serde_json::to_vec_pretty(&meta).unwrap_or_default())
+            .map_err(io(&path))?;
         let scenarios: Vec<_> = prepared.iter().map(|p| &p.scenario).collect();
         let config = serde_json::json!({"master_seed": opts.master_seed, "partition": meta.partition, "scenarios": scenarios});
         let path = out.join("config.json");
-        write_atomic(&path, &serde_json::to_vec_pretty(&config).unwrap_or_default()).map_err(io(&path))?;
+        write_atomic(
+            &path,
+            &serde_json::to_vec_pretty(&config).unwrap_or_default(),
+        )
+        .map_err(io(&path))?;
     }
     let fresh: Vec<Result<Vec<RunResult>, RunError>> = todo
         .par_iter()
@@ -168,11 +209,23 @@ pub fn run(prepared: &[Prepared], opts: &RunOptions, reporter: &dyn Reporter) ->
         runs.extend(f?);
     }
     let successes = runs.iter().filter(|r| r.success()).count();
-    reporter.on_event(&RunnerEvent::Finished { runs: runs.len(), successes });
-    let summary = Summary::from_runs(runs, opts.master_seed, git, opts.partition.map(|p| p.to_string()));
+    reporter.on_event(&RunnerEvent::Finished {
+        runs: runs.len(),
+        successes,
+    });
+    let summary = Summary::from_runs(
+        runs,
+        opts.master_seed,
+        git,
+        opts.partition.map(|p| p.to_string()),
+    );
     if let Some(out) = &opts.out_dir {
         let path = out.join("summary.json");
-        write_atomic(&path, &serde_json::to_vec_pretty(&summary).unwrap_or_default()).map_err(io(&path))?;
+        write_atomic(
+            &path,
+            &serde_json::to_vec_pretty(&summary).unwrap_or_default(),
+        )
+        .map_err(io(&path))?;
     }
     Ok(summary)
 }
@@ -203,20 +256,42 @@ fn run_simulation(
     let results: Vec<Result<RunResult, RunError>> = entries
         .par_iter()
         .map(|e| {
-            let key = RunKey { scenario: s.name.clone(), trial, localizer: e.name.clone() };
+            let key = RunKey {
+                scenario: s.name.clone(),
+                trial,
+                localizer: e.name.clone(),
+            };
             let digest = config_digest(p, e, opts.master_seed);
             let (steps, failure, mem, kidnap_t) = match &sim {
                 Ok(log) => {
                     let r = replay(log, &e.spec, seed, &s.regions);
                     (r.steps, r.failure, r.memory_bytes, log.kidnap_t)
                 }
-                Err(err) => (Vec::new(), Some(format!("simulation failed: {err}")), None, None),
+                Err(err) => (
+                    Vec::new(),
+                    Some(format!("simulation failed: {err}")),
+                    None,
+                    None,
+                ),
             };
-            let r = RunResult::score(key, s.task.kind, e.spec.kind(), digest, &steps, failure, mem, kidnap_t, &s.criterion);
+            let r = RunResult::score(
+                key,
+                s.task.kind,
+                e.spec.kind(),
+                digest,
+                &steps,
+                failure,
+                mem,
+                kidnap_t,
+                &s.criterion,
+            );
             if let Some(out) = &opts.out_dir {
                 write_run(out, &r, &steps, p, opts.write_series)?;
             }
-            reporter.on_event(&RunnerEvent::RunFinished { result: Box::new(r.clone()), reused: false });
+            reporter.on_event(&RunnerEvent::RunFinished {
+                result: Box::new(r.clone()),
+                reused: false,
+            });
             Ok(r)
         })
         .collect();

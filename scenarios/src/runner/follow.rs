@@ -148,14 +148,22 @@ mod tests {
         let dt = 0.01;
         for _ in 0..steps {
             let (v, w) = f.command(p, dt, 10.0);
-            p = Pose2::new(p.x + v * p.yaw.cos() * dt, p.y + v * p.yaw.sin() * dt, p.yaw + w * dt);
+            p = Pose2::new(
+                p.x + v * p.yaw.cos() * dt,
+                p.y + v * p.yaw.sin() * dt,
+                p.yaw + w * dt,
+            );
         }
         (p, f.done())
     }
 
     #[test]
     fn reaches_a_goal_behind_it_and_stops() {
-        let (p, done) = drive(vec![(2.0, 0.0), (2.0, 2.0)], Pose2::new(0.0, 0.0, 3.0), 3000);
+        let (p, done) = drive(
+            vec![(2.0, 0.0), (2.0, 2.0)],
+            Pose2::new(0.0, 0.0, 3.0),
+            3000,
+        );
         assert!(done);
         assert!((p.x - 2.0).hypot(p.y - 2.0) < 0.1, "{p:?}");
     }

@@ -10,8 +10,8 @@ pub mod result;
 pub mod simulate;
 
 pub use evaluate::{Replay, region_masses, replay};
-pub use result::{RunKey, RunResult};
-pub use simulate::{Prepared, SimError, prepare, simulate};
 pub use events::{ProgressReporter, Reporter, RunnerEvent, Silent};
 pub use execute::{Meta, RunError, RunOptions, config_digest, run, run_dir};
 pub use partition::Partition;
+pub use result::{RunKey, RunResult};
+pub use simulate::{Prepared, SimError, prepare, simulate};

@@ -17,7 +17,8 @@ pub struct Partition {
 impl Partition {
     /// Parses `hash:M/N` with 1 <= M <= N.
     pub fn parse(s: &str) -> Result<Partition, String> {
-        let bad = || format!("--partition {s:?}: expected hash:M/N with 1 <= M <= N (e.g. hash:1/4)");
+        let bad =
+            || format!("--partition {s:?}: expected hash:M/N with 1 <= M <= N (e.g. hash:1/4)");
         let rest = s.strip_prefix("hash:").ok_or_else(bad)?;
         let (m, n) = rest.split_once('/').ok_or_else(bad)?;
         let index: u32 = m.trim().parse().map_err(|_| bad())?;
@@ -51,11 +52,17 @@ mod tests {
 
     #[test]
     fn parses_and_refuses() {
-        assert_eq!(Partition::parse("hash:2/3"), Ok(Partition { index: 2, count: 3 }));
+        assert_eq!(
+            Partition::parse("hash:2/3"),
+            Ok(Partition { index: 2, count: 3 })
+        );
         for bad in ["hash:0/3", "hash:4/3", "count:1/2", "hash:1", "hash:a/b"] {
             assert!(Partition::parse(bad).is_err(), "{bad}");
         }
-        assert_eq!(Partition::parse("hash:1/4").unwrap().to_string(), "hash:1/4");
+        assert_eq!(
+            Partition::parse("hash:1/4").unwrap().to_string(),
+            "hash:1/4"
+        );
     }
 
     #[test]

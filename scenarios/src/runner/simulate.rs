@@ -92,8 +92,15 @@ pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
     }
     let model = match &s.robot.urdf {
         None => RobotModel::rusty(),
-        Some(p) => RobotModel::from_urdf_file(p, &UrdfOptions::default())
-            .map_err(|e| invalid(file, At::default(), "robot.urdf", "a usable URDF", e.to_string()))?,
+        Some(p) => RobotModel::from_urdf_file(p, &UrdfOptions::default()).map_err(|e| {
+            invalid(
+                file,
+                At::default(),
+                "robot.urdf",
+                "a usable URDF",
+                e.to_string(),
+            )
+        })?,
     };
     let mut drive = s.robot.drive.clone().unwrap_or_default();
     drive.odometry = robots::OdometryCalibration {
@@ -104,8 +111,15 @@ pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
     let mut w = World::new(&map, WorldConfig::default())
         .map_err(|e| invalid(file, At::default(), "map", "a valid world", e.to_string()))?;
     for (id, st) in &s.doors {
-        w.set_door(id, st.is_open())
-            .map_err(|e| invalid(file, At::default(), &format!("doors.{id}"), "a door of the map", e.to_string()))?;
+        w.set_door(id, st.is_open()).map_err(|e| {
+            invalid(
+                file,
+                At::default(),
+                &format!("doors.{id}"),
+                "a door of the map",
+                e.to_string(),
+            )
+        })?;
     }
     validate_geometry(s, file, &WorldFree(&w), model.footprint.reach())?;
     Ok(Prepared {
@@ -120,7 +134,9 @@ pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
 /// -1 unknown; anything else by map_server's 0.65 / 0.196 thresholds on a 0..100 scale).
 pub fn to_localizer_grid(g: &world::OccupancyGrid) -> Result<OccupancyGrid, SimError> {
     if g.origin.yaw.abs() > 1e-12 {
-        return Err(SimError::Setup("a rasterized grid with a yawed origin".into()));
+        return Err(SimError::Setup(
+            "a rasterized grid with a yawed origin".into(),
+        ));
     }
     let cells = g
         .data
@@ -132,8 +148,15 @@ pub fn to_localizer_grid(g: &world::OccupancyGrid) -> Result<OccupancyGrid, SimE
             _ => CellState::Unknown,
         })
         .collect();
-    OccupancyGrid::new(g.width, g.height, g.resolution, g.origin.x, g.origin.y, cells)
-        .map_err(|e| SimError::Setup(format!("localizer map: {e}")))
+    OccupancyGrid::new(
+        g.width,
+        g.height,
+        g.resolution,
+        g.origin.x,
+        g.origin.y,
+        cells,
+    )
+    .map_err(|e| SimError::Setup(format!("localizer map: {e}")))
 }
 
 fn lpose(p: Pose2) -> LPose {
@@ -155,70 +178,11 @@ fn random_free_pose(nav: &NavGrid, r: f64, rng: &mut Xoshiro256PlusPlus) -> Opti
     }
     let (cx, cy) = cells[rng.random_range(0..cells.len())];
     let (x, y) = nav.center(cx, cy);
-    Some(Pose2::new(x, y, rng.random_range(-std::f64::consts::PI..std::f64::consts::PI)))
-}
-
-/// 8-connected A* on the nav grid for a disc of radius `r` (a stand-in until the world crate
-/// exports its planner); returns cell-centre waypoints ending at the goal cell.
-fn plan(nav: &NavGrid, a: (f64, f64), b: (f64, f64), r: f64) -> Option<Vec<(f64, f64)>> {
-    use std::cmp::Reverse;
-    use std::collections::BinaryHeap;
-    let s = nav.cell(a.0, a.1)?;
-    let t = nav.cell(b.0, b.1)?;
-    let w = nav.width;
-    let idx = |c: (usize, usize)| c.1 * w + c.0;
-    let mut cost = vec![f64::INFINITY; w * nav.height];
-    let mut prev = vec![usize::MAX; w * nav.height];
-    let mut heap = BinaryHeap::new();
-    cost[idx(s)] = 0.0;
-    // Integer keys (micrometres) keep the heap order total and platform-independent.
-    heap.push(Reverse((0u64, idx(s))));
-    let h = |i: usize| {
-        let (dx, dy) = ((i % w).abs_diff(t.0) as f64, (i / w).abs_diff(t.1) as f64);
-        dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
-    };
-    while let Some(Reverse((_, i))) = heap.pop() {
-        if i == idx(t) {
-            break;
-        }
-        let (cx, cy) = ((i % w) as i64, (i / w) as i64);
-        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
-            let (nx, ny) = (cx + dx, cy + dy);
-            if nx < 0 || ny < 0 || nx as usize >= w || ny as usize >= nav.height {
-                continue;
-            }
-            if !nav.passable(nx as usize, ny as usize, r) {
-                continue;
-            }
-            let j = ny as usize * w + nx as usize;
-            let c = cost[i] + if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 } else { 1.0 };
-            if c < cost[j] {
-                cost[j] = c;
-                prev[j] = i;
-                heap.push(Reverse((((c + h(j)) * 1e6) as u64, j)));
-            }
-        }
-    }
-    if !cost[idx(t)].is_finite() {
-        return None;
-    }
-    let mut cells = vec![idx(t)];
-    while let Some(&c) = cells.last() {
-        if prev[c] == usize::MAX {
-            break;
-        }
-        cells.push(prev[c]);
-    }
-    cells.reverse();
-    // Keep every 4th cell centre (0.4 m on a 0.1 m grid) plus the goal: pure pursuit smooths.
-    let mut pts: Vec<(f64, f64)> = cells
-        .iter()
-        .enumerate()
-        .filter(|(k, _)| k % 4 == 0 && *k > 0)
-        .map(|(_, &c)| nav.center(c % w, c / w))
-        .collect();
-    pts.push(b);
-    Some(pts)
+    Some(Pose2::new(
+        x,
+        y,
+        rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+    ))
 }
 
 /// The kidnap time of a trial: fixed, or uniform in the window (seeded by `kidnap`).
@@ -236,7 +200,12 @@ pub fn kidnap_time(sc: &LoadedScenario, rng: &mut Xoshiro256PlusPlus) -> Option<
 
 /// Mirrored particle pairs over the free cells of `map`: (x, y, th) and (2a - x, y, pi - th),
 /// both free; `n` particles in all.
-pub fn mirrored_pairs(map: &OccupancyGrid, axis_x: f64, n: u32, rng: &mut Xoshiro256PlusPlus) -> Vec<LPose> {
+pub fn mirrored_pairs(
+    map: &OccupancyGrid,
+    axis_x: f64,
+    n: u32,
+    rng: &mut Xoshiro256PlusPlus,
+) -> Vec<LPose> {
     let free = map.free_cells();
     let mut out = Vec::with_capacity(n as usize);
     let res = map.resolution();
@@ -253,7 +222,11 @@ pub fn mirrored_pairs(map: &OccupancyGrid, axis_x: f64, n: u32, rng: &mut Xoshir
             continue;
         }
         out.push(LPose::new(x, y, th));
-        out.push(LPose::new(mx, y, localizers::normalize_angle(std::f64::consts::PI - th)));
+        out.push(LPose::new(
+            mx,
+            y,
+            localizers::normalize_angle(std::f64::consts::PI - th),
+        ));
     }
     out
 }
@@ -269,13 +242,25 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
     let mut kidnap_rng = Xoshiro256PlusPlus::seed_from_u64(seed("kidnap"));
     let mut init_rng = Xoshiro256PlusPlus::seed_from_u64(seed("init"));
 
-    let mut world = World::new(&p.map, WorldConfig { seed: seed("world"), ..WorldConfig::default() })?;
+    let mut world = World::new(
+        &p.map,
+        WorldConfig {
+            seed: seed("world"),
+            ..WorldConfig::default()
+        },
+    )?;
     for (id, st) in &s.doors {
         world.set_door(id, st.is_open())?;
     }
-    let overrides: Vec<(String, bool)> =
-        s.localizer_map.doors.iter().map(|(k, v)| (k.clone(), v.is_open())).collect();
-    let map = Arc::new(to_localizer_grid(&world.rasterize(s.localizer_map.resolution_m, &overrides)?)?);
+    let overrides: Vec<(String, bool)> = s
+        .localizer_map
+        .doors
+        .iter()
+        .map(|(k, v)| (k.clone(), v.is_open()))
+        .collect();
+    let map = Arc::new(to_localizer_grid(
+        &world.rasterize(s.localizer_map.resolution_m, &overrides)?,
+    )?);
 
     let reach = p.model.footprint.reach();
     let clearance = reach + PLACEMENT_MARGIN_M;
@@ -285,11 +270,18 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
         let pts: Vec<(f64, f64)> = w.value.iter().map(|p| (p[0], p[1])).collect();
         let start = match &s.start {
             Some(sp) => Pose2::new(sp.value.x, sp.value.y, sp.value.yaw_deg.to_radians()),
-            None => Pose2::new(pts[0].0, pts[0].1, (pts[1].1 - pts[0].1).atan2(pts[1].0 - pts[0].0)),
+            None => Pose2::new(
+                pts[0].0,
+                pts[0].1,
+                (pts[1].1 - pts[0].1).atan2(pts[1].0 - pts[0].0),
+            ),
         };
         (start, pts)
     } else {
-        let tour = s.route.random_tour.expect("validated: waypoints or random_tour");
+        let tour = s
+            .route
+            .random_tour
+            .expect("validated: waypoints or random_tour");
         let r = tour.clearance_m.max(reach);
         let start = match &s.start {
             Some(sp) => Pose2::new(sp.value.x, sp.value.y, sp.value.yaw_deg.to_radians()),
@@ -303,12 +295,13 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
             for _ in 0..50 {
                 let g = random_free_pose(&nav, r, &mut route_rng)
                     .ok_or_else(|| SimError::Setup("no free goal for the random tour".into()))?;
-                if let Some(l) = plan(&nav, at, (g.x, g.y), r) {
+                if let Some(l) = world::people::plan_path(&nav, at, (g.x, g.y), r) {
                     leg = Some(l);
                     break;
                 }
             }
-            let leg = leg.ok_or_else(|| SimError::Setup("no reachable goal for the random tour".into()))?;
+            let leg =
+                leg.ok_or_else(|| SimError::Setup("no reachable goal for the random tour".into()))?;
             at = *leg.last().unwrap_or(&at);
             path.extend(leg);
         }
@@ -362,7 +355,11 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
             );
             StartBelief::Init(Initialization::Tracking {
                 mean,
-                covariance: [[sxy * sxy, 0.0, 0.0], [0.0, sxy * sxy, 0.0], [0.0, 0.0, sth * sth]],
+                covariance: [
+                    [sxy * sxy, 0.0, 0.0],
+                    [0.0, sxy * sxy, 0.0],
+                    [0.0, 0.0, sth * sth],
+                ],
             })
         }
     };
@@ -392,17 +389,24 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
             next_event += 1;
             if let (Some(id), Some(st)) = (&e.door, e.state) {
                 world.set_door(id, st.is_open())?;
-                pending.push(LogEvent::Door { id: id.clone(), open: st.is_open() });
+                pending.push(LogEvent::Door {
+                    id: id.clone(),
+                    open: st.is_open(),
+                });
             }
             if let Some(ps) = &e.person_appears {
                 let spec = PersonSpec {
                     speed: ps.speed_mps,
-                    behaviour: Behaviour::Route { waypoints: ps.route.clone() },
+                    behaviour: Behaviour::Route {
+                        waypoints: ps.route.clone(),
+                    },
                     ..PersonSpec::random_tour()
                 };
                 let id = world.add_person(spec)?;
                 people.push((ps.name.clone(), id));
-                pending.push(LogEvent::PersonAppeared { name: ps.name.clone() });
+                pending.push(LogEvent::PersonAppeared {
+                    name: ps.name.clone(),
+                });
             }
             if let Some(n) = &e.person_leaves
                 && let Some(i) = people.iter().position(|(pn, _)| pn == n)
@@ -428,15 +432,26 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
                 }
             }
             let to = to.ok_or_else(|| {
-                SimError::Setup(format!("no free kidnap target {min_kidnap} m away after 2000 draws"))
+                SimError::Setup(format!(
+                    "no free kidnap target {min_kidnap} m away after 2000 draws"
+                ))
             })?;
             robot.teleport(&mut world, to)?;
             kidnap_t = Some(t);
-            pending.push(LogEvent::Kidnap { from: lpose(from), to: lpose(to) });
+            pending.push(LogEvent::Kidnap {
+                from: lpose(from),
+                to: lpose(to),
+            });
         }
         if k % scan_every == 0 {
             let (sensor_pose, inverted) = robot.laser_pose(&world)?;
-            let scan = world.scan(sensor_pose, inverted, &s.lidar, Some(robot.body()), &mut lidar_rng)?;
+            let scan = world.scan(
+                sensor_pose,
+                inverted,
+                &s.lidar,
+                Some(robot.body()),
+                &mut lidar_rng,
+            )?;
             ticks.push(Tick {
                 t,
                 odom_pose: lpose(robot.odom_pose()),

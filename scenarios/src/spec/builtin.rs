@@ -9,11 +9,23 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("tracking", include_str!("../../scenarios/tracking.yaml")),
     ("global", include_str!("../../scenarios/global.yaml")),
     ("kidnapped", include_str!("../../scenarios/kidnapped.yaml")),
-    ("twin_rooms", include_str!("../../scenarios/twin_rooms.yaml")),
-    ("twin_rooms_mirrored", include_str!("../../scenarios/twin_rooms_mirrored.yaml")),
+    (
+        "twin_rooms",
+        include_str!("../../scenarios/twin_rooms.yaml"),
+    ),
+    (
+        "twin_rooms_mirrored",
+        include_str!("../../scenarios/twin_rooms_mirrored.yaml"),
+    ),
     ("crowd", include_str!("../../scenarios/crowd.yaml")),
-    ("door_closed_in_world", include_str!("../../scenarios/door_closed_in_world.yaml")),
-    ("door_open_in_world", include_str!("../../scenarios/door_open_in_world.yaml")),
+    (
+        "door_closed_in_world",
+        include_str!("../../scenarios/door_closed_in_world.yaml"),
+    ),
+    (
+        "door_open_in_world",
+        include_str!("../../scenarios/door_open_in_world.yaml"),
+    ),
     ("slip", include_str!("../../scenarios/slip.yaml")),
     ("long_run", include_str!("../../scenarios/long_run.yaml")),
 ];
@@ -49,6 +61,10 @@ mod tests {
         let suite = builtin_suite().unwrap();
         // crowd expands to four variants.
         assert_eq!(suite.len(), BUILTIN.len() + 3);
-        assert!(suite.iter().any(|s| s.spec.name == "crowd[crowd.people=20]"));
+        assert!(
+            suite
+                .iter()
+                .any(|s| s.spec.name == "crowd[crowd.people=20]")
+        );
     }
 }

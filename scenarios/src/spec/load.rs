@@ -59,7 +59,13 @@ pub fn finish(
     base: Option<&Path>,
 ) -> Result<LoadedScenario, SpecError> {
     let missing = |field: &str, p: &Path| {
-        invalid(source, At::default(), field, "an existing file", format!("{} (no such file)", p.display()))
+        invalid(
+            source,
+            At::default(),
+            field,
+            "an existing file",
+            format!("{} (no such file)", p.display()),
+        )
     };
     match &mut spec.map {
         MapSource::Apartment => {}
@@ -94,7 +100,11 @@ pub fn load_file(path: &Path) -> Result<LoadedScenario, SpecError> {
 }
 
 /// Loads a scenario from text (`source` names it; relative paths resolve against `base`).
-pub fn load_str(text: &str, source: &str, base: Option<&Path>) -> Result<LoadedScenario, SpecError> {
+pub fn load_str(
+    text: &str,
+    source: &str,
+    base: Option<&Path>,
+) -> Result<LoadedScenario, SpecError> {
     let spec = ScenarioSpec::from_yaml_str(text, source)?;
     finish(spec, source, base)
 }
@@ -118,6 +128,9 @@ mod tests {
         let text = "name: m\nduration_s: 5\nmap: {ros: no_such_map.yaml}\nroute:\n  waypoints: [[1, 1], [2, 1]]\ntask: {type: tracking}\n";
         let e = load_str(text, "m.yaml", Some(Path::new("/nonexistent-dir"))).unwrap_err();
         assert_eq!(e.field(), Some("map"));
-        assert!(e.to_string().contains("/nonexistent-dir/no_such_map.yaml"), "{e}");
+        assert!(
+            e.to_string().contains("/nonexistent-dir/no_such_map.yaml"),
+            "{e}"
+        );
     }
 }

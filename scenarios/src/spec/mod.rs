@@ -8,10 +8,10 @@ pub mod sweep;
 pub mod types;
 pub mod validate;
 
+pub use builtin::{BUILTIN, builtin, builtin_suite};
 pub use error::{At, SpecError};
+pub use load::{LoadedScenario, default_localizers, load_file, load_str};
 pub use scenario::ScenarioSpec;
+pub use sweep::{SetArg, apply_set, expand_file_sweeps, parse_set};
 pub use types::*;
 pub use validate::{FreeSpace, is_valid_label, validate_geometry, validate_values};
-pub use load::{LoadedScenario, default_localizers, load_file, load_str};
-pub use sweep::{SetArg, apply_set, expand_file_sweeps, parse_set};
-pub use builtin::{BUILTIN, builtin, builtin_suite};

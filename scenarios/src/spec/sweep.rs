@@ -30,7 +30,9 @@ pub fn parse_set(arg: &str) -> Result<SetArg, String> {
         .ok_or_else(|| format!("--set {arg:?}: expected key=value[,value...]"))?;
     let key = key.trim();
     if key.is_empty() || key.split('.').any(str::is_empty) {
-        return Err(format!("--set {arg:?}: the key must be a dotted name like mcl.max_particles"));
+        return Err(format!(
+            "--set {arg:?}: the key must be a dotted name like mcl.max_particles"
+        ));
     }
     let values = vals
         .split(',')
@@ -58,7 +60,9 @@ fn set_path(v: &mut Value, path: &[&str], new: Value) -> Result<(), String> {
             obj.insert((*p).to_string(), new);
             return Ok(());
         }
-        cur = obj.entry((*p).to_string()).or_insert_with(|| Value::Object(Default::default()));
+        cur = obj
+            .entry((*p).to_string())
+            .or_insert_with(|| Value::Object(Default::default()));
         if cur.is_null() {
             *cur = Value::Object(Default::default());
         }
@@ -84,8 +88,13 @@ fn sweep_localizer(e: &LocalizerEntry, key: &str, v: &Value) -> Result<Localizer
     let mut j = serde_json::to_value(&e.spec).map_err(|x| x.to_string())?;
     let path: Vec<&str> = key.split('.').collect();
     set_path(&mut j, &path, v.clone())?;
-    let spec = serde_json::from_value(j)
-        .map_err(|x| format!("localizer `{}`: cannot set `{key}` = {}: {x}", e.name, show(v)))?;
+    let spec = serde_json::from_value(j).map_err(|x| {
+        format!(
+            "localizer `{}`: cannot set `{key}` = {}: {x}",
+            e.name,
+            show(v)
+        )
+    })?;
     Ok(LocalizerEntry {
         name: append_label(&e.name, &format!("{key}={}", show(v))),
         spec,
@@ -93,15 +102,23 @@ fn sweep_localizer(e: &LocalizerEntry, key: &str, v: &Value) -> Result<Localizer
 }
 
 /// Applies one sweep to a set of scenarios.
-pub fn apply_set(scenarios: Vec<LoadedScenario>, set: &SetArg) -> Result<Vec<LoadedScenario>, String> {
+pub fn apply_set(
+    scenarios: Vec<LoadedScenario>,
+    set: &SetArg,
+) -> Result<Vec<LoadedScenario>, String> {
     let (head, rest) = set.key.split_once('.').unwrap_or((set.key.as_str(), ""));
     let mut out = Vec::new();
     for sc in scenarios {
         let locs = sc.localizers();
-        let is_localizer_key = locs.iter().any(|l| l.name == head || l.name.starts_with(&format!("{head}[")));
+        let is_localizer_key = locs
+            .iter()
+            .any(|l| l.name == head || l.name.starts_with(&format!("{head}[")));
         if is_localizer_key {
             if rest.is_empty() {
-                return Err(format!("--set {}: name a parameter, e.g. {head}.max_particles", set.key));
+                return Err(format!(
+                    "--set {}: name a parameter, e.g. {head}.max_particles",
+                    set.key
+                ));
             }
             let mut new_locs = Vec::new();
             for l in locs {
@@ -121,9 +138,15 @@ pub fn apply_set(scenarios: Vec<LoadedScenario>, set: &SetArg) -> Result<Vec<Loa
                 let mut j = serde_json::to_value(&sc.spec).map_err(|x| x.to_string())?;
                 let path: Vec<&str> = set.key.split('.').collect();
                 set_path(&mut j, &path, v.clone())?;
-                let mut spec: super::scenario::ScenarioSpec = serde_json::from_value(j).map_err(|x| {
-                    format!("scenario `{}`: cannot set `{}` = {}: {x}", sc.spec.name, set.key, show(v))
-                })?;
+                let mut spec: super::scenario::ScenarioSpec =
+                    serde_json::from_value(j).map_err(|x| {
+                        format!(
+                            "scenario `{}`: cannot set `{}` = {}: {x}",
+                            sc.spec.name,
+                            set.key,
+                            show(v)
+                        )
+                    })?;
                 spec.name = append_label(&sc.spec.name, &format!("{}={}", set.key, show(v)));
                 let mut check = spec.clone();
                 // The label characters are fine in run keys; validate the rest of the values.
@@ -176,12 +199,18 @@ mod tests {
         let out = apply_set(vec![sc()], &set).unwrap();
         assert_eq!(out.len(), 1);
         let names: Vec<_> = out[0].localizers().iter().map(|l| l.name.clone()).collect();
-        assert_eq!(names, ["mcl[max_particles=256]", "mcl[max_particles=512]", "amcl"]);
+        assert_eq!(
+            names,
+            ["mcl[max_particles=256]", "mcl[max_particles=512]", "amcl"]
+        );
         let j = serde_json::to_value(&out[0].localizers()[1].spec).unwrap();
         assert_eq!(j["max_particles"], 512);
         // A second key on the same localizer nests the label.
         let out = apply_set(out, &parse_set("mcl.alpha1=0.1").unwrap()).unwrap();
-        assert_eq!(out[0].localizers()[0].name, "mcl[max_particles=256,alpha1=0.1]");
+        assert_eq!(
+            out[0].localizers()[0].name,
+            "mcl[max_particles=256,alpha1=0.1]"
+        );
     }
 
     #[test]

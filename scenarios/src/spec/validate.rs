@@ -454,8 +454,9 @@ pub trait FreeSpace {
 const SEGMENT_STEP_M: f64 = 0.02;
 
 /// Checks poses and routes against the world: the start pose must leave room for the robot
-/// (`robot_radius`), every waypoint segment must be free of walls (a line of zero width,
-/// sampled every 2 cm), people's routes likewise, and every door named must exist.
+/// (`robot_radius`), every waypoint segment must keep `robot_radius` from every wall and piece
+/// of furniture (sampled every 2 cm: the robot could not drive it otherwise), people's routes
+/// must not cross solids, and every door named must exist.
 pub fn validate_geometry(
     s: &ScenarioSpec,
     file: &str,
@@ -498,7 +499,7 @@ pub fn validate_geometry(
             segs.insert(0, ([p.value.x, p.value.y], pts[0], usize::MAX));
         }
         for (a, b, i) in segs {
-            if let Some(hit) = first_blocked(world, a, b) {
+            if let Some(hit) = first_blocked(world, a, b, robot_radius) {
                 let field = if i == usize::MAX {
                     "route.waypoints[0]".to_string()
                 } else {
@@ -531,7 +532,7 @@ pub fn validate_geometry(
         }
         if let Some(p) = &e.person_appears {
             for (j, w) in p.route.windows(2).enumerate() {
-                if let Some(hit) = first_blocked(world, w[0], w[1]) {
+                if let Some(hit) = first_blocked(world, w[0], w[1], 0.0) {
                     return Err(invalid(
                         file,
                         at(&e.at_s),
@@ -561,7 +562,12 @@ pub fn validate_geometry(
 }
 
 /// The first sampled point of segment `a -> b` that is not free, if any.
-fn first_blocked(world: &dyn FreeSpace, a: [f64; 2], b: [f64; 2]) -> Option<[f64; 2]> {
+fn first_blocked(
+    world: &dyn FreeSpace,
+    a: [f64; 2],
+    b: [f64; 2],
+    clearance: f64,
+) -> Option<[f64; 2]> {
     let len = (b[0] - a[0]).hypot(b[1] - a[1]);
     let n = (len / SEGMENT_STEP_M).ceil().max(1.0) as usize;
     (0..=n)
@@ -569,7 +575,7 @@ fn first_blocked(world: &dyn FreeSpace, a: [f64; 2], b: [f64; 2]) -> Option<[f64
             let u = k as f64 / n as f64;
             [a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])]
         })
-        .find(|p| !world.is_free(p[0], p[1], 0.0))
+        .find(|p| !world.is_free(p[0], p[1], clearance))
 }
 
 #[cfg(test)]
@@ -644,7 +650,7 @@ mod tests {
         let e = check(&s).unwrap_err();
         assert_eq!(e.field(), Some("route.waypoints[1]"), "{e}");
         assert_eq!(e.line(), Some(4), "{e}");
-        assert!(e.to_string().contains("near (4.9"), "{e}");
+        assert!(e.to_string().contains("near (4.7"), "{e}");
     }
 
     #[test]
