@@ -288,7 +288,19 @@ fn copy_dir(from: &Path, to: &Path) -> Result<()> {
     Ok(())
 }
 
-fn main() -> Result<()> {
+/// Runs the command; errors are printed as one clear message (no backtrace) and exit 2,
+/// `compare` regressions exit 1.
+fn main() -> std::process::ExitCode {
+    match real_main() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+fn real_main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command.unwrap_or(Command::Suite(RunArgs::default())) {
         Command::Suite(a) => run_scenarios(builtin_suite().map_err(anyhow::Error::msg)?, &a),

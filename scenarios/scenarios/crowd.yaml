@@ -2,7 +2,7 @@
 # beam rejection off, chi_rej 0.6 and chi_rej 0.1 (Table 8.4's dynamic-environment test).
 name: crowd
 description: people on random tours; beam rejection off / chi_rej 0.6 / chi_rej 0.1
-trials: 2
+trials: 4
 duration_s: 30
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 route:

@@ -2,7 +2,7 @@
 # The robot drives the corridor past it.
 name: door_closed_in_world
 description: room B door closed in the world, open in the map
-trials: 2
+trials: 4
 duration_s: 30
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 doors: {room_b: closed}

@@ -2,7 +2,7 @@
 # the robot drives into room B through the doorway the map says is a wall.
 name: door_open_in_world
 description: room B door open in the world, closed in the map; drive through it
-trials: 2
+trials: 4
 duration_s: 30
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 doors: {room_b: open}

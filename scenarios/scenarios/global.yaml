@@ -2,7 +2,7 @@
 # living room into the corridor and room B.
 name: global
 description: uniform start, drive living room -> corridor -> room B
-trials: 3
+trials: 8
 duration_s: 40
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 route:

@@ -2,7 +2,7 @@
 # teleported to a random free pose at least 3 m away. The localizer is not told.
 name: kidnapped
 description: tracking, then a teleport >= 3 m at a random time in [15, 20] s
-trials: 4
+trials: 12
 duration_s: 45
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 route:

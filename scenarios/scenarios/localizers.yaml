@@ -10,3 +10,5 @@ localizers:
     spec: {type: amcl, max_particles: 2000, min_particles: 300, injector: from_sensor}
   - name: mixture_mcl
     spec: {type: mixture_mcl, max_particles: 1000}
+  - name: grid
+    spec: {type: grid}

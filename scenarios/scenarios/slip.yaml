@@ -2,7 +2,7 @@
 # kitchen tiles (friction 0.2): the wheels spin and the encoders over-report.
 name: slip
 description: aggressive driving over the wet kitchen tiles (friction 0.2)
-trials: 2
+trials: 4
 duration_s: 30
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 robot:

@@ -2,7 +2,7 @@
 # corridor, room B and the kitchen, typical LiDAR noise.
 name: tracking
 description: known start, loop living room -> corridor -> room B -> kitchen
-trials: 3
+trials: 8
 duration_s: 40
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 route:

@@ -2,7 +2,7 @@
 # should hold both rooms (two modes of >= 20% mass each) until the robot leaves room A.
 name: twin_rooms
 description: global start in room A (mirror of room C), leave through the corridor
-trials: 3
+trials: 6
 duration_s: 40
 lidar: {noise: {sigma_hit: 0.01}}
 start: {x: 0.8, y: 6.2, yaw_deg: 0}

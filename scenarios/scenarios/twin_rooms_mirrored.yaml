@@ -2,7 +2,7 @@
 # hypothesis in room A has its twin in room C from the first step.
 name: twin_rooms_mirrored
 description: twin rooms, initial particles in mirrored pairs about x = 6
-trials: 3
+trials: 6
 duration_s: 40
 lidar: {noise: {sigma_hit: 0.01}}
 start: {x: 0.8, y: 6.2, yaw_deg: 0}
@@ -20,3 +20,9 @@ localizers:
     spec: {type: mcl, max_particles: 2000}
   - name: amcl
     spec: {type: amcl, max_particles: 2000, min_particles: 300}
+  - name: amcl_from_sensor
+    spec: {type: amcl, max_particles: 2000, min_particles: 300, injector: from_sensor}
+  - name: mixture_mcl
+    spec: {type: mixture_mcl, max_particles: 2000}
+  - name: grid
+    spec: {type: grid}

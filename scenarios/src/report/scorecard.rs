@@ -59,8 +59,14 @@ fn common(a: &Aggregate) -> Vec<String> {
     vec![a.scenario.clone(), a.localizer.clone(), a.runs.to_string()]
 }
 
+/// Median and p95 of the update time: many updates are cheap skips (the filters correct
+/// only after `update_min_d` / `update_min_a` of motion), so the p95 shows the real cost.
 fn cost(a: &Aggregate) -> String {
-    num(a.ms_per_update_median, 2)
+    format!(
+        "{} / {}",
+        num(a.ms_per_update_median, 2),
+        num(a.ms_per_update_p95, 2)
+    )
 }
 
 /// The scorecard of a summary: a tracking, a global and a kidnapped table (those present).
@@ -99,7 +105,7 @@ pub fn scorecard(s: &Summary) -> String {
                 "rmse deg",
                 "lost s",
                 "fail",
-                "ms/upd",
+                "ms med / p95",
             ],
             &rows,
         ));
@@ -146,7 +152,7 @@ pub fn scorecard(s: &Summary) -> String {
                 "wrong mode",
                 "bimodal s",
                 "fail",
-                "ms/upd",
+                "ms med / p95",
             ],
             &rows,
         ));
@@ -197,7 +203,7 @@ pub fn scorecard(s: &Summary) -> String {
                 "never",
                 "detected",
                 "detect s",
-                "ms/upd",
+                "ms med / p95",
             ],
             &rows,
         ));

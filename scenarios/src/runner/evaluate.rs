@@ -38,6 +38,7 @@ pub fn region_masses(d: &Diagnostics, regions: &[RegionSpec]) -> Option<Vec<f64>
                     .map(|p| p.weight)
                     .sum::<f64>()
                     / total
+                    + 0.0 // normalizes -0.0 (an empty sum) to 0.0 for the reports
             })
             .collect(),
     )

@@ -117,6 +117,29 @@ fn bare_message(e: &serde_saphyr::Error) -> String {
     m
 }
 
+/// The key of an "unknown field `key`" message.
+fn unknown_key(message: &str) -> Option<&str> {
+    let rest = message.strip_prefix("unknown field `")?;
+    rest.split('`').next()
+}
+
+/// The first `key:` at or after line `from` (1-based), as (line, column).
+fn find_key(text: &str, key: &str, from: u64) -> Option<(u64, u64)> {
+    text.lines()
+        .enumerate()
+        .skip(from.saturating_sub(1) as usize)
+        .find_map(|(i, l)| {
+            let pat = format!("{key}:");
+            l.find(&pat)
+                .filter(|&c| {
+                    c == 0
+                        || !l.as_bytes()[c - 1].is_ascii_alphanumeric()
+                            && l.as_bytes()[c - 1] != b'_'
+                })
+                .map(|c| (i as u64 + 1, c as u64 + 1))
+        })
+}
+
 impl ScenarioSpec {
     /// Parses one scenario from YAML `text`; `file` names it in errors. Only the format is
     /// checked here; see [`crate::spec::validate`] for values.
@@ -130,21 +153,36 @@ impl ScenarioSpec {
         });
         r.map_err(|e| {
             let loc = e.location();
+            let message = bare_message(&e);
+            let mut line = loc.map_or(0, |l| l.line());
+            let mut column = loc.map_or(0, |l| l.column());
+            let mut field = clean_path(&path.borrow());
+            // Inside an internally tagged enum (a localizer's `spec: {type: ...}`) serde
+            // buffers the mapping and the location falls back to the mapping's start; an
+            // unknown key can still be found by name on the following lines.
+            if let Some(key) = unknown_key(&message)
+                && !field.ends_with(key)
+                && let Some((l, c)) = find_key(text, key, line)
+            {
+                line = l;
+                column = c;
+                field = format!("{field}.{key}");
+            }
             SpecError::Parse {
                 file: file.to_string(),
-                line: loc.map_or(0, |l| l.line()),
-                column: loc.map_or(0, |l| l.column()),
-                field: clean_path(&path.borrow()),
-                message: bare_message(&e),
+                line,
+                column,
+                field,
+                message,
             }
         })
     }
 
     /// Reads and parses a scenario file.
     pub fn from_yaml_file(path: &Path) -> Result<ScenarioSpec, SpecError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SpecError::Io {
+        let text = std::fs::read_to_string(path).map_err(|error| SpecError::Io {
             file: path.to_path_buf(),
-            source,
+            error,
         })?;
         Self::from_yaml_str(&text, &path.display().to_string())
     }
@@ -200,6 +238,16 @@ mod tests {
         let e = ScenarioSpec::from_yaml_str(&text, "k.yaml").unwrap_err();
         assert_eq!(e.field(), Some("task.type"), "{e}");
         assert!(e.to_string().contains("unknown variant `trackin`"), "{e}");
+    }
+
+    #[test]
+    fn unknown_localizer_parameter_is_found_on_its_line() {
+        let text = format!(
+            "{MINIMAL}localizers:\n  - name: a\n    spec:\n      type: amcl\n      max_particle: 5\n"
+        );
+        let e = ScenarioSpec::from_yaml_str(&text, "l.yaml").unwrap_err();
+        assert_eq!(e.line(), Some(11), "{e}");
+        assert_eq!(e.field(), Some("localizers[0].spec.max_particle"), "{e}");
     }
 
     #[test]
