@@ -1,7 +1,9 @@
-//! Ray casting for the LiDAR. Static solids are found through rapier's broad-phase BVH (they
-//! never move, and `World::new` puts them there); closed doors and every collider attached to
-//! a rigid body (people, robots) are tested directly at their CURRENT pose, so a door switched
-//! or a body teleported a moment ago is seen correctly without waiting for a physics step.
+//! Ray casting for the LiDAR. Static solids are found through a uniform grid built once in
+//! `World::new` ([`super::static_grid`]; they never move); closed doors, parentless colliders
+//! inserted later and every collider attached to a rigid body (people, robots) are tested
+//! directly at their CURRENT pose, so a door switched or a body teleported a moment ago is
+//! seen correctly without waiting for a physics step. Every test is parry's exact
+//! `Shape::cast_ray`; the grid and a bounding-circle check only skip shapes a ray cannot hit.
 
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rapier2d::parry::shape::SharedShape;
@@ -10,26 +12,56 @@ use rapier2d::prelude::*;
 use super::noise::measure;
 use super::scan::LaserScan;
 use super::spec::LidarSpec;
+use super::static_grid::Mailbox;
 use crate::error::WorldError;
 use crate::geometry::Pose2;
 use crate::physics::{ColliderKind, World};
 
-/// The shapes that are not in the broad phase's static part, posed for one scan.
+/// Margin of the bounding-circle rejection, metres (far above f32 rounding at map scale).
+const CULL_MARGIN: f64 = 1e-3;
+
+/// A shape that is not in the static grid, posed for one scan, with its bounding circle
+/// (centre x, y and radius, metres) for a cheap per-ray rejection.
+struct Movable {
+    shape: SharedShape,
+    pose: Pose,
+    circle: (f64, f64, f64),
+}
+
+/// The shapes that are not in the static grid, posed for one scan.
 struct Movables {
-    shapes: Vec<(SharedShape, Pose)>,
+    shapes: Vec<Movable>,
+}
+
+impl Movables {
+    fn push(&mut self, shape: SharedShape, pose: Pose) {
+        let a = shape.compute_aabb(&pose);
+        let (cx, cy) = (
+            0.5 * (a.mins.x as f64 + a.maxs.x as f64),
+            0.5 * (a.mins.y as f64 + a.maxs.y as f64),
+        );
+        let r = 0.5 * (a.maxs.x as f64 - a.mins.x as f64).hypot(a.maxs.y as f64 - a.mins.y as f64);
+        self.shapes.push(Movable {
+            shape,
+            pose,
+            circle: (cx, cy, r + CULL_MARGIN),
+        });
+    }
 }
 
 impl World {
     fn movables(&self, exclude: Option<RigidBodyHandle>) -> Movables {
-        let mut shapes = Vec::new();
+        let mut m = Movables { shapes: Vec::new() };
         for d in &self.doors {
             if let Some(c) = self.physics.colliders.get(d.collider)
                 && !d.open
             {
-                shapes.push((c.shared_shape().clone(), *c.position()));
+                m.push(c.shared_shape().clone(), *c.position());
             }
         }
+        let mut attached = 0;
         for (h, rb) in self.physics.bodies.iter() {
+            attached += rb.colliders().len();
             if Some(h) == exclude || !rb.is_enabled() {
                 continue;
             }
@@ -41,27 +73,50 @@ impl World {
                     continue;
                 }
                 let local = c.position_wrt_parent().copied().unwrap_or(Pose::IDENTITY);
-                shapes.push((c.shared_shape().clone(), *rb.position() * local));
+                m.push(c.shared_shape().clone(), *rb.position() * local);
             }
         }
-        Movables { shapes }
+        // Parentless colliders someone inserted besides the map's (rare): listed only when the
+        // collider count says there are any, so a scan stays O(bodies) on big imported maps.
+        let known = self.static_colliders.len() + self.doors.len() + attached;
+        if self.physics.colliders.len() > known {
+            for (_, c) in self.physics.colliders.iter() {
+                if c.parent().is_none()
+                    && !c.is_sensor()
+                    && c.is_enabled()
+                    && !matches!(
+                        ColliderKind::of(c),
+                        ColliderKind::Door(_) | ColliderKind::Static(_)
+                    )
+                {
+                    m.push(c.shared_shape().clone(), *c.position());
+                }
+            }
+        }
+        m
     }
 
-    fn first_hit(&self, movables: &Movables, ray: &Ray, max_toi: f32) -> Option<f32> {
-        let is_static = |_h: ColliderHandle, c: &Collider| {
-            c.parent().is_none()
-                && !c.is_sensor()
-                && c.is_enabled()
-                && !matches!(ColliderKind::of(c), ColliderKind::Door(_))
-        };
-        let filter = QueryFilter::default().predicate(&is_static);
-        let mut best = self
-            .physics
-            .cast_ray(ray, max_toi, true, filter)
-            .map(|(_, t)| t);
-        for (shape, pose) in &movables.shapes {
+    fn first_hit(
+        &self,
+        movables: &Movables,
+        mailbox: &mut Mailbox,
+        ray: &Ray,
+        max_toi: f32,
+    ) -> Option<f32> {
+        let mut best = self.static_grid.cast(ray, max_toi, mailbox);
+        let (ox, oy) = (ray.origin.x as f64, ray.origin.y as f64);
+        let (dx, dy) = (ray.dir.x as f64, ray.dir.y as f64);
+        for m in &movables.shapes {
             let limit = best.unwrap_or(max_toi);
-            if let Some(t) = shape.cast_ray(pose, ray, limit, true)
+            // Bounding circle entirely off the ray's line, behind it or beyond the limit.
+            let (cx, cy, r) = m.circle;
+            let (px, py) = (cx - ox, cy - oy);
+            let along = px * dx + py * dy;
+            let across = px * dy - py * dx;
+            if across.abs() > r || along < -r || along - r > limit as f64 {
+                continue;
+            }
+            if let Some(t) = m.shape.cast_ray(&m.pose, ray, limit, true)
                 && best.is_none_or(|b| t < b)
             {
                 best = Some(t);
@@ -81,11 +136,12 @@ impl World {
         exclude: Option<RigidBodyHandle>,
     ) -> Option<f64> {
         let movables = self.movables(exclude);
+        let mut mailbox = Mailbox::new(&self.static_grid);
         let ray = Ray::new(
             Vector::new(x as f32, y as f32),
             Vector::new(angle.cos() as f32, angle.sin() as f32),
         );
-        self.first_hit(&movables, &ray, max_range as f32)
+        self.first_hit(&movables, &mut mailbox, &ray, max_range as f32)
             .map(|t| t as f64)
     }
 
@@ -111,6 +167,7 @@ impl World {
             ));
         }
         let movables = self.movables(exclude);
+        let mut mailbox = Mailbox::new(&self.static_grid);
         let origin = Vector::new(sensor_pose.x as f32, sensor_pose.y as f32);
         let inc = spec.angle_increment();
         let sign = if inverted { -1.0 } else { 1.0 };
@@ -123,7 +180,7 @@ impl World {
                     Vector::new(heading.cos() as f32, heading.sin() as f32),
                 );
                 let truth = self
-                    .first_hit(&movables, &ray, spec.range_max as f32)
+                    .first_hit(&movables, &mut mailbox, &ray, spec.range_max as f32)
                     .map(|t| t as f64);
                 // A return exactly at range_max is "no return" (LaserScan: valid is < range_max).
                 let truth = truth.filter(|&r| r < spec.range_max);

@@ -5,7 +5,9 @@ mod cast;
 mod noise;
 mod scan;
 mod spec;
+mod static_grid;
 
 pub use noise::gaussian;
 pub use scan::LaserScan;
 pub use spec::{LidarNoise, LidarSpec};
+pub(crate) use static_grid::{Mailbox, StaticGrid};

@@ -3,13 +3,14 @@
 
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
-use rapier2d::parry::shape::{Ball, SharedShape};
+use rapier2d::parry::shape::SharedShape;
 use rapier2d::prelude::*;
 
 use super::navgrid::NavGrid;
 use super::person::Person;
 use super::social_force::{Neighbour, Surroundings, acceleration};
 use super::spec::{PersonId, PersonState, SocialForceParams};
+use crate::lidar::{Mailbox, StaticGrid};
 use crate::map::MapSpec;
 use crate::physics::{ColliderKind, DoorStates};
 
@@ -91,12 +92,13 @@ impl Crowd {
             .collect()
     }
 
-    /// Sets every person's velocity for the coming physics step.
+    /// Sets every person's velocity for the coming `dt` seconds (one steering period).
     pub(crate) fn pre_step(
         &mut self,
         physics: &mut PhysicsWorld,
         spec: &MapSpec,
         doors: &DoorStates,
+        statics: &StaticGrid,
         dt: f64,
     ) {
         if self.people.is_empty() {
@@ -107,6 +109,9 @@ impl Crowd {
         let params = self.params;
         let nav = &self.nav.as_ref().expect("built above").1;
         let movers = movers(physics);
+        let closed_doors = fixed_extras(physics, statics, doors);
+        let mut mailbox = Mailbox::new(statics);
+        let mut obstacles = Vec::new();
         let mut velocities = Vec::with_capacity(self.people.len());
         for (person, me) in self.people.iter_mut().zip(&states) {
             let pos = (me.x, me.y);
@@ -120,7 +125,10 @@ impl Crowd {
                     radius: o.radius,
                 })
                 .collect();
-            let obstacles = obstacle_points(physics, pos, params.obstacle_range);
+            obstacles.clear();
+            let p = Vector::new(pos.0 as f32, pos.1 as f32);
+            statics.nearest_points(p, params.obstacle_range, &mut mailbox, &mut obstacles);
+            obstacles.extend(mover_points(&closed_doors, pos, params.obstacle_range));
             let near_movers = mover_points(&movers, pos, params.mover_range);
             let around = Surroundings {
                 neighbours: &neighbours,
@@ -153,21 +161,41 @@ impl Crowd {
 /// A list of world points, metres.
 type Points = Vec<(f64, f64)>;
 
-/// Nearest points of the walls, furniture and closed doors (parentless colliders) within
-/// `range` of `pos`, through rapier's broad phase as refreshed by the last step.
-fn obstacle_points(physics: &PhysicsWorld, pos: (f64, f64), range: f64) -> Points {
-    let p = Vector::new(pos.0 as f32, pos.1 as f32);
-    let probe = Ball::new(range as f32);
-    let fixed =
-        |_: ColliderHandle, c: &Collider| c.parent().is_none() && c.is_enabled() && !c.is_sensor();
-    let filter = QueryFilter::default().predicate(&fixed);
-    physics
-        .intersect_shape(Pose::from_translation(p), &probe, filter)
-        .map(|(_, c)| {
-            let proj = c.shape().project_point(c.position(), p, true);
-            (proj.point.x as f64, proj.point.y as f64)
-        })
-        .collect()
+/// The parentless solids that are not in the static grid, at their current pose: closed doors,
+/// and colliders someone inserted besides the map's (listed only when the collider count says
+/// there are any). With the grid's walls and furniture these are what the wall force sees.
+fn fixed_extras(
+    physics: &PhysicsWorld,
+    statics: &StaticGrid,
+    doors: &DoorStates,
+) -> Vec<(SharedShape, Pose)> {
+    let mut out: Vec<(SharedShape, Pose)> = doors
+        .iter()
+        .filter(|d| !d.open)
+        .filter_map(|d| physics.colliders.get(d.collider))
+        .filter(|c| c.is_enabled() && !c.is_sensor())
+        .map(|c| (c.shared_shape().clone(), *c.position()))
+        .collect();
+    let attached: usize = physics
+        .bodies
+        .iter()
+        .map(|(_, rb)| rb.colliders().len())
+        .sum();
+    if physics.colliders.len() > statics.len() + doors.len() + attached {
+        for (_, c) in physics.colliders.iter() {
+            if c.parent().is_none()
+                && c.is_enabled()
+                && !c.is_sensor()
+                && !matches!(
+                    ColliderKind::of(c),
+                    ColliderKind::Door(_) | ColliderKind::Static(_)
+                )
+            {
+                out.push((c.shared_shape().clone(), *c.position()));
+            }
+        }
+    }
+    out
 }
 
 /// Every collider on a body that is not a person (robots, pushed boxes), at its current pose.

@@ -10,6 +10,10 @@ fn default_solver_iterations() -> usize {
     4
 }
 
+fn default_people_rate_hz() -> f64 {
+    50.0
+}
+
 /// Options for [`crate::World::new`]. Serde so a scenario file can carry it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -24,6 +28,14 @@ pub struct WorldConfig {
     /// Rapier solver iterations per step (default 4).
     #[serde(default = "default_solver_iterations")]
     pub solver_iterations: usize,
+    /// How often the people steer (social force + path following), Hz (default 50). Between
+    /// updates each person keeps the velocity it chose (rapier's contacts still act on it), so
+    /// a person's reaction time is one update period; walking people react within ~0.2-0.5 s
+    /// (Helbing's relaxation time is 0.5 s), so 50 Hz changes nothing visible while the
+    /// per-step cost of a crowd drops by the physics/steering rate ratio (4 at dt = 5 ms).
+    /// Rounded to a whole number of physics steps (at least one).
+    #[serde(default = "default_people_rate_hz")]
+    pub people_rate_hz: f64,
 }
 
 impl Default for WorldConfig {
@@ -32,6 +44,14 @@ impl Default for WorldConfig {
             dt: default_dt(),
             seed: 0,
             solver_iterations: default_solver_iterations(),
+            people_rate_hz: default_people_rate_hz(),
         }
+    }
+}
+
+impl WorldConfig {
+    /// Physics steps per people-steering update: `round(1 / (people_rate_hz * dt))`, at least 1.
+    pub fn people_steer_every(&self) -> u64 {
+        ((1.0 / (self.people_rate_hz * self.dt)).round() as u64).max(1)
     }
 }

@@ -8,6 +8,7 @@ use super::config::WorldConfig;
 use super::doors::DoorState;
 use crate::error::WorldError;
 use crate::geometry::Pose2;
+use crate::lidar::StaticGrid;
 use crate::map::MapSpec;
 use crate::people::Crowd;
 
@@ -22,6 +23,8 @@ pub struct World {
     pub(crate) steps: u64,
     pub(crate) doors: Vec<DoorState>,
     pub(crate) static_colliders: Vec<ColliderHandle>,
+    /// The static colliders binned for the LiDAR's ray casts.
+    pub(crate) static_grid: StaticGrid,
     pub(crate) crowd: Crowd,
 }
 
@@ -47,12 +50,20 @@ impl World {
                 "0",
             ));
         }
+        if !(config.people_rate_hz.is_finite() && config.people_rate_hz > 0.0) {
+            return Err(WorldError::invalid(
+                "<world config>",
+                "people_rate_hz",
+                "a steering rate > 0 Hz",
+                config.people_rate_hz.to_string(),
+            ));
+        }
         let mut physics = PhysicsWorld::new();
         physics.gravity = Vector::ZERO;
         physics.integration_parameters.dt = config.dt as f32;
         physics.integration_parameters.num_solver_iterations = config.solver_iterations;
 
-        let static_colliders = spec
+        let static_colliders: Vec<ColliderHandle> = spec
             .static_obstacles()
             .iter()
             .enumerate()
@@ -80,6 +91,7 @@ impl World {
         // Put the static colliders into the broad phase now, so ray casts work before the first
         // step. Safe here: there are no bodies yet whose island bookkeeping this could skip.
         physics.detect_collisions(&(), &());
+        let static_grid = StaticGrid::build(&physics.colliders, &static_colliders);
         Ok(World {
             spec: spec.clone(),
             crowd: Crowd::new(config.seed),
@@ -89,6 +101,7 @@ impl World {
             steps: 0,
             doors,
             static_colliders,
+            static_grid,
         })
     }
 
@@ -124,12 +137,21 @@ impl World {
         self.steps
     }
 
-    /// Advances by one fixed step: people choose their velocities (social force), then rapier
+    /// Advances by one fixed step: people choose their velocities (social force; every
+    /// [`WorldConfig::people_steer_every`] steps, starting with the first), then rapier
     /// integrates every body and resolves contacts.
     pub fn step(&mut self) {
         let dt = self.config.dt;
-        self.crowd
-            .pre_step(&mut self.physics, &self.spec, &self.doors, dt);
+        let every = self.config.people_steer_every();
+        if self.steps.is_multiple_of(every) {
+            self.crowd.pre_step(
+                &mut self.physics,
+                &self.spec,
+                &self.doors,
+                &self.static_grid,
+                dt * every as f64,
+            );
+        }
         self.physics.step();
         self.steps += 1;
         self.time = self.steps as f64 * dt;
@@ -141,8 +163,9 @@ impl World {
     }
 
     /// The rapier world, for inserting bodies and applying forces. Colliders without a parent
-    /// body inserted here reach the LiDAR after the next [`World::step`] (rapier's broad phase
-    /// is refreshed by the step); colliders attached to bodies are seen at once.
+    /// body inserted here, like colliders attached to bodies, are seen by the LiDAR at once
+    /// (they are tested directly, not through the static grid, which holds only the map's
+    /// solids: do not move or remove those).
     pub fn physics_mut(&mut self) -> &mut PhysicsWorld {
         &mut self.physics
     }
@@ -217,6 +240,24 @@ mod tests {
             spec.walls.len() + spec.boxes.len() + spec.doors.len()
         );
         assert_eq!(w.physics().gravity, Vector::ZERO);
+    }
+
+    #[test]
+    fn people_steer_at_their_configured_rate() {
+        let c = WorldConfig::default();
+        assert_eq!((c.people_rate_hz, c.people_steer_every()), (50.0, 4));
+        let fast = WorldConfig {
+            people_rate_hz: 1000.0, // faster than physics: every step
+            ..WorldConfig::default()
+        };
+        assert_eq!(fast.people_steer_every(), 1);
+        for bad in [0.0, -5.0, f64::NAN, f64::INFINITY] {
+            let cfg = WorldConfig {
+                people_rate_hz: bad,
+                ..WorldConfig::default()
+            };
+            assert!(World::new(&MapSpec::apartment(), cfg).is_err(), "{bad}");
+        }
     }
 
     #[test]
