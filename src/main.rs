@@ -152,6 +152,9 @@ struct RunArgs {
     /// Skip per-run CSV and TUM files.
     #[arg(long)]
     no_series: bool,
+    /// Also write each simulated sensor log (JSON) under `logs/`.
+    #[arg(long)]
+    write_logs: bool,
     /// Reuse finished runs found in the results directory.
     #[arg(long)]
     resume: bool,
@@ -229,6 +232,7 @@ fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> Result<()> 
         resume: a.resume,
         write_series: !a.no_series,
         git_revision: None,
+        write_logs: a.write_logs,
     };
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(j) = a.jobs {

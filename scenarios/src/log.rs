@@ -37,6 +37,22 @@ pub enum LogEvent {
     },
 }
 
+impl LogEvent {
+    /// A short description for the CSV (`kidnap to (x y yaw)`, `door room_b closed`, ...).
+    pub fn describe(&self) -> String {
+        match self {
+            LogEvent::Kidnap { to, .. } => {
+                format!("kidnap to ({:.2} {:.2} {:.3})", to.x, to.y, to.theta)
+            }
+            LogEvent::Door { id, open } => {
+                format!("door {id} {}", if *open { "open" } else { "closed" })
+            }
+            LogEvent::PersonAppeared { name } => format!("person {name} appears"),
+            LogEvent::PersonLeft { name } => format!("person {name} leaves"),
+        }
+    }
+}
+
 /// One scan instant.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Tick {
@@ -80,4 +96,34 @@ pub struct SensorLog {
     pub ticks: Vec<Tick>,
     /// Physics steps simulated.
     pub physics_steps: u64,
+}
+
+impl SensorLog {
+    /// The events before each tick, described for the CSV.
+    pub fn event_descriptions(&self) -> Vec<String> {
+        self.ticks
+            .iter()
+            .map(|t| {
+                t.events
+                    .iter()
+                    .map(LogEvent::describe)
+                    .collect::<Vec<_>>()
+                    .join(";")
+            })
+            .collect()
+    }
+
+    /// The log as JSON (everything but the map): for `--write-logs`, to replay or plot
+    /// elsewhere.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "scenario": self.scenario,
+            "trial": self.trial,
+            "mount": self.mount,
+            "start": self.start,
+            "kidnap_t": self.kidnap_t,
+            "physics_steps": self.physics_steps,
+            "ticks": self.ticks,
+        })
+    }
 }

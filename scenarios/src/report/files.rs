@@ -51,16 +51,24 @@ pub fn tum(steps: &[StepRecord]) -> (String, String) {
     (truth, est)
 }
 
-/// The per-step CSV time series of a run.
-pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion) -> String {
+/// The per-step CSV time series of a run. `events[i]` describes what happened in the world
+/// just before step `i` (kidnap, door, people), `;`-separated; missing entries are empty.
+pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[String]) -> String {
     let mut out = String::from(
-        "t_s,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,pos_err_m,heading_err_deg,mass,localized,p_inject,lost_signal,particles,update_ms\n",
+        "t_s,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,pos_err_m,heading_err_deg,mass,localized,p_inject,lost_signal,particles,update_ms,region_mass,events\n",
     );
     let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.6}"));
-    for s in steps {
+    for (i, s) in steps.iter().enumerate() {
+        let regions = s.region_mass.as_ref().map_or(String::new(), |m| {
+            m.iter()
+                .map(|x| format!("{x:.4}"))
+                .collect::<Vec<_>>()
+                .join(";")
+        });
+        let ev = events.get(i).map_or("", String::as_str);
         let _ = writeln!(
             out,
-            "{:.3},{:.6},{:.6},{:.6},{},{},{},{},{},{:.4},{},{},{},{},{:.4}",
+            "{:.3},{:.6},{:.6},{:.6},{},{},{},{},{},{:.4},{},{},{},{},{:.4},{},{}",
             s.t,
             s.true_pose.x,
             s.true_pose.y,
@@ -75,7 +83,9 @@ pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion) -> String {
             opt(s.p_inject),
             u8::from(s.lost_signal),
             s.particle_count,
-            s.update_ms
+            s.update_ms,
+            regions,
+            ev
         );
     }
     out

@@ -33,6 +33,8 @@ pub struct RunOptions {
     pub write_series: bool,
     /// Git revision to record; `None` asks git.
     pub git_revision: Option<String>,
+    /// Also write each sensor log as `logs/<scenario>/<trial>.json` (with `out_dir`).
+    pub write_logs: bool,
 }
 
 /// Why a run could not proceed (a localizer failing is never one of these: it is scored).
@@ -87,6 +89,7 @@ fn write_run(
     out: &Path,
     r: &RunResult,
     steps: &[StepRecord],
+    events: &[String],
     p: &Prepared,
     series: bool,
 ) -> Result<(), RunError> {
@@ -94,7 +97,7 @@ fn write_run(
     if series {
         let c = &p.scenario.spec.criterion;
         let csv = dir.join("timeseries.csv");
-        write_atomic(&csv, timeseries_csv(steps, c).as_bytes()).map_err(io(&csv))?;
+        write_atomic(&csv, timeseries_csv(steps, c, events).as_bytes()).map_err(io(&csv))?;
         let (truth, est) = tum(steps);
         let t = dir.join("truth.tum");
         write_atomic(&t, truth.as_bytes()).map_err(io(&t))?;
@@ -246,6 +249,17 @@ fn run_simulation(
         ticks: sim.as_ref().map_or(0, |l| l.ticks.len()),
         error: sim.as_ref().err().map(|e| e.to_string()),
     });
+    let events = sim
+        .as_ref()
+        .map(|l| l.event_descriptions())
+        .unwrap_or_default();
+    if opts.write_logs
+        && let (Some(out), Ok(log)) = (&opts.out_dir, &sim)
+    {
+        let path = out.join("logs").join(&s.name).join(format!("{trial}.json"));
+        let json = serde_json::to_vec(&log.to_json()).unwrap_or_default();
+        write_atomic(&path, &json).map_err(io(&path))?;
+    }
     let entries: Vec<&LocalizerEntry> = p
         .scenario
         .localizers()
@@ -286,7 +300,7 @@ fn run_simulation(
                 &s.criterion,
             );
             if let Some(out) = &opts.out_dir {
-                write_run(out, &r, &steps, p, opts.write_series)?;
+                write_run(out, &r, &steps, &events, p, opts.write_series)?;
             }
             reporter.on_event(&RunnerEvent::RunFinished {
                 result: Box::new(r.clone()),

@@ -36,6 +36,8 @@ pub struct PurePursuit {
     v: f64,
     cfg: FollowerConfig,
     done: bool,
+    /// Where the robot was at its first command: the start of the first segment.
+    origin: Option<(f64, f64)>,
 }
 
 fn wrap(a: f64) -> f64 {
@@ -52,6 +54,7 @@ impl PurePursuit {
             v: 0.0,
             cfg,
             done,
+            origin: None,
         }
     }
 
@@ -67,6 +70,7 @@ impl PurePursuit {
             return (0.0, 0.0);
         }
         let n = self.path.len();
+        let origin = *self.origin.get_or_insert((pose.x, pose.y));
         let dist = |p: (f64, f64)| (p.0 - pose.x).hypot(p.1 - pose.y);
         // Advance past waypoints inside the look-ahead circle.
         let mut guard = 0;
@@ -88,7 +92,28 @@ impl PurePursuit {
             self.v = 0.0;
             return (0.0, 0.0);
         }
-        let alpha = wrap((goal.1 - pose.y).atan2(goal.0 - pose.x) - pose.yaw);
+        // The carrot: the point `lookahead` further along the current segment than the robot's
+        // projection onto it (classic pure pursuit), or the segment's end.
+        let a = match self.target {
+            0 if self.cfg.looped && n > 1 => self.path[n - 1],
+            0 => origin,
+            i => self.path[i - 1],
+        };
+        let seg = (goal.0 - a.0, goal.1 - a.1);
+        let len2 = seg.0 * seg.0 + seg.1 * seg.1;
+        let carrot = if len2 < 1e-12 {
+            goal
+        } else {
+            let len = len2.sqrt();
+            let u = (((pose.x - a.0) * seg.0 + (pose.y - a.1) * seg.1) / len2).clamp(0.0, 1.0);
+            let s_ahead = u * len + self.cfg.lookahead;
+            if s_ahead >= len {
+                goal
+            } else {
+                (a.0 + seg.0 * s_ahead / len, a.1 + seg.1 * s_ahead / len)
+            }
+        };
+        let alpha = wrap((carrot.1 - pose.y).atan2(carrot.0 - pose.x) - pose.yaw);
         let c = &self.cfg;
         let (mut v_des, omega_des);
         if alpha.abs() > TURN_IN_PLACE_RAD {
@@ -103,8 +128,8 @@ impl PurePursuit {
             if clear_ahead_m < c.stop_distance {
                 v_des = 0.0;
             }
-            // Curvature of the arc through the target: 2 sin(alpha) / L.
-            let l = d.max(c.lookahead);
+            // Curvature of the arc through the carrot: 2 sin(alpha) / L.
+            let l = dist(carrot).max(0.5 * c.lookahead);
             let kappa = 2.0 * alpha.sin() / l;
             if (v_des * kappa).abs() > c.max_omega {
                 v_des = c.max_omega / kappa.abs();
@@ -166,6 +191,27 @@ mod tests {
         );
         assert!(done);
         assert!((p.x - 2.0).hypot(p.y - 2.0) < 0.1, "{p:?}");
+    }
+
+    #[test]
+    fn a_right_angle_corner_is_taken_without_wide_overshoot() {
+        // North along x = 0, then east along y = 2: the robot must stay within 0.3 m of the
+        // corner's outer side (y <= 2.3), as the corridor's walls in the Apartment demand.
+        let mut f = PurePursuit::new(vec![(0.0, 2.0), (5.0, 2.0)], cfg());
+        let mut p = Pose2::new(0.0, 0.0, std::f64::consts::FRAC_PI_2);
+        let dt = 0.01;
+        let mut max_y: f64 = 0.0;
+        for _ in 0..2000 {
+            let (v, w) = f.command(p, dt, 10.0);
+            p = Pose2::new(
+                p.x + v * p.yaw.cos() * dt,
+                p.y + v * p.yaw.sin() * dt,
+                p.yaw + w * dt,
+            );
+            max_y = max_y.max(p.y);
+        }
+        assert!(max_y < 2.3, "overshoot to y = {max_y}");
+        assert!((p.x - 5.0).hypot(p.y - 2.0) < 0.1, "{p:?}");
     }
 
     #[test]

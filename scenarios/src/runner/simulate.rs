@@ -198,6 +198,20 @@ pub fn kidnap_time(sc: &LoadedScenario, rng: &mut Xoshiro256PlusPlus) -> Option<
     }
 }
 
+/// Clearance of seeded particles from occupied and unknown cells, metres: a robot's centre is
+/// never closer to a wall than its radius (Rusty: 0.18 m), and coarse grids refuse particles
+/// in cells that touch a wall.
+const SEED_CLEARANCE_M: f64 = 0.2;
+
+fn clear_at(map: &OccupancyGrid, x: f64, y: f64) -> bool {
+    let r = SEED_CLEARANCE_M;
+    [-r, 0.0, r].iter().all(|dx| {
+        [-r, 0.0, r]
+            .iter()
+            .all(|dy| map.state_at(x + dx, y + dy) == CellState::Free)
+    })
+}
+
 /// Mirrored particle pairs over the free cells of `map`: (x, y, th) and (2a - x, y, pi - th),
 /// both free; `n` particles in all.
 pub fn mirrored_pairs(
@@ -218,7 +232,7 @@ pub fn mirrored_pairs(
         let y = o.y + (f64::from(cy) + rng.random::<f64>()) * res;
         let th = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
         let mx = 2.0 * axis_x - x;
-        if map.state_at(mx, y) != CellState::Free {
+        if !(clear_at(map, x, y) && clear_at(map, mx, y)) {
             continue;
         }
         out.push(LPose::new(x, y, th));
@@ -488,4 +502,38 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
         ticks,
         physics_steps: total,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mirrored_pairs_are_exact_mirrors_in_free_space() {
+        // A 4 x 2 m box (0.1 m cells) with a wall column at x in [0.5, 0.6) whose mirror image
+        // about x = 2 is free: every pair must be an exact mirror and keep 0.2 m from the wall
+        // (and from the grid's edge, which reads as unknown) on both sides.
+        let (w, h) = (40, 20);
+        let cells = (0..w * h)
+            .map(|i| {
+                if i % w == 5 {
+                    CellState::Occupied
+                } else {
+                    CellState::Free
+                }
+            })
+            .collect();
+        let map = OccupancyGrid::new(w, h, 0.1, 0.0, 0.0, cells).unwrap();
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
+        let p = mirrored_pairs(&map, 2.0, 200, &mut rng);
+        assert_eq!(p.len(), 200);
+        for pair in p.chunks(2) {
+            let (a, b) = (pair[0], pair[1]);
+            assert!((a.x + b.x - 4.0).abs() < 1e-12 && a.y == b.y);
+            assert!(
+                localizers::normalize_angle(a.theta + b.theta - std::f64::consts::PI).abs() < 1e-9
+            );
+            assert!(clear_at(&map, a.x, a.y) && clear_at(&map, b.x, b.y));
+        }
+    }
 }

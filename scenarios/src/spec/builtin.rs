@@ -26,6 +26,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
         "door_open_in_world",
         include_str!("../../scenarios/door_open_in_world.yaml"),
     ),
+    ("events", include_str!("../../scenarios/events.yaml")),
     ("slip", include_str!("../../scenarios/slip.yaml")),
     ("long_run", include_str!("../../scenarios/long_run.yaml")),
 ];
