@@ -43,3 +43,61 @@ pub fn merge(parts: &[Summary]) -> Result<Summary, String> {
         None,
     ))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::runner::result::RunKey;
+    use crate::scoring::{LocalizedCriterion, StepRecord};
+    use crate::spec::TaskKind;
+    use localizers::Pose2;
+
+    fn run(trial: u32, err: f64) -> RunResult {
+        let steps: Vec<StepRecord> = (0..30)
+            .map(|i| StepRecord {
+                t: i as f64 * 0.1,
+                true_pose: Pose2::new(0.0, 0.0, 0.0),
+                estimate: Some(Pose2::new(err, 0.0, 0.0)),
+                mass: 1.0,
+                p_inject: None,
+                lost_signal: false,
+                update_ms: 1.0,
+                particle_count: 10,
+                region_mass: None,
+            })
+            .collect();
+        let key = RunKey {
+            scenario: "s".into(),
+            trial,
+            localizer: "l".into(),
+        };
+        RunResult::score(
+            key,
+            TaskKind::Tracking,
+            "mcl",
+            "d".into(),
+            &steps,
+            None,
+            None,
+            None,
+            &LocalizedCriterion::default(),
+        )
+    }
+
+    fn summary(runs: Vec<RunResult>, seed: u64) -> Summary {
+        Summary::from_runs(runs, seed, "g".into(), Some("hash:1/2".into()))
+    }
+
+    #[test]
+    fn merge_equals_the_whole_and_refuses_mismatches() {
+        let whole = Summary::from_runs(vec![run(0, 0.1), run(1, 0.5)], 7, "g".into(), None);
+        let parts = [summary(vec![run(1, 0.5)], 7), summary(vec![run(0, 0.1)], 7)];
+        assert_eq!(merge(&parts).unwrap(), whole);
+        let agg = whole.aggregate("s", "l").unwrap();
+        // One run localized throughout (0.1 m), one never (0.5 m): 1 of 2.
+        assert_eq!((agg.success.successes, agg.success.trials), (1, 2));
+        assert!(merge(&[summary(vec![run(0, 0.1)], 7), summary(vec![run(1, 0.5)], 8)]).is_err());
+        let e = merge(&[summary(vec![run(0, 0.1)], 7), summary(vec![run(0, 0.2)], 7)]).unwrap_err();
+        assert!(e.contains("s/0/l differs"), "{e}");
+    }
+}

@@ -69,23 +69,34 @@ fn blank(t: f64, true_pose: Pose2) -> StepRecord {
 /// Replays `log` into a localizer built from `spec` with `seed`. Regions, when given, are
 /// filled from the particles, which are then requested at every step.
 pub fn replay(log: &SensorLog, spec: &LocalizerSpec, seed: u64, regions: &[RegionSpec]) -> Replay {
-    let mut steps = Vec::with_capacity(log.ticks.len());
-    let mut failure = None;
-    let mut memory_bytes = None;
     let built = catch_unwind(AssertUnwindSafe(|| {
         localizers::build(spec, log.map.clone(), log.mount, seed)
     }));
-    let mut loc: Option<Box<dyn Localizer>> = match built {
-        Ok(Ok(l)) => Some(l),
-        Ok(Err(e)) => {
-            failure = Some(format!("could not build: {e}"));
-            None
-        }
-        Err(p) => {
-            failure = Some(format!("panicked while building: {}", panic_text(&*p)));
-            None
-        }
-    };
+    match built {
+        Ok(Ok(l)) => replay_with(log, l, regions),
+        Ok(Err(e)) => failed_from_start(log, format!("could not build: {e}")),
+        Err(p) => failed_from_start(log, format!("panicked while building: {}", panic_text(&*p))),
+    }
+}
+
+fn failed_from_start(log: &SensorLog, why: String) -> Replay {
+    Replay {
+        steps: log.ticks.iter().map(|t| blank(t.t, t.true_pose)).collect(),
+        failure: Some(why),
+        memory_bytes: None,
+    }
+}
+
+/// Replays `log` into an already built localizer (any `Localizer`, e.g. a test double).
+pub fn replay_with(
+    log: &SensorLog,
+    localizer: Box<dyn Localizer>,
+    regions: &[RegionSpec],
+) -> Replay {
+    let mut steps = Vec::with_capacity(log.ticks.len());
+    let mut failure = None;
+    let mut memory_bytes = None;
+    let mut loc: Option<Box<dyn Localizer>> = Some(localizer);
     if let Some(l) = loc.as_mut() {
         let r = catch_unwind(AssertUnwindSafe(|| match &log.start {
             StartBelief::Init(i) => l.initialize(i),
@@ -163,5 +174,115 @@ pub fn replay(log: &SensorLog, spec: &LocalizerSpec, seed: u64, regions: &[Regio
         steps,
         failure,
         memory_bytes,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::log::{StartBelief, Tick};
+    use localizers::{
+        CellState, Estimate, Initialization, LaserScan, LocalizerError, OccupancyGrid, SensorMount,
+    };
+    use std::sync::Arc;
+
+    /// Reports the truth it is fed through odometry (odom = map here), then misbehaves at
+    /// update `bad_at`: `mode` 0 = NaN estimate, 1 = error, 2 = panic.
+    struct Faulty {
+        n: usize,
+        bad_at: usize,
+        mode: u8,
+        last: Pose2,
+    }
+
+    impl Localizer for Faulty {
+        fn name(&self) -> &str {
+            "faulty"
+        }
+        fn initialize(&mut self, _init: &Initialization) -> Result<(), LocalizerError> {
+            Ok(())
+        }
+        fn update(
+            &mut self,
+            odom: &Pose2,
+            _s: &LaserScan,
+            _p: bool,
+        ) -> Result<Diagnostics, LocalizerError> {
+            self.n += 1;
+            self.last = *odom;
+            if self.n == self.bad_at {
+                match self.mode {
+                    0 => self.last.x = f64::NAN,
+                    1 => return Err(LocalizerError::Diverged("all weights zero".into())),
+                    _ => panic!("index out of bounds"),
+                }
+            }
+            Ok(Diagnostics::default())
+        }
+        fn estimate(&self) -> Option<Estimate> {
+            Some(Estimate {
+                pose: self.last,
+                covariance: [[0.0; 3]; 3],
+                mass: 1.0,
+            })
+        }
+    }
+
+    fn log(n: usize) -> SensorLog {
+        let map = OccupancyGrid::new(2, 2, 1.0, 0.0, 0.0, vec![CellState::Free; 4]).unwrap();
+        let scan = LaserScan {
+            angle_min: 0.0,
+            angle_increment: 0.1,
+            range_min: 0.1,
+            range_max: 5.0,
+            ranges: vec![1.0],
+        };
+        SensorLog {
+            scenario: "t".into(),
+            trial: 0,
+            mount: SensorMount::default(),
+            map: Arc::new(map),
+            start: StartBelief::Init(Initialization::Global),
+            kidnap_t: None,
+            ticks: (0..n)
+                .map(|i| {
+                    let p = Pose2::new(i as f64 * 0.01, 0.0, 0.0);
+                    Tick {
+                        t: i as f64 * 0.1,
+                        odom_pose: p,
+                        scan: scan.clone(),
+                        true_pose: p,
+                        events: vec![],
+                    }
+                })
+                .collect(),
+            physics_steps: 0,
+        }
+    }
+
+    #[test]
+    fn nan_error_and_panic_are_scored_failures_from_that_step_on() {
+        let l = log(10);
+        for (mode, text) in [
+            (0u8, "non-finite estimate at t = 0.30"),
+            (1, "diverged at t = 0.30"),
+            (2, "panicked at t = 0.30"),
+        ] {
+            let f = Box::new(Faulty {
+                n: 0,
+                bad_at: 4,
+                mode,
+                last: Pose2::default(),
+            });
+            let r = replay_with(&l, f, &[]);
+            assert_eq!(r.steps.len(), 10, "every tick still has a record");
+            let why = r.failure.clone().unwrap_or_default();
+            assert!(why.starts_with(text), "mode {mode}: {why}");
+            assert!(r.steps[..3].iter().all(|s| s.estimate.is_some()));
+            assert!(
+                r.steps[3..].iter().all(|s| s.estimate.is_none()),
+                "mode {mode}"
+            );
+        }
     }
 }

@@ -9,7 +9,7 @@ pub mod partition;
 pub mod result;
 pub mod simulate;
 
-pub use evaluate::{Replay, region_masses, replay};
+pub use evaluate::{Replay, region_masses, replay, replay_with};
 pub use events::{ProgressReporter, Reporter, RunnerEvent, Silent};
 pub use execute::{Meta, RunError, RunOptions, config_digest, run, run_dir};
 pub use partition::Partition;
