@@ -148,7 +148,7 @@ impl StaticGrid {
         let (x, y) = (p.x as f64, p.y as f64);
         let mut keep = |proj: rapier2d::parry::query::PointProjection| {
             let q = (proj.point.x as f64, proj.point.y as f64);
-            if (q.0 - x).hypot(q.1 - y) <= range {
+            if (q.0 - x) * (q.0 - x) + (q.1 - y) * (q.1 - y) <= range * range {
                 out.push(q);
             }
         };
@@ -354,7 +354,7 @@ mod tests {
                     let q = c.shape().project_point(c.position(), p, true).point;
                     (q.x as f64, q.y as f64)
                 })
-                .filter(|q| (q.0 - p.x as f64).hypot(q.1 - p.y as f64) <= 1.0)
+                .filter(|q| (q.0 - p.x as f64).powi(2) + (q.1 - p.y as f64).powi(2) <= 1.0)
                 .collect();
             got.sort_by(|a, b| a.partial_cmp(b).unwrap());
             want.sort_by(|a, b| a.partial_cmp(b).unwrap());

@@ -118,7 +118,10 @@ impl Crowd {
             let desired = person.desired_velocity(nav, pos, dt);
             let neighbours: Vec<Neighbour> = states
                 .iter()
-                .filter(|o| o.id != me.id && (o.x - me.x).hypot(o.y - me.y) < 3.0)
+                .filter(|o| {
+                    let (dx, dy) = (o.x - me.x, o.y - me.y);
+                    o.id != me.id && dx * dx + dy * dy < 9.0
+                })
                 .map(|o| Neighbour {
                     x: o.x,
                     y: o.y,
@@ -226,6 +229,9 @@ fn mover_points(movers: &[(SharedShape, Pose)], pos: (f64, f64), range: f64) -> 
             let proj = shape.project_point(pose, p, true);
             (proj.point.x as f64, proj.point.y as f64)
         })
-        .filter(|q| (q.0 - pos.0).hypot(q.1 - pos.1) <= range)
+        .filter(|q| {
+            let (dx, dy) = (q.0 - pos.0, q.1 - pos.1);
+            dx * dx + dy * dy <= range * range
+        })
         .collect()
 }

@@ -41,6 +41,13 @@ pub struct Surroundings<'a> {
     pub movers: &'a [(f64, f64)],
 }
 
+/// Euclidean length; `sqrt` of the sum rather than `f64::hypot` (several times slower in libm)
+/// since no overflow is possible at map scale.
+#[inline]
+fn norm(dx: f64, dy: f64) -> f64 {
+    (dx * dx + dy * dy).sqrt()
+}
+
 /// The acceleration (m/s²) of a person at `pos` with velocity `vel` and radius `radius` who wants
 /// to move at `desired` (m/s, a vector), given nearby people and the nearest points of nearby
 /// obstacles (walls, furniture, closed doors, robots).
@@ -54,7 +61,7 @@ pub fn acceleration(
 ) -> (f64, f64) {
     let mut ax = p.force_factor_desired * (desired.0 - vel.0) / p.relaxation_time;
     let mut ay = p.force_factor_desired * (desired.1 - vel.1) / p.relaxation_time;
-    let speed = desired.0.hypot(desired.1);
+    let speed = norm(desired.0, desired.1);
     let heading = if speed > 1e-9 {
         (desired.0 / speed, desired.1 / speed)
     } else {
@@ -64,7 +71,7 @@ pub fn acceleration(
     // Anisotropic repulsion from a point at offset (dx, dy) = me - it, with `gap` the sum of
     // radii that must fit in between, plus the sideways part for what is ahead.
     let mut social = |dx: f64, dy: f64, gap: f64, strength: f64, sigma: f64| {
-        let d = dx.hypot(dy);
+        let d = norm(dx, dy);
         if d < 1e-9 {
             return; // coincident: no defined direction; rapier's contact separates them
         }
@@ -97,7 +104,7 @@ pub fn acceleration(
     }
     for &(ox, oy) in around.obstacles {
         let (dx, dy) = (pos.0 - ox, pos.1 - oy);
-        let d = dx.hypot(dy);
+        let d = norm(dx, dy);
         if d < 1e-9 {
             continue;
         }
