@@ -11,7 +11,7 @@ fn default_solver_iterations() -> usize {
 }
 
 fn default_people_rate_hz() -> f64 {
-    50.0
+    20.0
 }
 
 /// Options for [`crate::World::new`]. Serde so a scenario file can carry it.
@@ -28,11 +28,12 @@ pub struct WorldConfig {
     /// Rapier solver iterations per step (default 4).
     #[serde(default = "default_solver_iterations")]
     pub solver_iterations: usize,
-    /// How often the people steer (social force + path following), Hz (default 50). Between
+    /// How often the people steer (social force + path following), Hz (default 20). Between
     /// updates each person keeps the velocity it chose (rapier's contacts still act on it), so
-    /// a person's reaction time is one update period; walking people react within ~0.2-0.5 s
-    /// (Helbing's relaxation time is 0.5 s), so 50 Hz changes nothing visible while the
-    /// per-step cost of a crowd drops by the physics/steering rate ratio (4 at dt = 5 ms).
+    /// a person's reaction time is one update period, 50 ms: well inside a walker's own
+    /// (Helbing's relaxation time is 0.5 s), and the explicit update stays stable (the stiffest
+    /// term, the wall force's gradient ~40 s^-2 at contact, gives k dt^2 = 0.1 << 4), while the
+    /// per-step cost of a crowd drops by the physics/steering rate ratio (10 at dt = 5 ms).
     /// Rounded to a whole number of physics steps (at least one).
     #[serde(default = "default_people_rate_hz")]
     pub people_rate_hz: f64,

@@ -245,7 +245,7 @@ mod tests {
     #[test]
     fn people_steer_at_their_configured_rate() {
         let c = WorldConfig::default();
-        assert_eq!((c.people_rate_hz, c.people_steer_every()), (50.0, 4));
+        assert_eq!((c.people_rate_hz, c.people_steer_every()), (20.0, 10));
         let fast = WorldConfig {
             people_rate_hz: 1000.0, // faster than physics: every step
             ..WorldConfig::default()
