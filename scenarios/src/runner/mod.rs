@@ -4,7 +4,6 @@
 pub mod evaluate;
 pub mod events;
 pub mod execute;
-pub mod follow;
 pub mod partition;
 pub mod result;
 pub mod simulate;

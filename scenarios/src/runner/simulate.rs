@@ -1,9 +1,9 @@
 //! The world/robot stepping loop: simulate one (scenario, trial) into a [`SensorLog`].
 //!
 //! Per physics step (the world's `dt`, 5 ms by default): due events (doors, people, the
-//! kidnap) are applied, a scan is recorded when a scan period starts, the route follower
-//! (driven from the true pose, 50 Hz) sets the twist, then `robot.pre_step`, `world.step`,
-//! `robot.post_step`. Every random stream is seeded by [`derive_seed`] from the master seed,
+//! kidnap) are applied, a scan is recorded when a scan period starts, the robots crate's
+//! route `Driver` (pure pursuit from the TRUE pose at 50 Hz, so the route is the same for every
+//! localizer) sets the twist, then `robot.pre_step`, `world.step`, `robot.post_step`. Every random stream is seeded by [`derive_seed`] from the master seed,
 //! the scenario, the trial and a purpose: `world` (people), `lidar` (noise), `route`
 //! (random tour and start), `kidnap` (time and target), `init` (initial belief).
 
@@ -16,7 +16,6 @@ use robots::{DriveConfig, Robot, RobotModel, UrdfOptions};
 use world::people::{Behaviour, CrowdSpec as WorldCrowd, NavGrid, PersonId, PersonSpec};
 use world::{MapSpec, Pose2, World, WorldConfig};
 
-use super::follow::{FollowerConfig, PurePursuit};
 use crate::log::{LogEvent, SensorLog, StartBelief, Tick};
 use crate::seed::derive_seed;
 use crate::spec::error::{At, SpecError, invalid};
@@ -26,8 +25,6 @@ use crate::spec::{MapSource, Seeding, TaskKind};
 
 /// Control rate of the route follower, Hz.
 const CONTROL_HZ: f64 = 50.0;
-/// Stop distance of the follower: free space needed ahead of the footprint, metres.
-const STOP_DISTANCE_M: f64 = 0.25;
 /// Extra clearance around the footprint for random starts, goals and kidnap targets, metres.
 const PLACEMENT_MARGIN_M: f64 = 0.1;
 
@@ -204,12 +201,11 @@ pub fn kidnap_time(sc: &LoadedScenario, rng: &mut Xoshiro256PlusPlus) -> Option<
 const SEED_CLEARANCE_M: f64 = 0.2;
 
 fn clear_at(map: &OccupancyGrid, x: f64, y: f64) -> bool {
+    // Every cell whose centre lies within the square of half-side r around (x, y).
     let r = SEED_CLEARANCE_M;
-    [-r, 0.0, r].iter().all(|dx| {
-        [-r, 0.0, r]
-            .iter()
-            .all(|dy| map.state_at(x + dx, y + dy) == CellState::Free)
-    })
+    let (x0, y0) = map.world_to_cell(x - r, y - r);
+    let (x1, y1) = map.world_to_cell(x + r, y + r);
+    (y0..=y1).all(|iy| (x0..=x1).all(|ix| map.get(ix, iy) == CellState::Free))
 }
 
 /// Mirrored particle pairs over the free cells of `map`: (x, y, th) and (2a - x, y, pi - th),
@@ -338,17 +334,32 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
         inverted: p.model.laser_mount.inverted(),
     };
 
-    let mut follower = PurePursuit::new(
-        path,
-        FollowerConfig {
-            max_speed: s.route.max_speed_mps.value,
-            max_accel: s.route.max_accel_mps2.value,
-            max_omega: s.route.max_omega_radps.value,
-            lookahead: 0.35,
-            stop_distance: STOP_DISTANCE_M,
-            looped: s.route.looped,
-        },
-    );
+    // A looped route is the waypoint list repeated for as long as the run could drive it.
+    let path = if s.route.looped && path.len() > 1 {
+        let lap: f64 = path
+            .windows(2)
+            .map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1))
+            .sum::<f64>()
+            + (path[0].0 - path[path.len() - 1].0).hypot(path[0].1 - path[path.len() - 1].1);
+        let laps =
+            ((s.route.max_speed_mps.value * s.duration_s.value) / lap.max(0.1)).ceil() as usize + 1;
+        path.iter()
+            .copied()
+            .cycle()
+            .take(path.len() * laps.min(10_000))
+            .collect()
+    } else {
+        path
+    };
+    let follower_cfg = robots::FollowerConfig {
+        max_speed: s.route.max_speed_mps.value,
+        max_accel: s.route.max_accel_mps2.value,
+        max_decel: s.route.max_accel_mps2.value.max(1.0),
+        max_yaw_rate: s.route.max_omega_radps.value,
+        max_yaw_accel: (2.0 * s.route.max_omega_radps.value).max(3.0),
+        ..robots::FollowerConfig::default()
+    };
+    let mut driver = robots::Driver::new(path, follower_cfg, CONTROL_HZ)?;
 
     // The initial belief.
     let task = &s.task;
@@ -392,7 +403,6 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
     let dt = world.dt();
     let total = (s.duration_s.value / dt).round() as u64;
     let scan_every = ((1.0 / (s.lidar.rate_hz * dt)).round() as u64).max(1);
-    let control_every = ((1.0 / (CONTROL_HZ * dt)).round() as u64).max(1);
     let mut ticks = Vec::with_capacity((total / scan_every + 1) as usize);
     let mut pending: Vec<LogEvent> = Vec::new();
     let mut kidnap_t = None;
@@ -480,14 +490,7 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
                 events: std::mem::take(&mut pending),
             });
         }
-        if k % control_every == 0 {
-            let pose = robot.true_pose(&world)?;
-            let ahead = world
-                .cast_ray(pose.x, pose.y, pose.yaw, reach + 2.0, Some(robot.body()))
-                .map_or(f64::INFINITY, |d| d - reach);
-            let (v, omega) = follower.command(pose, dt * control_every as f64, ahead);
-            robot.set_twist(v, omega);
-        }
+        driver.update(&world, &mut robot)?;
         robot.pre_step(&mut world)?;
         world.step();
         robot.post_step(&world)?;
@@ -534,6 +537,10 @@ mod tests {
                 localizers::normalize_angle(a.theta + b.theta - std::f64::consts::PI).abs() < 1e-9
             );
             assert!(clear_at(&map, a.x, a.y) && clear_at(&map, b.x, b.y));
+            // Never within 0.2 m of the thin wall, on either side of the mirror.
+            for p in [a, b] {
+                assert!(p.x < 0.3 || p.x > 0.75, "{p:?}");
+            }
         }
     }
 }
