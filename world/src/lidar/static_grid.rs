@@ -156,12 +156,14 @@ impl StaticGrid {
             keep(shape.project_point(pose, p, true));
         }
         let cells = |v: f64, o: f64, n: usize| {
-            let lo = ((v - range - o) / self.cell).floor();
-            let hi = ((v + range - o) / self.cell).floor();
+            // `as usize` truncates towards zero and saturates negatives to 0: for the clamped
+            // cell index that is floor-then-max(0), without a libm `floor` call.
+            let lo = (v - range - o) / self.cell;
+            let hi = (v + range - o) / self.cell;
             if hi < 0.0 || lo >= n as f64 {
                 return 0..0; // the neighbourhood misses the grid: nothing static there
             }
-            (lo.max(0.0) as usize)..(hi as usize).min(n - 1) + 1
+            (lo as usize)..(hi as usize).min(n - 1) + 1
         };
         for j in cells(y, self.min.1, self.ny) {
             for i in cells(x, self.min.0, self.nx) {
@@ -226,7 +228,8 @@ impl StaticGrid {
             return best;
         }
         let (px, py) = (ox + t0 * dx, oy + t0 * dy);
-        let clamp = |v: f64, n: usize| (v.floor().max(0.0) as usize).min(n - 1);
+        // `as usize` = floor for v >= 0 and 0 below (saturating): no libm `floor` per ray.
+        let clamp = |v: f64, n: usize| (v as usize).min(n - 1);
         let mut i = clamp((px - gx0) / self.cell, self.nx);
         let mut j = clamp((py - gy0) / self.cell, self.ny);
         // Ray parameter of the next vertical / horizontal cell boundary, and the step between.
