@@ -187,6 +187,9 @@ pub fn scorecard(s: &Summary) -> String {
                     a.detection_latency_s
                         .as_ref()
                         .map_or("-".into(), |s| num(s.median, 1)),
+                    a.localized_before_kidnap
+                        .as_ref()
+                        .map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials)),
                     cost(a),
                 ]);
                 r
@@ -203,6 +206,7 @@ pub fn scorecard(s: &Summary) -> String {
                 "never",
                 "detected",
                 "detect s",
+                "loc. before",
                 "ms med / p95",
             ],
             &rows,

@@ -53,6 +53,9 @@ pub struct Aggregate {
     pub recovery_steps: Option<Spread>,
     /// Kidnapped: runs whose localizer signalled after the kidnap.
     pub detected: Option<Rate>,
+    /// Kidnapped: runs that were localized at the scan just before the kidnap (the task's
+    /// precondition; a run where it fails is still scored).
+    pub localized_before_kidnap: Option<Rate>,
     /// Kidnapped: detection latency (censored = never signalled), seconds.
     pub detection_latency_s: Option<Spread>,
     /// Median over runs of the per-run median update time, milliseconds (wall clock).
@@ -156,6 +159,8 @@ pub fn aggregate(runs: &[&RunResult]) -> Aggregate {
             )
         }),
         detected: kid.then(|| Rate::new(count(&|r| r.kidnap.is_some_and(|k| k.detected)), n)),
+        localized_before_kidnap: kid
+            .then(|| Rate::new(count(&|r| r.kidnap.is_some_and(|k| k.localized_before)), n)),
         detection_latency_s: kid.then(|| {
             spread(
                 runs.iter()
