@@ -55,7 +55,7 @@ pub fn tum(steps: &[StepRecord]) -> (String, String) {
 /// just before step `i` (kidnap, door, people), `;`-separated; missing entries are empty.
 pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[String]) -> String {
     let mut out = String::from(
-        "t_s,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,pos_err_m,heading_err_deg,mass,localized,p_inject,lost_signal,particles,update_ms,region_mass,events\n",
+        "t_s,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,pos_err_m,heading_err_deg,mass,localized,p_inject,lost_signal,particles,update_ms,corrected,region_mass,events\n",
     );
     let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.6}"));
     for (i, s) in steps.iter().enumerate() {
@@ -68,7 +68,7 @@ pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[St
         let ev = events.get(i).map_or("", String::as_str);
         let _ = writeln!(
             out,
-            "{:.3},{:.6},{:.6},{:.6},{},{},{},{},{},{:.4},{},{},{},{},{:.4},{},{}",
+            "{:.3},{:.6},{:.6},{:.6},{},{},{},{},{},{:.4},{},{},{},{},{:.4},{},{},{}",
             s.t,
             s.true_pose.x,
             s.true_pose.y,
@@ -84,6 +84,7 @@ pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[St
             u8::from(s.lost_signal),
             s.particle_count,
             s.update_ms,
+            u8::from(s.corrected),
             regions,
             ev
         );
@@ -119,6 +120,7 @@ mod tests {
             p_inject: None,
             lost_signal: false,
             update_ms: 0.0,
+            corrected: false,
             particle_count: 0,
             region_mass: None,
         };

@@ -62,6 +62,7 @@ mod tests {
                 p_inject: None,
                 lost_signal: false,
                 update_ms: 1.0,
+                corrected: true,
                 particle_count: 10,
                 region_mass: None,
             })

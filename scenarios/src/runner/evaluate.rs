@@ -61,6 +61,7 @@ fn blank(t: f64, true_pose: Pose2) -> StepRecord {
         p_inject: None,
         lost_signal: false,
         update_ms: 0.0,
+        corrected: false,
         particle_count: 0,
         region_mass: None,
     }
@@ -161,6 +162,7 @@ pub fn replay_with(
             p_inject: d.p_inject,
             lost_signal: d.lost_signal,
             update_ms,
+            corrected: d.corrected,
             particle_count: d.particle_count,
             region_mass: if want_particles {
                 region_masses(&d, regions)

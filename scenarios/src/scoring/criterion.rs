@@ -91,6 +91,7 @@ pub(crate) mod tests {
             p_inject: None,
             lost_signal: false,
             update_ms: 1.0,
+            corrected: true,
             particle_count: 100,
             region_mass: None,
         }

@@ -22,6 +22,10 @@ pub struct StepRecord {
     pub lost_signal: bool,
     /// Wall-clock cost of this update, milliseconds (not deterministic; cost scoring only).
     pub update_ms: f64,
+    /// Whether this update ran a measurement correction. Filters with an update gate
+    /// (Nav2's `update_min_d/a`) skip most scans; cost is scored over the corrections.
+    #[serde(default)]
+    pub corrected: bool,
     /// Hypotheses after the update (particles, or cells with mass).
     pub particle_count: usize,
     /// Belief mass inside each of the scenario's mode regions (e.g. rooms A and C for the twin
