@@ -1,0 +1,84 @@
+//! Issue 4's end-to-end properties in the simulated Apartment (not a synthetic map): MCL tracks
+//! a known start, plain MCL rarely recovers from a kidnap, and measurement-driven Augmented MCL
+//! usually does. Seeded (master seed 1), so the counts are exact for this code; the bounds
+//! leave a margin around the counts measured when the test was written (stated per test).
+
+use scenarios::report::Summary;
+use scenarios::runner::{RunOptions, Silent, prepare, run};
+use scenarios::spec::load_str;
+
+fn run_text(text: &str) -> Summary {
+    let sc = load_str(text, "<apartment test>", None).expect("valid scenario");
+    let p = prepare(&sc).expect("prepares");
+    let opts = RunOptions {
+        master_seed: 1,
+        git_revision: Some("test".into()),
+        ..RunOptions::default()
+    };
+    run(&[p], &opts, &Silent).expect("runs")
+}
+
+/// The built-in tracking loop (living room, corridor, room B, kitchen) for 30 s, 6 seeds.
+const TRACKING: &str = r#"
+name: apartment_tracking
+trials: 6
+duration_s: 30
+lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
+route:
+  waypoints: [[2.0, 3.0], [3.75, 3.2], [3.75, 4.75], [6.0, 4.75], [6.0, 7.0], [6.0, 4.75],
+              [3.75, 4.75], [3.75, 3.2], [7.0, 3.2], [9.0, 3.2], [9.0, 1.35], [9.0, 3.2],
+              [7.0, 3.2]]
+  loop: true
+  max_speed_mps: 0.6
+task: {type: tracking, initial_sigma_xy_m: 0.1, initial_sigma_yaw_deg: 5}
+localizers:
+  - {name: mcl, spec: {type: mcl, max_particles: 1000}}
+"#;
+
+#[test]
+fn mcl_tracks_a_known_start_in_the_apartment() {
+    let s = run_text(TRACKING);
+    let a = s.aggregate("apartment_tracking", "mcl").expect("aggregate");
+    assert_eq!(a.failures, 0);
+    // Measured when written: 6/6 seeds localized at >= 95% of scans, worst RMSE below 0.15 m.
+    assert!(a.success.successes >= 5, "{:?}", a.success);
+    let worst = a.rmse_position_m.max.expect("rmse");
+    assert!(worst < 0.2, "worst position RMSE {worst} m");
+}
+
+/// The built-in kidnapped scenario (teleport >= 3 m at a seeded time in [15, 20] s), 12 seeds.
+const KIDNAPPED: &str = r#"
+name: kidnapped
+trials: 12
+duration_s: 45
+lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
+route:
+  random_tour: {goals: 8, clearance_m: 0.35}
+  max_speed_mps: 0.5
+task: {type: kidnapped, kidnap_window_s: [15, 20], min_distance_m: 3.0}
+localizers:
+  - {name: mcl, spec: {type: mcl, max_particles: 1000}}
+  - {name: amcl_from_sensor, spec: {type: amcl, max_particles: 2000, min_particles: 300, injector: from_sensor}}
+"#;
+
+#[test]
+fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
+    let s = run_text(KIDNAPPED);
+    let mcl = s.aggregate("kidnapped", "mcl").expect("mcl");
+    let amcl = s.aggregate("kidnapped", "amcl_from_sensor").expect("amcl");
+    // Measured when written (the suite's scorecard): mcl 3/12, amcl_from_sensor 11/12.
+    assert!(
+        mcl.success.successes <= 4,
+        "mcl recovered {:?}",
+        mcl.success
+    );
+    assert!(
+        amcl.success.successes >= 9,
+        "amcl recovered {:?}",
+        amcl.success
+    );
+    // The detector fired after the kidnap in most runs; plain MCL has no detector at all.
+    let detected = amcl.detected.expect("detection rate");
+    assert!(detected.successes >= 9, "{detected:?}");
+    assert_eq!(mcl.detected.map_or(0, |d| d.successes), 0);
+}
