@@ -7,9 +7,7 @@
 //! the octile heuristic (admissible and consistent, so paths are shortest on the grid) and
 //! ties broken by cell index, so the same grid always yields the same path.
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
-
+use world::grid::astar;
 use world::{OccupancyGrid, Pose2};
 
 use super::clearance::squared_distance_cells;
@@ -24,24 +22,6 @@ pub struct Planner {
     origin: Pose2,
     passable: Vec<bool>,
     inflation: f64,
-}
-
-#[derive(Clone, Copy, PartialEq)]
-struct Open {
-    f: f64,
-    idx: usize,
-}
-impl Eq for Open {}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        // BinaryHeap is a max-heap: reverse for the smallest f, then the smallest index.
-        o.f.total_cmp(&self.f).then_with(|| o.idx.cmp(&self.idx))
-    }
-}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
 }
 
 impl Planner {
@@ -129,33 +109,12 @@ impl Planner {
     /// The 8-neighbours of a cell with their step lengths in cells; diagonals only when both
     /// orthogonal cells are passable too (no cutting corners).
     pub(crate) fn neighbours(&self, idx: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
-        let (x, y) = ((idx % self.width) as i64, (idx / self.width) as i64);
-        let (w, h) = (self.width as i64, self.height as i64);
-        let ok = move |x: i64, y: i64| {
-            x >= 0 && y >= 0 && x < w && y < h && self.passable[(y * w + x) as usize]
-        };
-        [
-            (1, 0),
-            (-1, 0),
-            (0, 1),
-            (0, -1),
-            (1, 1),
-            (1, -1),
-            (-1, 1),
-            (-1, -1),
-        ]
-        .into_iter()
-        .filter(move |&(dx, dy)| {
-            ok(x + dx, y + dy) && (dx == 0 || dy == 0 || (ok(x + dx, y) && ok(x, y + dy)))
-        })
-        .map(move |(dx, dy)| {
-            let len = if dx != 0 && dy != 0 {
-                std::f64::consts::SQRT_2
-            } else {
-                1.0
-            };
-            (((y + dy) * w + (x + dx)) as usize, len)
-        })
+        astar::neighbours(
+            self.width,
+            self.height,
+            move |x, y| self.passable[y * self.width + x],
+            idx,
+        )
     }
 
     /// The passable cell nearest to `(x, y)` within `search` metres, preferring the point's own.
@@ -211,46 +170,16 @@ impl Planner {
         Some(out)
     }
 
-    /// A* from cell `s` to cell `t`; the cells of the path including both ends.
+    /// A* from cell `s` to cell `t` (`world::grid::astar`); the cells of the path including
+    /// both ends.
     fn search(&self, s: usize, t: usize) -> Option<Vec<usize>> {
-        let w = self.width;
-        let (tx, ty) = ((t % w) as f64, (t / w) as f64);
-        let h = |i: usize| {
-            let (dx, dy) = (((i % w) as f64 - tx).abs(), ((i / w) as f64 - ty).abs());
-            dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
-        };
-        let mut g = vec![f64::INFINITY; self.passable.len()];
-        let mut parent = vec![usize::MAX; self.passable.len()];
-        let mut heap = BinaryHeap::new();
-        g[s] = 0.0;
-        heap.push(Open { f: h(s), idx: s });
-        while let Some(Open { f, idx }) = heap.pop() {
-            if idx == t {
-                let mut path = vec![t];
-                let mut at = t;
-                while at != s {
-                    at = parent[at];
-                    path.push(at);
-                }
-                path.reverse();
-                return Some(path);
-            }
-            if f > g[idx] + h(idx) + 1e-9 {
-                continue; // a stale heap entry
-            }
-            for (n, len) in self.neighbours(idx) {
-                let cost = g[idx] + len;
-                if cost < g[n] {
-                    g[n] = cost;
-                    parent[n] = idx;
-                    heap.push(Open {
-                        f: cost + h(n),
-                        idx: n,
-                    });
-                }
-            }
-        }
-        None
+        astar::astar(
+            self.width,
+            self.height,
+            |x, y| self.passable[y * self.width + x],
+            s,
+            t,
+        )
     }
 
     /// Greedy line-of-sight shortcutting: from each anchor, jump to the farthest path cell

@@ -1,5 +1,6 @@
-//! Occupancy grids: the nav_msgs-like type and rasterizing a world into one.
+//! Occupancy grids: the nav_msgs-like type, rasterizing a world into one, and A* on cells.
 
+pub mod astar;
 mod occupancy;
 mod rasterize;
 

@@ -1,28 +1,8 @@
 //! A* on the `NavGrid` (8-connected, octile heuristic) with line-of-sight shortcutting, so
 //! people walk straight across open rooms and only bend at doorways and furniture.
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
-
 use super::navgrid::NavGrid;
-
-#[derive(Clone, Copy, PartialEq)]
-struct Open {
-    f: f64,
-    idx: usize,
-}
-impl Eq for Open {}
-impl Ord for Open {
-    fn cmp(&self, o: &Self) -> Ordering {
-        // Min-heap on f; ties broken by index so the search order is deterministic.
-        o.f.total_cmp(&self.f).then_with(|| o.idx.cmp(&self.idx))
-    }
-}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
+use crate::grid::astar::astar;
 
 /// The nearest cell (within `search` cells) where a disc of radius `r` fits.
 fn nearest_passable(g: &NavGrid, x: f64, y: f64, r: f64, search: usize) -> Option<(usize, usize)> {
@@ -53,72 +33,13 @@ pub fn plan(g: &NavGrid, start: (f64, f64), goal: (f64, f64), r: f64) -> Option<
     let s = nearest_passable(g, start.0, start.1, r, 4)?;
     let t = nearest_passable(g, goal.0, goal.1, r, 2)?;
     let w = g.width;
-    let (si, ti) = (s.1 * w + s.0, t.1 * w + t.0);
-    let h = |i: usize| {
-        let (dx, dy) = ((i % w).abs_diff(t.0) as f64, (i / w).abs_diff(t.1) as f64);
-        dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
-    };
-    let mut cost = vec![f64::INFINITY; w * g.height];
-    let mut parent = vec![usize::MAX; w * g.height];
-    let mut heap = BinaryHeap::new();
-    cost[si] = 0.0;
-    heap.push(Open { f: h(si), idx: si });
-    while let Some(Open { f, idx }) = heap.pop() {
-        if idx == ti {
-            break;
-        }
-        if f > cost[idx] + h(idx) + 1e-9 {
-            continue; // stale entry
-        }
-        let (x, y) = ((idx % w) as i64, (idx / w) as i64);
-        for (dx, dy) in [
-            (1, 0),
-            (-1, 0),
-            (0, 1),
-            (0, -1),
-            (1, 1),
-            (1, -1),
-            (-1, 1),
-            (-1, -1),
-        ] {
-            let (nx, ny) = (x + dx, y + dy);
-            if nx < 0 || ny < 0 || nx >= w as i64 || ny >= g.height as i64 {
-                continue;
-            }
-            let (ux, uy) = (nx as usize, ny as usize);
-            // No corner cutting: a diagonal move needs both side cells passable.
-            if !g.passable(ux, uy, r)
-                || (dx != 0
-                    && dy != 0
-                    && !(g.passable(ux, y as usize, r) && g.passable(x as usize, uy, r)))
-            {
-                continue;
-            }
-            let ni = uy * w + ux;
-            let c = cost[idx]
-                + if dx != 0 && dy != 0 {
-                    std::f64::consts::SQRT_2
-                } else {
-                    1.0
-                };
-            if c < cost[ni] {
-                cost[ni] = c;
-                parent[ni] = idx;
-                heap.push(Open {
-                    f: c + h(ni),
-                    idx: ni,
-                });
-            }
-        }
-    }
-    if !cost[ti].is_finite() {
-        return None;
-    }
-    let mut cells = vec![ti];
-    while *cells.last()? != si {
-        cells.push(parent[*cells.last()?]);
-    }
-    cells.reverse();
+    let cells = astar(
+        w,
+        g.height,
+        |x, y| g.passable(x, y, r),
+        s.1 * w + s.0,
+        t.1 * w + t.0,
+    )?;
     let mut pts: Vec<(f64, f64)> = cells.iter().map(|&i| g.center(i % w, i / w)).collect();
     pts[0] = start;
     *pts.last_mut()? = goal;

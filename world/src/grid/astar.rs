@@ -1,0 +1,157 @@
+//! A* on an 8-connected cell grid: the one search both the people (on their clearance grid)
+//! and the robot's planner (on the inflated occupancy grid) use.
+//!
+//! Octile heuristic (admissible and consistent, so paths are shortest on the grid), no corner
+//! cutting (a diagonal step needs both orthogonal cells passable), ties broken by cell index
+//! so the same grid always yields the same path.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::f64::consts::SQRT_2;
+
+#[derive(Clone, Copy, PartialEq)]
+struct Open {
+    f: f64,
+    idx: usize,
+}
+impl Eq for Open {}
+impl Ord for Open {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // BinaryHeap is a max-heap: reverse for the smallest f, then the smallest index.
+        o.f.total_cmp(&self.f).then_with(|| o.idx.cmp(&self.idx))
+    }
+}
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// The 8 moves, in the fixed order the search expands them.
+const MOVES: [(i64, i64); 8] = [
+    (1, 0),
+    (-1, 0),
+    (0, 1),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+];
+
+/// The passable 8-neighbours of cell `idx` (row-major, `width` x `height`) with their step
+/// lengths in cells; a diagonal only when both orthogonal cells are passable too.
+pub fn neighbours<'a>(
+    width: usize,
+    height: usize,
+    passable: impl Fn(usize, usize) -> bool + 'a,
+    idx: usize,
+) -> impl Iterator<Item = (usize, f64)> + 'a {
+    let (x, y) = ((idx % width) as i64, (idx / width) as i64);
+    let (w, h) = (width as i64, height as i64);
+    let ok = move |x: i64, y: i64| {
+        x >= 0 && y >= 0 && x < w && y < h && passable(x as usize, y as usize)
+    };
+    MOVES
+        .into_iter()
+        .filter(move |&(dx, dy)| {
+            ok(x + dx, y + dy) && (dx == 0 || dy == 0 || (ok(x + dx, y) && ok(x, y + dy)))
+        })
+        .map(move |(dx, dy)| {
+            let len = if dx != 0 && dy != 0 { SQRT_2 } else { 1.0 };
+            (((y + dy) * w + (x + dx)) as usize, len)
+        })
+}
+
+/// A shortest path from cell `start` to cell `goal` through cells where `passable(ix, iy)`
+/// holds, as cell indices including both ends; `None` when `goal` is unreachable. The start
+/// cell itself is not tested.
+pub fn astar(
+    width: usize,
+    height: usize,
+    passable: impl Fn(usize, usize) -> bool,
+    start: usize,
+    goal: usize,
+) -> Option<Vec<usize>> {
+    let n = width * height;
+    if start >= n || goal >= n {
+        return None;
+    }
+    let (tx, ty) = ((goal % width) as f64, (goal / width) as f64);
+    let h = |i: usize| {
+        let (dx, dy) = (
+            ((i % width) as f64 - tx).abs(),
+            ((i / width) as f64 - ty).abs(),
+        );
+        dx.max(dy) + (SQRT_2 - 1.0) * dx.min(dy)
+    };
+    let mut g = vec![f64::INFINITY; n];
+    let mut parent = vec![usize::MAX; n];
+    let mut heap = BinaryHeap::new();
+    g[start] = 0.0;
+    heap.push(Open {
+        f: h(start),
+        idx: start,
+    });
+    while let Some(Open { f, idx }) = heap.pop() {
+        if idx == goal {
+            let mut path = vec![goal];
+            let mut at = goal;
+            while at != start {
+                at = parent[at];
+                path.push(at);
+            }
+            path.reverse();
+            return Some(path);
+        }
+        if f > g[idx] + h(idx) + 1e-9 {
+            continue; // a stale heap entry
+        }
+        for (m, len) in neighbours(width, height, &passable, idx) {
+            let cost = g[idx] + len;
+            if cost < g[m] {
+                g[m] = cost;
+                parent[m] = idx;
+                heap.push(Open {
+                    f: cost + h(m),
+                    idx: m,
+                });
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 7 x 5 grid with a wall at x = 3 except a gap at y = 4.
+    fn wall(x: usize, y: usize) -> bool {
+        x != 3 || y == 4
+    }
+
+    #[test]
+    fn goes_round_the_wall_through_the_gap() {
+        let path = astar(7, 5, wall, 0, 6).expect("reachable");
+        assert_eq!(path.first(), Some(&0));
+        assert_eq!(path.last(), Some(&6));
+        assert!(path.contains(&(4 * 7 + 3)), "{path:?}");
+        // Every step is to an 8-neighbour that is passable.
+        for w in path.windows(2) {
+            assert!(neighbours(7, 5, wall, w[0]).any(|(m, _)| m == w[1]));
+        }
+    }
+
+    #[test]
+    fn no_corner_cutting_and_unreachable_goals() {
+        // (1, 0) and (0, 1) blocked: the diagonal from (0, 0) to (1, 1) is refused.
+        let blocked = |x: usize, y: usize| !((x, y) == (1, 0) || (x, y) == (0, 1));
+        assert_eq!(neighbours(3, 3, blocked, 0).count(), 0);
+        assert!(astar(3, 3, blocked, 0, 8).is_none());
+        assert_eq!(astar(3, 3, |_, _| true, 4, 4), Some(vec![4]));
+        // Octile length on an open grid: 4 diagonal + 2 straight steps = 7 cells.
+        let p = astar(7, 5, |_, _| true, 0, 4 * 7 + 6).unwrap();
+        assert_eq!(p.len(), 7);
+    }
+}
