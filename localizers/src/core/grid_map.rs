@@ -72,6 +72,23 @@ impl OccupancyGrid {
         })
     }
 
+    /// A `width` x `height` room at `resolution` with a one-cell wall all round, origin at
+    /// (0, 0): the crate's unit tests share it.
+    #[cfg(test)]
+    pub(crate) fn walled_room(width: usize, height: usize, resolution: f64) -> Self {
+        let cells = (0..width * height)
+            .map(|i| {
+                let (ix, iy) = (i % width, i / width);
+                if ix == 0 || iy == 0 || ix == width - 1 || iy == height - 1 {
+                    CellState::Occupied
+                } else {
+                    CellState::Free
+                }
+            })
+            .collect();
+        Self::new(width, height, resolution, 0.0, 0.0, cells).expect("a valid room")
+    }
+
     /// Number of columns.
     pub fn width(&self) -> usize {
         self.width

@@ -83,18 +83,7 @@ mod tests {
 
     /// A 10 m x 5 m box at 0.1 m with a one-cell wall all round.
     fn room() -> OccupancyGrid {
-        let (w, h) = (100, 50);
-        let cells = (0..w * h)
-            .map(|i| {
-                let (ix, iy) = (i % w, i / w);
-                if ix == 0 || iy == 0 || ix == w - 1 || iy == h - 1 {
-                    CellState::Occupied
-                } else {
-                    CellState::Free
-                }
-            })
-            .collect();
-        OccupancyGrid::new(w, h, 0.1, 0.0, 0.0, cells).unwrap()
+        OccupancyGrid::walled_room(100, 50, 0.1)
     }
 
     #[test]

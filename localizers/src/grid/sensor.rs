@@ -276,23 +276,11 @@ impl LikelihoodLookup {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::core::grid_map::CellState;
     use crate::core::pose::Pose2;
 
     /// 6 x 4 m room at 0.05 m with a one-cell wall all round.
     fn room() -> OccupancyGrid {
-        let (w, h) = (120, 80);
-        let cells = (0..w * h)
-            .map(|i| {
-                let (ix, iy) = (i % w, i / w);
-                if ix == 0 || iy == 0 || ix == w - 1 || iy == h - 1 {
-                    CellState::Occupied
-                } else {
-                    CellState::Free
-                }
-            })
-            .collect();
-        OccupancyGrid::new(w, h, 0.05, 0.0, 0.0, cells).unwrap()
+        OccupancyGrid::walled_room(120, 80, 0.05)
     }
 
     #[test]
