@@ -17,7 +17,7 @@ pub mod ros_map;
 pub use error::WorldError;
 pub use geometry::{Obstacle, Pose2, Rect};
 pub use grid::OccupancyGrid;
-pub use lidar::{LaserScan, LidarNoise, LidarSpec};
+pub use lidar::{LaserScan, LidarNoise, LidarSpec, RayCaster};
 pub use map::{BoxSpec, DoorSpec, FrictionZone, MapSpec, RoomSpec, WallSpec};
 pub use physics::{ColliderKind, World, WorldConfig};
 

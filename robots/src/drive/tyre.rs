@@ -89,8 +89,10 @@ pub struct WheelContact {
 impl WheelContact {
     /// Whether the friction circle was binding at the end of the solve (the tyre slid).
     pub fn saturated(&self) -> bool {
-        let p = self.tyre_impulse[0].hypot(self.tyre_impulse[1]);
-        p >= self.max_tyre_impulse * (1.0 - 1e-9)
+        let [a, b] = self.tyre_impulse;
+        let limit = self.max_tyre_impulse * (1.0 - 1e-9);
+        // Squared comparison: no square root (the impulses are far from overflow).
+        a * a + b * b >= limit * limit
     }
 }
 
@@ -110,10 +112,16 @@ fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
 }
 
 /// Scales `p` back onto the disc of radius `limit` when outside it.
+///
+/// Inside the disc (the common, sticking case) this costs a squared comparison only; the
+/// square root is taken only when clamping. Impulses are O(1) N s, so `x^2 + y^2` neither
+/// overflows nor underflows and `hypot`'s extra care (a libm call, ~20 ns) buys nothing.
+#[inline]
 fn clamp_disc(p: [f64; 2], limit: f64) -> [f64; 2] {
-    let n = p[0].hypot(p[1]);
-    if n > limit && n > 0.0 {
-        [p[0] * limit / n, p[1] * limit / n]
+    let n2 = p[0] * p[0] + p[1] * p[1];
+    if n2 > limit * limit && n2 > 0.0 {
+        let scale = limit / n2.sqrt();
+        [p[0] * scale, p[1] * scale]
     } else {
         p
     }
@@ -125,7 +133,8 @@ fn clamp_disc(p: [f64; 2], limit: f64) -> [f64; 2] {
 /// the torque limit, the motor impulse is clamped and the tyre is solved against the free
 /// wheel (effective mass including `R^2 / J`). Solving the pair exactly avoids the slow
 /// Gauss-Seidel convergence of a light wheel between a stiff motor and a heavy chassis.
-fn solve_wheel(body: &mut ChassisState, w: &mut WheelContact) {
+/// Returns the largest change this made to an impulse, N s (the motor's as `M / R`).
+fn solve_wheel(body: &mut ChassisState, w: &mut WheelContact) -> f64 {
     let f = w.forward;
     let l = [-f[1], f[0]];
     let (cf, cl) = (cross(w.r, f), cross(w.r, l));
@@ -149,14 +158,19 @@ fn solve_wheel(body: &mut ChassisState, w: &mut WheelContact) {
     let d = [p[0] - w.tyre_impulse[0], p[1] - w.tyre_impulse[1]];
     let motor = w.motor_impulse + (w.spin_ref - w.spin) / w.inv_wheel_inertia + d[0] * w.radius;
     if motor.abs() <= w.max_motor_impulse {
+        let change = d[0]
+            .abs()
+            .max(d[1].abs())
+            .max((motor - w.motor_impulse).abs() / w.radius);
         w.tyre_impulse = p;
         w.motor_impulse = motor;
         w.spin = w.spin_ref;
         body.apply(w.r, to_world(d));
-        return;
+        return change;
     }
     // Case 2: the motor is at its torque limit; the wheel is free under that torque.
     let motor = motor.clamp(-w.max_motor_impulse, w.max_motor_impulse);
+    let motor_change = (motor - w.motor_impulse).abs() / w.radius;
     w.spin += (motor - w.motor_impulse) * w.inv_wheel_inertia;
     w.motor_impulse = motor;
     let g = ground(body);
@@ -174,6 +188,7 @@ fn solve_wheel(body: &mut ChassisState, w: &mut WheelContact) {
     w.tyre_impulse = p;
     body.apply(w.r, to_world(d));
     w.spin -= d[0] * w.radius * w.inv_wheel_inertia;
+    motor_change.max(d[0].abs()).max(d[1].abs())
 }
 
 /// Solves `[[a, b], [b, c]] x = y` for a symmetric positive-definite matrix `[a, b, c]`.
@@ -185,15 +200,26 @@ fn solve_sym2(k: [f64; 3], y: [f64; 2]) -> [f64; 2] {
     ]
 }
 
+/// A sweep whose largest impulse change moves the chassis by no more than this (m/s) has
+/// converged for every purpose: the velocity goes to rapier in f32, whose resolution at
+/// 0.1 m/s is 7.5e-9 m/s, so further sweeps could not change what rapier integrates (for a
+/// 5 kg robot the bound is 5e-9 N s against impulses of ~1e-2 N s per step). The solve
+/// stops there instead of running every sweep; the route benchmark's trajectory is bit-identical
+/// with and without the early stop.
+pub const CONVERGED_SPEED: f64 = 1e-9;
+
 /// Solves motors, tyres and casters for one step (see the module docs); updates the chassis
 /// velocity and the wheels' spins in place and leaves the impulses in the contacts. The
-/// impulses the contacts hold on entry are the warm start (zero for a cold start).
+/// impulses the contacts hold on entry are the warm start (zero for a cold start). At most
+/// `iterations` sweeps; fewer when a sweep changes no impulse by more than
+/// [`CONVERGED_SPEED`] times the mass (a steady drive, warm-started, converges in one). Returns
+/// the sweeps made.
 pub fn solve_contacts(
     body: &mut ChassisState,
     wheels: &mut [WheelContact],
     casters: &mut [CasterContact],
     iterations: usize,
-) {
+) -> usize {
     // Warm start: the impulses the caller carried over from the previous step (clamped to
     // this step's bounds) are applied first, so a steady drive starts converged and the sweeps
     // only correct the change.
@@ -217,8 +243,9 @@ pub fn solve_contacts(
         if sweep % 2 == 1 {
             wheels.reverse();
         }
+        let mut change = 0.0f64;
         for w in wheels.iter_mut() {
-            solve_wheel(body, w);
+            change = change.max(solve_wheel(body, w));
         }
         for c in casters.iter_mut() {
             let u = body.point_velocity(c.r);
@@ -236,11 +263,16 @@ pub fn solve_contacts(
                 c.max_impulse,
             );
             let d = [total[0] - c.impulse[0], total[1] - c.impulse[1]];
+            change = change.max(d[0].abs()).max(d[1].abs());
             c.impulse = total;
             body.apply(c.r, d);
         }
         if sweep % 2 == 1 {
             wheels.reverse();
         }
+        if change * body.inv_mass <= CONVERGED_SPEED {
+            return sweep + 1;
+        }
     }
+    iterations
 }

@@ -21,6 +21,8 @@ pub fn obstacle_ahead(
     let (s, c) = pose.yaw.sin_cos();
     let n = rays.max(1);
     let mut best = range;
+    // The moving shapes (people, doors) posed once for all the rays.
+    let mut caster = world.ray_caster(Some(robot.body()));
     for k in 0..n {
         let offset = if n == 1 {
             0.0
@@ -28,7 +30,7 @@ pub fn obstacle_ahead(
             reach * (2.0 * k as f64 / (n - 1) as f64 - 1.0)
         };
         let (x, y) = (pose.x - s * offset, pose.y + c * offset);
-        if let Some(t) = world.cast_ray(x, y, pose.yaw, range + reach, Some(robot.body())) {
+        if let Some(t) = caster.cast(x, y, pose.yaw, range + reach) {
             best = best.min((t - reach).max(0.0));
         }
     }

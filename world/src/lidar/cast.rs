@@ -127,6 +127,8 @@ impl World {
 
     /// The noise-free distance from `(x, y)` along world heading `angle` to the first solid
     /// within `max_range`, ignoring the colliders of `exclude`; `None` when there is none.
+    /// For several rays at the same instant, [`World::ray_caster`] lists the moving shapes
+    /// once instead of per ray.
     pub fn cast_ray(
         &self,
         x: f64,
@@ -135,14 +137,18 @@ impl World {
         max_range: f64,
         exclude: Option<RigidBodyHandle>,
     ) -> Option<f64> {
-        let movables = self.movables(exclude);
-        let mut mailbox = Mailbox::new(&self.static_grid);
-        let ray = Ray::new(
-            Vector::new(x as f32, y as f32),
-            Vector::new(angle.cos() as f32, angle.sin() as f32),
-        );
-        self.first_hit(&movables, &mut mailbox, &ray, max_range as f32)
-            .map(|t| t as f64)
+        self.ray_caster(exclude).cast(x, y, angle, max_range)
+    }
+
+    /// A caster for many rays against the world as it is now (ignoring the colliders of
+    /// `exclude`): the doors, people and robots are posed once, so each ray costs only its
+    /// own tests. Every ray gives exactly what [`World::cast_ray`] gives.
+    pub fn ray_caster(&self, exclude: Option<RigidBodyHandle>) -> RayCaster<'_> {
+        RayCaster {
+            world: self,
+            movables: self.movables(exclude),
+            mailbox: Mailbox::new(&self.static_grid),
+        }
     }
 
     /// A scan from a LiDAR at `sensor_pose` (world frame). `inverted` = mounted upside down
@@ -171,14 +177,16 @@ impl World {
         let origin = Vector::new(sensor_pose.x as f32, sensor_pose.y as f32);
         let inc = spec.angle_increment();
         let sign = if inverted { -1.0 } else { 1.0 };
+        // Beam directions by rotating the first one by the increment, beam after beam (the
+        // angle-addition formula), instead of a libm sin/cos per beam: each rotation adds a
+        // rounding of ~1e-16, so after 10^4 beams the direction is off by ~1e-12 rad, four
+        // orders below the f32 rounding (6e-8) the ray direction gets anyway.
+        let (mut s, mut c) = (sensor_pose.yaw + sign * spec.angle_min).sin_cos();
+        let (step_s, step_c) = (sign * inc).sin_cos();
         let ranges = (0..spec.beams)
-            .map(|i| {
-                let bearing = spec.angle_min + i as f64 * inc;
-                let heading = sensor_pose.yaw + sign * bearing;
-                let ray = Ray::new(
-                    origin,
-                    Vector::new(heading.cos() as f32, heading.sin() as f32),
-                );
+            .map(|_| {
+                let ray = Ray::new(origin, Vector::new(c as f32, s as f32));
+                (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
                 let truth = self
                     .first_hit(&movables, &mut mailbox, &ray, spec.range_max as f32)
                     .map(|t| t as f64);
@@ -194,5 +202,27 @@ impl World {
             range_max: spec.range_max,
             ranges,
         })
+    }
+}
+
+/// Ray casts against one instant of a [`World`] (see [`World::ray_caster`]).
+pub struct RayCaster<'w> {
+    world: &'w World,
+    movables: Movables,
+    mailbox: Mailbox,
+}
+
+impl RayCaster<'_> {
+    /// The noise-free distance from `(x, y)` along world heading `angle` to the first solid
+    /// within `max_range`; `None` when there is none (as [`World::cast_ray`]).
+    pub fn cast(&mut self, x: f64, y: f64, angle: f64, max_range: f64) -> Option<f64> {
+        let (s, c) = angle.sin_cos();
+        let ray = Ray::new(
+            Vector::new(x as f32, y as f32),
+            Vector::new(c as f32, s as f32),
+        );
+        self.world
+            .first_hit(&self.movables, &mut self.mailbox, &ray, max_range as f32)
+            .map(|t| t as f64)
     }
 }

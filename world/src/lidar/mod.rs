@@ -7,6 +7,7 @@ mod scan;
 mod spec;
 mod static_grid;
 
+pub use cast::RayCaster;
 pub use noise::gaussian;
 pub use scan::LaserScan;
 pub use spec::{LidarNoise, LidarSpec};

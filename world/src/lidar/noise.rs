@@ -10,8 +10,20 @@ use super::spec::LidarNoise;
 /// A standard normal sample by the Box-Muller transform (portable: no platform-dependent
 /// library; two uniforms in, one normal out).
 pub fn gaussian(rng: &mut Xoshiro256PlusPlus) -> f64 {
-    let u1: f64 = 1.0 - rng.random::<f64>(); // (0, 1]: ln is finite
+    let (u1, u2) = box_muller_uniforms(rng);
+    box_muller(u1, u2)
+}
+
+/// The two uniforms [`gaussian`] draws, in its order: `u1` in (0, 1] (its ln is finite), `u2`
+/// in [0, 1).
+fn box_muller_uniforms(rng: &mut Xoshiro256PlusPlus) -> (f64, f64) {
+    let u1: f64 = 1.0 - rng.random::<f64>();
     let u2: f64 = rng.random::<f64>();
+    (u1, u2)
+}
+
+/// The Box-Muller normal of two uniforms from [`box_muller_uniforms`].
+fn box_muller(u1: f64, u2: f64) -> f64 {
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
@@ -29,7 +41,9 @@ pub(crate) fn measure(
         return truth.map_or(f32::INFINITY, |r| r as f32);
     }
     let u: f64 = rng.random::<f64>();
-    let z = gaussian(rng);
+    // The normal's uniforms are drawn on every beam (the stream never depends on the branch),
+    // but its ln and cos (~40 ns) are only evaluated for a beam that reports its hit.
+    let (u1, u2) = box_muller_uniforms(rng);
     if u < noise.p_max {
         return f32::INFINITY;
     }
@@ -41,7 +55,7 @@ pub(crate) fn measure(
     match truth {
         None => f32::INFINITY,
         Some(r) => {
-            let m = (r + noise.sigma_hit * z).max(0.0);
+            let m = (r + noise.sigma_hit * box_muller(u1, u2)).max(0.0);
             if m >= range_max {
                 f32::INFINITY
             } else {

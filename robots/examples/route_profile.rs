@@ -1,0 +1,109 @@
+//! Where the drive_route benchmark's time goes: the same scenario (Rusty on a random tour of
+//! the Apartment, 10 people, a 360-beam scan at 10 Hz), simulated for a given number of
+//! seconds with each part timed separately. `cargo run --release -p robots --example
+//! route_profile -- 120` (also a convenient `perf record` target).
+
+use std::time::{Duration, Instant};
+
+use rand::SeedableRng;
+use robots::navigation::{Driver, FollowerConfig, Planner, random_tour};
+use robots::{DriveConfig, Robot, RobotModel};
+use world::people::CrowdSpec;
+use world::{LidarNoise, LidarSpec, MapSpec, Pose2, World, WorldConfig, Xoshiro256PlusPlus};
+
+fn main() {
+    let seconds: f64 = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(60.0);
+    let seed = 11;
+    let start = Pose2::new(3.5, 3.0, 0.0);
+    let mut world = World::new(
+        &MapSpec::apartment(),
+        WorldConfig {
+            seed,
+            dt: env_or("LB_DT", 0.005),
+            solver_iterations: env_or("LB_ITERS", 4.0) as usize,
+            ..WorldConfig::default()
+        },
+    )
+    .unwrap();
+    let grid = world.rasterize(0.05, &[]).unwrap();
+    let planner = Planner::new(&grid, 0.3).unwrap();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let tour = random_tour(&planner, (start.x, start.y), &mut rng, 6, 3.0).unwrap();
+    world
+        .add_crowd(&CrowdSpec {
+            count: 10,
+            radius: 0.22,
+            speed: 1.0,
+            pause: [0.5, 3.0],
+            keep_clear: vec![[start.x, start.y, 0.8]],
+        })
+        .unwrap();
+    let mut robot = Robot::spawn(
+        &mut world,
+        &RobotModel::rusty(),
+        start,
+        &DriveConfig::default(),
+    )
+    .unwrap();
+    if env_or("LB_CCD", 1.0) == 0.0 {
+        world.physics_mut().bodies[robot.body()].enable_ccd(false);
+    }
+    let mut driver = Driver::new(tour.waypoints, FollowerConfig::default(), 20.0).unwrap();
+    let lidar = LidarSpec {
+        noise: LidarNoise::typical(),
+        ..LidarSpec::default()
+    };
+    let steps = (seconds / world.dt()).round() as usize;
+    let scan_every = (1.0 / (lidar.rate_hz * world.dt())).round() as usize;
+    let mut t = [Duration::ZERO; 5];
+    let all = Instant::now();
+    for k in 0..steps {
+        let t0 = Instant::now();
+        driver.update(&world, &mut robot).unwrap();
+        let t1 = Instant::now();
+        robot.pre_step(&mut world).unwrap();
+        let t2 = Instant::now();
+        world.step();
+        let t3 = Instant::now();
+        robot.post_step(&world).unwrap();
+        let t4 = Instant::now();
+        t[0] += t1 - t0;
+        t[1] += t2 - t1;
+        t[2] += t3 - t2;
+        t[3] += t4 - t3;
+        if k % scan_every == 0 {
+            let t5 = Instant::now();
+            let (pose, inverted) = robot.laser_pose(&world).unwrap();
+            let scan = world
+                .scan(pose, inverted, &lidar, Some(robot.body()), &mut rng)
+                .unwrap();
+            std::hint::black_box(scan);
+            t[4] += t5.elapsed();
+        }
+    }
+    let wall = all.elapsed().as_secs_f64();
+    let per_s = |d: Duration| d.as_secs_f64() * 1e3 / seconds;
+    println!(
+        "{seconds} s simulated in {wall:.3} s = {:.0}x real time; follower {:?}, blocked {:.1} s, travelled {:?}",
+        seconds / wall,
+        driver.follower().state(),
+        driver.follower().blocked_time(),
+        robot.true_pose(&world).unwrap()
+    );
+    for (name, d) in ["driver", "pre_step", "world.step", "post_step", "scan"]
+        .iter()
+        .zip(t)
+    {
+        println!("  {name:<10} {:.3} ms per simulated s", per_s(d));
+    }
+}
+
+fn env_or(name: &str, default: f64) -> f64 {
+    std::env::var(name)
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
