@@ -24,11 +24,11 @@ use crate::models::sensor_model::SensorModel;
 
 use super::cluster::dominant_cluster;
 use super::config::FilterConfig;
+use super::inject_resample::{ResampleTargets, resample_with_injection};
 use super::injector::FreeSpace;
-use super::kld::kld_resample;
 use super::range_test::RangeTest;
 use super::recovery::{Recovery, WeightingContext};
-use super::resample::{effective_sample_size, low_variance_resample};
+use super::resample::effective_sample_size;
 
 /// Particles per propagation/weighting chunk (fixed, so results ignore the thread count).
 pub const CHUNK: usize = 512;
@@ -47,6 +47,11 @@ pub struct ParticleFilter<S: SensorModel, R: Recovery> {
     log_q: Vec<f64>,
     log_w: Vec<f64>,
     next: Vec<Pose2>,
+    /// Normalized weights of the weighted predicted set, kept when a resampling replaced it
+    /// (its poses are then in `next`): the posterior the estimate is computed from.
+    posterior_weights: Vec<f64>,
+    /// Whether the estimate comes from (`next`, `posterior_weights`) rather than the current set.
+    estimate_from_posterior: bool,
     rng: FilterRng,
     pub(crate) initialized: bool,
     pub(crate) last_odom: Option<Pose2>,
@@ -94,6 +99,8 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
             log_q: Vec::new(),
             log_w: Vec::new(),
             next: Vec::new(),
+            posterior_weights: Vec::new(),
+            estimate_from_posterior: false,
             rng: filter_rng(seed),
             initialized: false,
             last_odom: None,
@@ -131,6 +138,7 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         self.poses = poses;
         self.weights = vec![1.0 / n as f64; n];
         self.estimate = OnceCell::new();
+        self.estimate_from_posterior = false;
         self.initialized = true;
         self.last_odom = None;
         self.recovery.reset();
@@ -196,17 +204,29 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         let pose = std::mem::size_of::<Pose2>();
         let f = std::mem::size_of::<f64>();
         (self.poses.capacity() + self.prior.capacity() + self.next.capacity()) * pose
-            + (self.weights.capacity() + self.log_q.capacity() + self.log_w.capacity()) * f
+            + (self.weights.capacity()
+                + self.posterior_weights.capacity()
+                + self.log_q.capacity()
+                + self.log_w.capacity())
+                * f
             + self.sensor.memory_bytes()
             + self.recovery.memory_bytes()
             + self.free.len() * 8
     }
 
-    /// The dominant cluster of the current set (computed once per update, on demand).
+    /// The dominant cluster of the posterior (computed once per update, on demand). After a
+    /// resampling that is the weighted predicted set the resampler drew from, not the new set:
+    /// the new set holds injected poses no measurement has weighted yet, and at a high
+    /// `p_inject` those spread over the whole map and join every bin into one cluster whose
+    /// mean is meaningless. Resampling itself only adds noise to the estimate.
     pub fn estimate(&self) -> Option<Estimate> {
-        *self
-            .estimate
-            .get_or_init(|| dominant_cluster(&self.poses, &self.weights, &self.config.cluster))
+        *self.estimate.get_or_init(|| {
+            if self.estimate_from_posterior {
+                dominant_cluster(&self.next, &self.posterior_weights, &self.config.cluster)
+            } else {
+                dominant_cluster(&self.poses, &self.weights, &self.config.cluster)
+            }
+        })
     }
 
     fn propagate(&mut self, u: &OdometryControl) {
@@ -257,6 +277,7 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
             return Err(LocalizerError::Diverged("update before initialize".into()));
         }
         self.estimate = OnceCell::new();
+        self.estimate_from_posterior = false;
         let mut prepared = self.sensor.prepare(scan);
         self.prior.clear();
         self.prior.extend_from_slice(&self.poses);
@@ -344,47 +365,27 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         Ok(d)
     }
 
-    /// Resamples with `p_inject` of the slots injected; returns the injected count.
+    /// Resamples with each new sample injected with probability `p_inject` (see
+    /// [`super::inject_resample`]); returns the injected count.
     fn resample(&mut self, p_inject: f64, scan: &crate::models::PreparedScan) -> usize {
-        self.next.clear();
-        let count = match &self.config.kld {
-            Some(k) => kld_resample(
-                &self.poses,
-                &self.weights,
-                k,
-                self.config.min_particles,
-                self.config.max_particles,
-                &mut self.rng,
-                &mut self.next,
-            ),
-            None => self.config.max_particles,
+        let targets = ResampleTargets {
+            kld: self.config.kld.as_ref(),
+            min_particles: self.config.min_particles,
+            max_particles: self.config.max_particles,
+            p_inject,
         };
-        // Table 8.3 line 12: one coin per slot.
-        let injected = if p_inject > 0.0 {
-            (0..count)
-                .filter(|_| self.rng.random::<f64>() < p_inject)
-                .count()
-        } else {
-            0
-        };
-        let kept = count - injected;
-        if self.config.kld.is_some() {
-            // KLD's draws are i.i.d., so dropping the tail keeps an unbiased sample.
-            self.next.truncate(kept);
-        } else {
-            low_variance_resample(
-                &self.poses,
-                &self.weights,
-                kept,
-                &mut self.rng,
-                &mut self.next,
-            );
-        }
-        if injected > 0 {
-            self.recovery
-                .inject(injected, scan, &mut self.rng, &mut self.next);
-        }
+        let injected = resample_with_injection(
+            &self.poses,
+            &self.weights,
+            &targets,
+            &mut self.recovery,
+            scan,
+            &mut self.rng,
+            &mut self.next,
+        );
         std::mem::swap(&mut self.poses, &mut self.next);
+        std::mem::swap(&mut self.weights, &mut self.posterior_weights);
+        self.estimate_from_posterior = true;
         let n = self.poses.len();
         self.weights.clear();
         self.weights.resize(n, 1.0 / n as f64);

@@ -10,6 +10,8 @@
 use std::collections::HashSet;
 use std::hash::{BuildHasherDefault, Hasher};
 
+use rand::RngExt;
+
 use crate::core::error::LocalizerError;
 use crate::core::pose::Pose2;
 use crate::core::rng::FilterRng;
@@ -116,6 +118,15 @@ fn bin_of(p: &Pose2, params: &KldParams) -> (i32, i32, i32) {
     )
 }
 
+/// What one KLD-sampling pass drew.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct KldDraw {
+    /// Samples appended (injected ones included).
+    pub count: usize,
+    /// Of those, samples that came from the injector.
+    pub injected: usize,
+}
+
 /// KLD-sampling resampler: appends i.i.d. draws from (`poses`, `weights`) to `out` until
 /// their count reaches max(Fox's bound, `min_particles`), or `max_particles`. Returns the count.
 pub fn kld_resample(
@@ -127,21 +138,69 @@ pub fn kld_resample(
     rng: &mut FilterRng,
     out: &mut Vec<Pose2>,
 ) -> usize {
+    let none = |_: usize, _: &mut FilterRng| None;
+    kld_resample_with(
+        poses,
+        weights,
+        params,
+        min_particles,
+        max_particles,
+        0.0,
+        rng,
+        out,
+        none,
+    )
+    .count
+}
+
+/// KLD-sampling with injection, as Fox (2003) and Nav2's `pf_update_resample` do it: each new
+/// sample is, with probability `p_inject`, `inject(drawn_so_far, rng)` (Table 8.3 line 13) and
+/// otherwise an i.i.d. draw from (`poses`, `weights`); *every* sample enters the histogram, so
+/// injected poses occupy bins and raise the bound. `inject` returning `None` falls back to a
+/// resampled draw. No coin is flipped when `p_inject <= 0`, so plain KLD consumes the same
+/// random numbers as [`kld_resample`].
+#[allow(clippy::too_many_arguments)] // the sampler's inputs, each a distinct role
+pub fn kld_resample_with<F>(
+    poses: &[Pose2],
+    weights: &[f64],
+    params: &KldParams,
+    min_particles: usize,
+    max_particles: usize,
+    p_inject: f64,
+    rng: &mut FilterRng,
+    out: &mut Vec<Pose2>,
+    mut inject: F,
+) -> KldDraw
+where
+    F: FnMut(usize, &mut FilterRng) -> Option<Pose2>,
+{
     if poses.is_empty() || max_particles == 0 {
-        return 0;
+        return KldDraw::default();
     }
     let z = params.z_quantile();
     let table = AliasTable::new(weights);
     let mut bins: HashSet<(i32, i32, i32), BuildHasherDefault<Fnv>> = HashSet::default();
     let mut bound = 0.0f64;
-    let mut n = 0usize;
-    while n < max_particles && (n < min_particles || (n as f64) < bound) {
-        let p = poses[table.draw(rng)];
+    let mut draw = KldDraw::default();
+    while draw.count < max_particles && (draw.count < min_particles || (draw.count as f64) < bound)
+    {
+        let injected = if p_inject > 0.0 && rng.random::<f64>() < p_inject {
+            inject(draw.count, rng)
+        } else {
+            None
+        };
+        let p = match injected {
+            Some(p) => {
+                draw.injected += 1;
+                p
+            }
+            None => poses[table.draw(rng)],
+        };
         if bins.insert(bin_of(&p, params)) {
             bound = kld_bound(bins.len(), params.pf_err, z);
         }
         out.push(p);
-        n += 1;
+        draw.count += 1;
     }
-    n
+    draw
 }
