@@ -199,6 +199,13 @@ fn a_bad_scenario_file_is_refused_with_file_line_and_field() {
             4,
         ),
         (
+            // A wrong type inside a localizer's internally tagged `spec`: its own line and key.
+            "spec_type.yaml",
+            SHORT.replace("max_particles: 300}", "max_particles: lots}"),
+            "localizers[1].spec.max_particles",
+            12,
+        ),
+        (
             "negative.yaml",
             SHORT.replace("duration_s: 8", "duration_s: -8"),
             "duration_s",
@@ -223,6 +230,12 @@ fn a_bad_scenario_file_is_refused_with_file_line_and_field() {
         );
         assert!(err.contains(&format!("`{field}`")), "{name}: {err}");
         assert!(!err.contains("panicked"), "{name}: {err}");
+        if name == "spec_type.yaml" {
+            assert!(
+                err.contains("expected an unsigned integer (u64), found `lots`"),
+                "{err}"
+            );
+        }
     }
     let out = locbench(&[
         "run",

@@ -6,6 +6,7 @@ pub mod events;
 pub mod execute;
 pub mod partition;
 pub mod result;
+pub mod seeding;
 pub mod simulate;
 
 pub use evaluate::{Replay, region_masses, replay, replay_with};

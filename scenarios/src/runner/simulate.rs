@@ -16,6 +16,7 @@ use robots::{DriveConfig, Robot, RobotModel, UrdfOptions};
 use world::people::{Behaviour, CrowdSpec as WorldCrowd, NavGrid, PersonId, PersonSpec};
 use world::{MapSpec, Pose2, World, WorldConfig};
 
+use super::seeding::{mirrored_pairs, translated_pairs};
 use crate::log::{LogEvent, SensorLog, StartBelief, Tick};
 use crate::seed::derive_seed;
 use crate::spec::error::{At, SpecError, invalid};
@@ -195,52 +196,6 @@ pub fn kidnap_time(sc: &LoadedScenario, rng: &mut Xoshiro256PlusPlus) -> Option<
     }
 }
 
-/// Clearance of seeded particles from occupied and unknown cells, metres: a robot's centre is
-/// never closer to a wall than its radius (Rusty: 0.18 m), and coarse grids refuse particles
-/// in cells that touch a wall.
-const SEED_CLEARANCE_M: f64 = 0.2;
-
-fn clear_at(map: &OccupancyGrid, x: f64, y: f64) -> bool {
-    // Every cell whose centre lies within the square of half-side r around (x, y).
-    let r = SEED_CLEARANCE_M;
-    let (x0, y0) = map.world_to_cell(x - r, y - r);
-    let (x1, y1) = map.world_to_cell(x + r, y + r);
-    (y0..=y1).all(|iy| (x0..=x1).all(|ix| map.get(ix, iy) == CellState::Free))
-}
-
-/// Mirrored particle pairs over the free cells of `map`: (x, y, th) and (2a - x, y, pi - th),
-/// both free; `n` particles in all.
-pub fn mirrored_pairs(
-    map: &OccupancyGrid,
-    axis_x: f64,
-    n: u32,
-    rng: &mut Xoshiro256PlusPlus,
-) -> Vec<LPose> {
-    let free = map.free_cells();
-    let mut out = Vec::with_capacity(n as usize);
-    let res = map.resolution();
-    let o = map.origin();
-    let mut tries = 0u64;
-    while out.len() + 1 < n as usize && !free.is_empty() && tries < 100 * u64::from(n) {
-        tries += 1;
-        let (cx, cy) = free[rng.random_range(0..free.len())];
-        let x = o.x + (f64::from(cx) + rng.random::<f64>()) * res;
-        let y = o.y + (f64::from(cy) + rng.random::<f64>()) * res;
-        let th = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-        let mx = 2.0 * axis_x - x;
-        if !(clear_at(map, x, y) && clear_at(map, mx, y)) {
-            continue;
-        }
-        out.push(LPose::new(x, y, th));
-        out.push(LPose::new(
-            mx,
-            y,
-            localizers::normalize_angle(std::f64::consts::PI - th),
-        ));
-    }
-    out
-}
-
 /// Simulates trial `trial` of a prepared scenario into a sensor log.
 pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog, SimError> {
     let s = &p.scenario.spec;
@@ -364,10 +319,13 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
     // The initial belief.
     let task = &s.task;
     let start_belief = match task.kind {
-        TaskKind::Global => match task.seeding.unwrap_or_default() {
+        TaskKind::Global => match task.seeding.as_ref().map(|s| s.value).unwrap_or_default() {
             Seeding::Uniform => StartBelief::Init(Initialization::Global),
             Seeding::MirroredPairs { axis_x, particles } => {
                 StartBelief::Particles(mirrored_pairs(&map, axis_x, particles, &mut init_rng))
+            }
+            Seeding::TranslatedPairs { dx, dy, particles } => {
+                StartBelief::Particles(translated_pairs(&map, dx, dy, particles, &mut init_rng))
             }
         },
         TaskKind::Tracking | TaskKind::Kidnapped => {
@@ -505,42 +463,4 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
         ticks,
         physics_steps: total,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn mirrored_pairs_are_exact_mirrors_in_free_space() {
-        // A 4 x 2 m box (0.1 m cells) with a wall column at x in [0.5, 0.6) whose mirror image
-        // about x = 2 is free: every pair must be an exact mirror and keep 0.2 m from the wall
-        // (and from the grid's edge, which reads as unknown) on both sides.
-        let (w, h) = (40, 20);
-        let cells = (0..w * h)
-            .map(|i| {
-                if i % w == 5 {
-                    CellState::Occupied
-                } else {
-                    CellState::Free
-                }
-            })
-            .collect();
-        let map = OccupancyGrid::new(w, h, 0.1, 0.0, 0.0, cells).unwrap();
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
-        let p = mirrored_pairs(&map, 2.0, 200, &mut rng);
-        assert_eq!(p.len(), 200);
-        for pair in p.chunks(2) {
-            let (a, b) = (pair[0], pair[1]);
-            assert!((a.x + b.x - 4.0).abs() < 1e-12 && a.y == b.y);
-            assert!(
-                localizers::normalize_angle(a.theta + b.theta - std::f64::consts::PI).abs() < 1e-9
-            );
-            assert!(clear_at(&map, a.x, a.y) && clear_at(&map, b.x, b.y));
-            // Never within 0.2 m of the thin wall, on either side of the mirror.
-            for p in [a, b] {
-                assert!(p.x < 0.3 || p.x > 0.75, "{p:?}");
-            }
-        }
-    }
 }

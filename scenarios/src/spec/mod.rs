@@ -3,6 +3,7 @@
 pub mod builtin;
 pub mod error;
 pub mod load;
+pub mod localizer_spec;
 pub mod scenario;
 pub mod sweep;
 pub mod types;

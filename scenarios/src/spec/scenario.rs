@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
 
 use super::error::SpecError;
+use super::localizer_spec::take_buffered_detail;
 use super::types::{
     CrowdSpec, DoorState, EventSpec, FrictionZoneSpec, LocalizerEntry, LocalizerMapSpec, MapSource,
     OdometrySpec, PoseSpec, RegionSpec, RobotSpec, RouteSpec, TaskSpec,
@@ -117,6 +118,43 @@ fn bare_message(e: &serde_saphyr::Error) -> String {
     m
 }
 
+/// `m` without serde-saphyr's trailing " at line L, column C" (we print our own, and for a
+/// buffered localizer spec it would name the wrong place).
+fn strip_location_suffix(m: &str) -> &str {
+    let mut m = m;
+    while let Some(idx) = m.rfind(" at line ") {
+        let tail = &m[idx + " at line ".len()..];
+        let ok = tail.split_once(", column ").is_some_and(|(l, c)| {
+            !l.is_empty()
+                && l.chars().all(|ch| ch.is_ascii_digit())
+                && !c.is_empty()
+                && c.chars().all(|ch| ch.is_ascii_digit())
+        });
+        if !ok {
+            break;
+        }
+        m = &m[..idx];
+    }
+    m
+}
+
+/// serde-saphyr's terse scalar errors ("invalid u64") say what was expected, not what was
+/// found: name both, with the scalar read from the text at the error's location.
+fn explain_scalar(message: &str, text: &str, line: u64, column: u64) -> Option<String> {
+    let ty = message.strip_prefix("invalid ")?;
+    let expected = match ty {
+        "u8" | "u16" | "u32" | "u64" | "usize" => "an unsigned integer",
+        "i8" | "i16" | "i32" | "i64" | "isize" => "an integer",
+        "f32" | "f64" => "a number",
+        "bool" => "true or false",
+        _ => return None,
+    };
+    let l = text.lines().nth(line.checked_sub(1)? as usize)?;
+    let rest: String = l.chars().skip(column.checked_sub(1)? as usize).collect();
+    let token = rest.split([',', '}', ']', '#']).next().unwrap_or("").trim();
+    Some(format!("expected {expected} ({ty}), found `{token}`"))
+}
+
 /// The key of an "unknown field `key`" message.
 fn unknown_key(message: &str) -> Option<&str> {
     let rest = message.strip_prefix("unknown field `")?;
@@ -145,6 +183,7 @@ impl ScenarioSpec {
     /// checked here; see [`crate::spec::validate`] for values.
     pub fn from_yaml_str(text: &str, file: &str) -> Result<ScenarioSpec, SpecError> {
         let path = RefCell::new(String::new());
+        let _ = take_buffered_detail();
         let r = serde_saphyr::with_deserializer_from_str(text, |de| {
             serde_path_to_error::deserialize(de).map_err(|e| {
                 *path.borrow_mut() = e.path().to_string();
@@ -153,10 +192,26 @@ impl ScenarioSpec {
         });
         r.map_err(|e| {
             let loc = e.location();
-            let message = bare_message(&e);
+            let mut message = strip_location_suffix(&bare_message(&e)).to_string();
             let mut line = loc.map_or(0, |l| l.line());
             let mut column = loc.map_or(0, |l| l.column());
             let mut field = clean_path(&path.borrow());
+            // A localizer spec that had to be buffered (`type` not its first key) knows the
+            // inner path and the line of the entry it lies in.
+            if let Some(d) = take_buffered_detail() {
+                field = format!("{field}.{}", d.inner_path);
+                if d.at.line() > 0 {
+                    line = d.at.line();
+                    column = d.at.column();
+                }
+                let leaf = d.inner_path.rsplit('.').next().unwrap_or("");
+                if d.inner_path.contains('.')
+                    && let Some((l, c)) = find_key(text, leaf, line)
+                {
+                    line = l;
+                    column = c;
+                }
+            }
             // Inside an internally tagged enum (a localizer's `spec: {type: ...}`) serde
             // buffers the mapping and the location falls back to the mapping's start; an
             // unknown key can still be found by name on the following lines.
@@ -167,6 +222,9 @@ impl ScenarioSpec {
                 line = l;
                 column = c;
                 field = format!("{field}.{key}");
+            }
+            if let Some(m) = explain_scalar(&message, text, line, column) {
+                message = m;
             }
             SpecError::Parse {
                 file: file.to_string(),
@@ -248,6 +306,95 @@ mod tests {
         let e = ScenarioSpec::from_yaml_str(&text, "l.yaml").unwrap_err();
         assert_eq!(e.line(), Some(11), "{e}");
         assert_eq!(e.field(), Some("localizers[0].spec.max_particle"), "{e}");
+    }
+
+    /// Two localizers, the second's `spec` with `lines` (each a `key: value` at 6 spaces),
+    /// after MINIMAL's six lines: the `spec:` key is on line 11, its first entry on line 12.
+    fn two_localizers(lines: &[&str]) -> String {
+        let mut t = format!(
+            "{MINIMAL}localizers:\n  - name: a\n    spec: {{type: mcl}}\n  - name: b\n    spec:\n"
+        );
+        for l in lines {
+            t.push_str(&format!("      {l}\n"));
+        }
+        t
+    }
+
+    #[test]
+    fn wrong_type_in_a_localizer_spec_names_its_own_line_and_field() {
+        let text = two_localizers(&["type: amcl", "min_particles: 100", "max_particles: lots"]);
+        let e = ScenarioSpec::from_yaml_str(&text, "l.yaml").unwrap_err();
+        let msg = e.to_string();
+        assert_eq!(e.field(), Some("localizers[1].spec.max_particles"), "{msg}");
+        assert_eq!(e.line(), Some(14), "{msg}");
+        assert_eq!(
+            msg,
+            "l.yaml:14:22: field `localizers[1].spec.max_particles`: \
+             expected an unsigned integer (u64), found `lots`"
+        );
+    }
+
+    #[test]
+    fn wrong_type_in_a_nested_localizer_block_names_the_nested_field() {
+        let text = two_localizers(&[
+            "type: amcl",
+            "from_sensor:",
+            "  z_hit: 0.9",
+            "  max_beams: -3",
+        ]);
+        let e = ScenarioSpec::from_yaml_str(&text, "l.yaml").unwrap_err();
+        assert_eq!(
+            e.field(),
+            Some("localizers[1].spec.from_sensor.max_beams"),
+            "{e}"
+        );
+        assert_eq!(e.line(), Some(15), "{e}");
+        assert!(e.to_string().contains("found `-3`"), "{e}");
+    }
+
+    #[test]
+    fn wrong_enum_value_and_unknown_kind_name_their_lines() {
+        let text = two_localizers(&["type: amcl", "injector: from_laser"]);
+        let e = ScenarioSpec::from_yaml_str(&text, "l.yaml").unwrap_err();
+        assert_eq!(e.field(), Some("localizers[1].spec.injector"), "{e}");
+        assert_eq!(e.line(), Some(13), "{e}");
+        assert!(
+            e.to_string().contains("unknown variant `from_laser`"),
+            "{e}"
+        );
+
+        let text = two_localizers(&["type: amcll", "max_particles: 5"]);
+        let e = ScenarioSpec::from_yaml_str(&text, "l.yaml").unwrap_err();
+        assert_eq!(e.field(), Some("localizers[1].spec.type"), "{e}");
+        assert_eq!(e.line(), Some(12), "{e}");
+        assert!(e.to_string().contains("unknown variant `amcll`"), "{e}");
+    }
+
+    #[test]
+    fn type_not_first_still_locates_a_bad_value() {
+        // The buffered path: `type` last.
+        let text = two_localizers(&["max_particles: 100", "alpha1: high", "type: mcl"]);
+        let e = ScenarioSpec::from_yaml_str(&text, "l.yaml").unwrap_err();
+        assert_eq!(e.field(), Some("localizers[1].spec.alpha1"), "{e}");
+        assert_eq!(e.line(), Some(13), "{e}");
+        assert!(e.to_string().ends_with("expected f64"), "{e}");
+        // Unknown key in the buffered path.
+        let text = two_localizers(&["max_particles: 100", "alpha9: 0.1", "type: mcl"]);
+        let e = ScenarioSpec::from_yaml_str(&text, "l.yaml").unwrap_err();
+        assert_eq!(e.field(), Some("localizers[1].spec.alpha9"), "{e}");
+        assert_eq!(e.line(), Some(13), "{e}");
+        // And a good one parses to the same spec as with `type` first.
+        let a = ScenarioSpec::from_yaml_str(
+            &two_localizers(&["max_particles: 100", "type: mcl"]),
+            "l.yaml",
+        )
+        .unwrap();
+        let b = ScenarioSpec::from_yaml_str(
+            &two_localizers(&["type: mcl", "max_particles: 100"]),
+            "l.yaml",
+        )
+        .unwrap();
+        assert_eq!(a.localizers, b.localizers);
     }
 
     #[test]

@@ -152,6 +152,19 @@ pub enum Seeding {
         /// Number of particles (pairs x 2).
         particles: u32,
     },
+    /// Particles in exactly translated pairs (x, y, th) and (x + dx, y + dy, th), drawn
+    /// uniformly over the free space where both are free. The Apartment's rooms A and C are
+    /// translates by (8, 0) but for the doorway, so a translated twin sees the same scan: the
+    /// chapter's ambiguity (a mirrored twin sees the mirror image of the scan).
+    TranslatedPairs {
+        /// Shift in x, metres (8.0 for the Apartment's A -> C).
+        dx: f64,
+        /// Shift in y, metres.
+        #[serde(default)]
+        dy: f64,
+        /// Number of particles (pairs x 2).
+        particles: u32,
+    },
 }
 
 /// The task block.
@@ -169,7 +182,7 @@ pub struct TaskSpec {
     pub initial_sigma_yaw_deg: f64,
     /// Global seeding (global only).
     #[serde(default)]
-    pub seeding: Option<Seeding>,
+    pub seeding: Option<Spanned<Seeding>>,
     /// Kidnap time, seconds (kidnapped only; exclusive with `kidnap_window_s`).
     #[serde(default)]
     pub kidnap_at_s: Option<Spanned<f64>>,
@@ -322,6 +335,8 @@ impl RegionSpec {
 pub struct LocalizerEntry {
     /// Label in reports and result paths (letters, digits, `_`, `-`, `.`, `[`, `]`, `=`, `,`).
     pub name: String,
-    /// The localizers crate's configuration, tagged by `type`.
+    /// The localizers crate's configuration, tagged by `type` (read by
+    /// [`super::localizer_spec`] so that bad values keep their line and field).
+    #[serde(deserialize_with = "super::localizer_spec::deserialize")]
     pub spec: localizers::LocalizerSpec,
 }

@@ -6,7 +6,7 @@ use serde_saphyr::Spanned;
 
 use super::error::{At, SpecError, invalid};
 use super::scenario::ScenarioSpec;
-use super::types::TaskKind;
+use super::types::{Seeding, TaskKind};
 
 /// Default minimum kidnap distance when a kidnapped task names none, metres.
 pub const DEFAULT_MIN_KIDNAP_DISTANCE_M: f64 = 3.0;
@@ -254,6 +254,50 @@ fn validate_route(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
     Ok(())
 }
 
+/// A twin-pair seeding needs a real symmetry and at least one pair.
+fn validate_seeding(file: &str, a: At, sd: Seeding) -> Result<(), SpecError> {
+    let pairs_ok = |field: &str, particles: u32| {
+        if particles >= 2 {
+            Ok(())
+        } else {
+            Err(invalid(
+                file,
+                a,
+                field,
+                "at least 2 particles (one pair)",
+                particles.to_string(),
+            ))
+        }
+    };
+    match sd {
+        Seeding::Uniform => Ok(()),
+        Seeding::MirroredPairs { axis_x, particles } => {
+            if !axis_x.is_finite() {
+                return Err(invalid(
+                    file,
+                    a,
+                    "task.seeding.mirrored_pairs.axis_x",
+                    "a finite x, metres",
+                    axis_x.to_string(),
+                ));
+            }
+            pairs_ok("task.seeding.mirrored_pairs.particles", particles)
+        }
+        Seeding::TranslatedPairs { dx, dy, particles } => {
+            if !(dx.is_finite() && dy.is_finite() && (dx != 0.0 || dy != 0.0)) {
+                return Err(invalid(
+                    file,
+                    a,
+                    "task.seeding.translated_pairs",
+                    "a finite, non-zero shift (dx, dy), metres",
+                    format!("({dx}, {dy})"),
+                ));
+            }
+            pairs_ok("task.seeding.translated_pairs.particles", particles)
+        }
+    }
+}
+
 fn validate_task(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
     let t = &s.task;
     let dur = s.duration_s.value;
@@ -291,6 +335,9 @@ fn validate_task(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
     };
     if t.kind != TaskKind::Global {
         only_for(t.seeding.is_some(), "task.seeding", "global")?;
+    }
+    if let Some(sd) = &t.seeding {
+        validate_seeding(file, at(sd), sd.value)?;
     }
     if t.kind != TaskKind::Kidnapped {
         only_for(t.kidnap_at_s.is_some(), "task.kidnap_at_s", "kidnapped")?;
@@ -635,6 +682,46 @@ mod tests {
         assert!(e.to_string().contains("duration_s = 30"), "{e}");
         let s = spec("", "  type: kidnapped\n  kidnap_window_s: [20, 31]");
         assert_eq!(check(&s).unwrap_err().field(), Some("task.kidnap_window_s"));
+    }
+
+    #[test]
+    fn twin_seedings_parse_and_impossible_ones_are_refused_with_their_line() {
+        let ok = spec(
+            "",
+            "  type: global\n  seeding: {translated_pairs: {dx: 8.0, particles: 100}}",
+        );
+        check(&ok).unwrap();
+        assert_eq!(
+            ok.task.seeding.unwrap().value,
+            Seeding::TranslatedPairs {
+                dx: 8.0,
+                dy: 0.0,
+                particles: 100
+            }
+        );
+        let zero = spec(
+            "",
+            "  type: global\n  seeding: {translated_pairs: {dx: 0, dy: 0, particles: 100}}",
+        );
+        let e = check(&zero).unwrap_err();
+        assert_eq!(e.field(), Some("task.seeding.translated_pairs"), "{e}");
+        assert_eq!(e.line(), Some(7), "{e}");
+        let one = spec(
+            "",
+            "  type: global\n  seeding:\n    mirrored_pairs: {axis_x: 6, particles: 1}",
+        );
+        let e = check(&one).unwrap_err();
+        assert_eq!(
+            e.field(),
+            Some("task.seeding.mirrored_pairs.particles"),
+            "{e}"
+        );
+        assert!(e.line().is_some_and(|l| (7..=8).contains(&l)), "{e}");
+        let tracking = spec(
+            "",
+            "  type: tracking\n  seeding: {translated_pairs: {dx: 8, particles: 10}}",
+        );
+        assert_eq!(check(&tracking).unwrap_err().field(), Some("task.seeding"));
     }
 
     #[test]

@@ -1,0 +1,264 @@
+//! Reading a localizer's `spec: {type: ..., ...}` so that a bad value is reported at its own
+//! line and field.
+//!
+//! `localizers::LocalizerSpec` is internally tagged by `type`; serde buffers such a mapping
+//! before it knows the variant, and the buffer has no YAML locations, so a wrong type
+//! (`max_particles: lots`) would be reported at the mapping's first line with the path
+//! `localizers[i].spec`. Here the tag is read first and the rest of the mapping is handed,
+//! unbuffered, to the concrete config type (`MclConfig`, `AmclConfig`, ...): every value is then
+//! read straight from the YAML deserializer, which knows its line, and `serde_path_to_error`
+//! (wrapping that deserializer) sees every key.
+//!
+//! When `type` is not the first key (or names a kind this module does not know), the mapping
+//! is buffered with each top-level value's location ([`serde_saphyr::Spanned`]); the error is
+//! then located at the offending top-level entry and the inner path recorded in a
+//! thread-local [`BufferedDetail`] that [`crate::spec::ScenarioSpec::from_yaml_str`] reads.
+
+use std::cell::RefCell;
+use std::fmt;
+
+use localizers::{AmclConfig, GridConfig, LocalizerSpec, MclConfig, MixtureMclConfig};
+use serde::Deserialize;
+use serde::de::value::MapAccessDeserializer;
+use serde::de::{self, MapAccess, Visitor};
+use serde_saphyr::{Location, Spanned};
+
+/// The kinds read without buffering (the variants of `LocalizerSpec` at the time of writing;
+/// a kind added later still parses, through the buffered path).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Mcl,
+    Amcl,
+    MixtureMcl,
+    Grid,
+}
+
+impl Kind {
+    fn from_tag(tag: &str) -> Option<Kind> {
+        Some(match tag {
+            "mcl" => Kind::Mcl,
+            "amcl" => Kind::Amcl,
+            "mixture_mcl" => Kind::MixtureMcl,
+            "grid" => Kind::Grid,
+            _ => return None,
+        })
+    }
+}
+
+/// Where a buffered spec's error lies: the path inside the `spec` mapping
+/// (`max_particles`, `from_sensor.cell_m`, `type`) and the location of its top-level entry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BufferedDetail {
+    /// Dotted path below `spec`.
+    pub inner_path: String,
+    /// Location of the top-level value the path starts in.
+    pub at: Location,
+}
+
+thread_local! {
+    static DETAIL: RefCell<Option<BufferedDetail>> = const { RefCell::new(None) };
+}
+
+/// Takes (and clears) the detail of the last buffered-spec error on this thread.
+pub fn take_buffered_detail() -> Option<BufferedDetail> {
+    DETAIL.with(|d| d.borrow_mut().take())
+}
+
+fn record(inner_path: String, at: Location) {
+    DETAIL.with(|d| *d.borrow_mut() = Some(BufferedDetail { inner_path, at }));
+}
+
+/// `deserialize_with` for `LocalizerEntry::spec`.
+pub fn deserialize<'de, D: de::Deserializer<'de>>(d: D) -> Result<LocalizerSpec, D::Error> {
+    d.deserialize_map(SpecVisitor)
+}
+
+struct SpecVisitor;
+
+impl<'de> Visitor<'de> for SpecVisitor {
+    type Value = LocalizerSpec;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a localizer spec mapping with a `type` key (mcl, amcl, mixture_mcl, grid)")
+    }
+
+    fn visit_map<M: MapAccess<'de>>(self, mut map: M) -> Result<LocalizerSpec, M::Error> {
+        let mut entries: Vec<(String, Spanned<serde_json::Value>)> = Vec::new();
+        match map.next_key::<String>()? {
+            None => return Err(de::Error::missing_field("type")),
+            Some(k) if k == "type" => {
+                let tag: Spanned<String> = map.next_value()?;
+                if let Some(kind) = Kind::from_tag(&tag.value) {
+                    // The common case: stream the rest into the concrete config.
+                    return streamed(kind, map);
+                }
+                entries.push((k, tag.map_value(serde_json::Value::String)));
+            }
+            Some(k) => {
+                let v = map.next_value()?;
+                entries.push((k, v));
+            }
+        }
+        while let Some(k) = map.next_key::<String>()? {
+            let v = map.next_value()?;
+            entries.push((k, v));
+        }
+        buffered(entries)
+    }
+}
+
+/// A `Spanned` with its value mapped (serde-saphyr's `Spanned` has no `map`).
+trait MapValue<T> {
+    fn map_value<U>(self, f: impl FnOnce(T) -> U) -> Spanned<U>;
+}
+
+impl<T> MapValue<T> for Spanned<T> {
+    fn map_value<U>(self, f: impl FnOnce(T) -> U) -> Spanned<U> {
+        Spanned::new(f(self.value), self.referenced, self.defined)
+    }
+}
+
+fn streamed<'de, M: MapAccess<'de>>(kind: Kind, map: M) -> Result<LocalizerSpec, M::Error> {
+    let d = MapAccessDeserializer::new(map);
+    Ok(match kind {
+        Kind::Mcl => LocalizerSpec::Mcl(MclConfig::deserialize(d)?),
+        Kind::Amcl => LocalizerSpec::Amcl(AmclConfig::deserialize(d)?),
+        Kind::MixtureMcl => LocalizerSpec::MixtureMcl(MixtureMclConfig::deserialize(d)?),
+        Kind::Grid => LocalizerSpec::Grid(GridConfig::deserialize(d)?),
+    })
+}
+
+fn typed<T: de::DeserializeOwned>(
+    v: serde_json::Value,
+) -> Result<T, serde_path_to_error::Error<serde_json::Error>> {
+    serde_path_to_error::deserialize(v)
+}
+
+fn buffered<E: de::Error>(
+    entries: Vec<(String, Spanned<serde_json::Value>)>,
+) -> Result<LocalizerSpec, E> {
+    let Some(tag) = entries.iter().find(|(k, _)| k == "type").map(|(_, v)| v) else {
+        return Err(E::missing_field("type"));
+    };
+    let tag_at = tag.referenced;
+    let tag_value = tag.value.clone();
+    let at_of = |key: &str| {
+        entries
+            .iter()
+            .find(|(k, _)| k == key)
+            .map_or(Location::UNKNOWN, |(_, v)| v.referenced)
+    };
+    let Some(kind) = tag_value.as_str().and_then(Kind::from_tag) else {
+        // Unknown here: let the localizers crate decide (a kind added after this module).
+        let all: serde_json::Map<_, _> = entries
+            .iter()
+            .map(|(k, v)| (k.clone(), v.value.clone()))
+            .collect();
+        return LocalizerSpec::deserialize(serde_json::Value::Object(all)).map_err(|e| {
+            let m = e.to_string();
+            if m.starts_with("unknown variant") {
+                record("type".into(), tag_at);
+            }
+            E::custom(m)
+        });
+    };
+    let rest: serde_json::Map<_, _> = entries
+        .iter()
+        .filter(|(k, _)| k != "type")
+        .map(|(k, v)| (k.clone(), v.value.clone()))
+        .collect();
+    let v = serde_json::Value::Object(rest);
+    let r = match kind {
+        Kind::Mcl => typed(v).map(LocalizerSpec::Mcl),
+        Kind::Amcl => typed(v).map(LocalizerSpec::Amcl),
+        Kind::MixtureMcl => typed(v).map(LocalizerSpec::MixtureMcl),
+        Kind::Grid => typed(v).map(LocalizerSpec::Grid),
+    };
+    r.map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner().to_string();
+        // An unknown key: name the key when the path stops at its mapping.
+        let path = match inner
+            .strip_prefix("unknown field `")
+            .and_then(|r| r.split('`').next())
+        {
+            Some(key) if path == "." => key.to_string(),
+            Some(key) if !path.ends_with(key) => format!("{path}.{key}"),
+            _ => path,
+        };
+        let top = path.split(['.', '[']).next().unwrap_or("");
+        record(path.clone(), at_of(top));
+        E::custom(inner)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, Deserialize)]
+    struct Entry {
+        #[serde(deserialize_with = "deserialize")]
+        spec: LocalizerSpec,
+    }
+
+    /// Every variant of `LocalizerSpec` must be a kind read without buffering; a new variant
+    /// fails to compile here, a reminder to add it to [`Kind`].
+    #[test]
+    fn every_localizer_kind_streams() {
+        for spec in [
+            LocalizerSpec::Mcl(MclConfig::default()),
+            LocalizerSpec::Amcl(AmclConfig::default()),
+            LocalizerSpec::MixtureMcl(MixtureMclConfig::default()),
+            LocalizerSpec::Grid(GridConfig::default()),
+        ] {
+            let kind = match &spec {
+                LocalizerSpec::Mcl(_) => Kind::Mcl,
+                LocalizerSpec::Amcl(_) => Kind::Amcl,
+                LocalizerSpec::MixtureMcl(_) => Kind::MixtureMcl,
+                LocalizerSpec::Grid(_) => Kind::Grid,
+            };
+            assert_eq!(Kind::from_tag(spec.kind()), Some(kind));
+        }
+    }
+
+    #[test]
+    fn streamed_and_buffered_read_the_same_spec() {
+        let a: Entry = serde_saphyr::from_str(
+            "spec: {type: amcl, max_particles: 700, injector: from_sensor, chi_rej: 0.6}\n",
+        )
+        .unwrap();
+        let b: Entry = serde_saphyr::from_str(
+            "spec: {max_particles: 700, injector: from_sensor, type: amcl, chi_rej: 0.6}\n",
+        )
+        .unwrap();
+        let LocalizerSpec::Amcl(c) = &a.spec else {
+            panic!("{a:?}")
+        };
+        assert_eq!(c.max_particles, 700);
+        assert_eq!(c.chi_rej, Some(0.6));
+        assert_eq!(a.spec, b.spec);
+        // And JSON with sorted keys (the sweep's round trip) reads back identically.
+        let j = serde_json::to_value(&a.spec).unwrap();
+        let back: Entry = serde_json::from_value(serde_json::json!({ "spec": j })).unwrap();
+        assert_eq!(back.spec, a.spec);
+    }
+
+    #[test]
+    fn buffered_error_records_the_inner_path_and_line() {
+        let _ = take_buffered_detail();
+        let text = "spec:\n  min_particles: 3\n  max_particles: lots\n  type: mcl\n";
+        let e = serde_saphyr::from_str::<Entry>(text).unwrap_err();
+        assert!(e.to_string().contains("expected usize"), "{e}");
+        let d = take_buffered_detail().unwrap();
+        assert_eq!(d.inner_path, "max_particles");
+        assert_eq!(d.at.line(), 3);
+        assert_eq!(take_buffered_detail(), None);
+    }
+
+    #[test]
+    fn missing_type_is_refused() {
+        let e = serde_saphyr::from_str::<Entry>("spec: {max_particles: 5}\n").unwrap_err();
+        assert!(e.to_string().contains("missing field `type`"), "{e}");
+    }
+}
