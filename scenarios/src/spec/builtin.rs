@@ -17,6 +17,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
         "twin_rooms_mirrored",
         include_str!("../../scenarios/twin_rooms_mirrored.yaml"),
     ),
+    (
+        "twin_rooms_translated",
+        include_str!("../../scenarios/twin_rooms_translated.yaml"),
+    ),
     ("crowd", include_str!("../../scenarios/crowd.yaml")),
     (
         "door_closed_in_world",
