@@ -22,8 +22,7 @@ fn main() {
         &MapSpec::apartment(),
         WorldConfig {
             seed,
-            dt: env_or("LB_DT", 0.005),
-            solver_iterations: env_or("LB_ITERS", 4.0) as usize,
+            dt: env_or("LB_DT", WorldConfig::default().dt),
             ..WorldConfig::default()
         },
     )

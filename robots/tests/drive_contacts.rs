@@ -39,7 +39,7 @@ fn driven_into_walls_it_stops_and_never_tunnels() {
         };
         let mut robot = Robot::spawn(&mut world, &RobotModel::rusty(), start, &config).unwrap();
         let mut worst = f64::INFINITY;
-        for _ in 0..600 {
+        for _ in 0..(3.0 / world.dt()).round() as usize {
             robot.set_twist(2.0, 0.0);
             robot.step(&mut world).unwrap();
             let p = robot.true_pose(&world).unwrap();
@@ -113,10 +113,14 @@ fn fast_turn_on_wet_tiles_slides_sideways_but_not_on_dry_floor() {
         run(&mut world, &mut robot, 2.0, |_, r| r.set_twist(0.6, 4.0));
         let odom = common::odom_in_world(start, robot.odom_pose());
         let truth = robot.true_pose(&world).unwrap();
-        (*robot.slip(), (odom.x - truth.x).hypot(odom.y - truth.y))
+        (
+            *robot.slip(),
+            (odom.x - truth.x).hypot(odom.y - truth.y),
+            world.dt(),
+        )
     };
-    let (wet, wet_error) = turn(Pose2::new(9.0, 1.2, 0.0));
-    let (dry, dry_error) = turn(Pose2::new(3.0, 3.0, 0.0));
+    let (wet, wet_error, dt) = turn(Pose2::new(9.0, 1.2, 0.0));
+    let (dry, dry_error, _) = turn(Pose2::new(3.0, 3.0, 0.0));
     println!(
         "wet: lateral slide {:.3} m, {} saturated steps, odometry off by {wet_error:.3} m",
         wet.lateral_slide[0] + wet.lateral_slide[1],
@@ -127,8 +131,9 @@ fn fast_turn_on_wet_tiles_slides_sideways_but_not_on_dry_floor() {
         dry.lateral_slide[0] + dry.lateral_slide[1],
         dry.saturated_steps[0] + dry.saturated_steps[1]
     );
+    // Both tyres together saturated for more than 0.5 s of the 2 s.
     assert!(
-        wet.saturated_steps[0] + wet.saturated_steps[1] > 100,
+        (wet.saturated_steps[0] + wet.saturated_steps[1]) as f64 * dt > 0.5,
         "{wet:?}"
     );
     assert_eq!(dry.saturated_steps, [0, 0]);
@@ -167,7 +172,7 @@ fn the_chassis_collides_with_a_person_and_cannot_push_through() {
             .user_data(ColliderKind::Person(0).to_user_data()),
     );
     let mut closest = f64::INFINITY;
-    for _ in 0..800 {
+    for _ in 0..(4.0 / world.dt()).round() as usize {
         robot.set_twist(0.8, 0.0);
         robot.step(&mut world).unwrap();
         let p = robot.true_pose(&world).unwrap();
@@ -230,7 +235,9 @@ fn trajectory(seed: u64) -> Vec<u64> {
         ..LidarSpec::default()
     };
     let mut out = Vec::new();
-    for k in 0..2000 {
+    // 10 s, a scan every 0.1 s.
+    let scan_every = (0.1 / world.dt()).round() as usize;
+    for k in 0..(10.0 / world.dt()).round() as usize {
         driver.update(&world, &mut robot).unwrap();
         robot.step(&mut world).unwrap();
         let p = robot.true_pose(&world).unwrap();
@@ -242,7 +249,7 @@ fn trajectory(seed: u64) -> Vec<u64> {
                 .iter()
                 .flat_map(|s| [s.x.to_bits(), s.y.to_bits()]),
         );
-        if k % 20 == 0 {
+        if k % scan_every == 0 {
             let (pose, inverted) = robot.laser_pose(&world).unwrap();
             let scan = world
                 .scan(pose, inverted, &lidar, Some(robot.body()), &mut rng)

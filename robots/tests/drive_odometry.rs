@@ -72,8 +72,8 @@ fn straight_drive_without_slip_matches_truth_within_quantization() {
 }
 
 /// Drives the aggressive profile (6 m/s^2 to 1.2 m/s, 2.2 m) from `spawn` heading +x and
-/// returns (true distance, odometry distance, slip ratio, saturated steps).
-fn aggressive_run(spawn: Pose2) -> (f64, f64, f64, u64) {
+/// returns (true distance, odometry distance, slip ratio, left tyre's saturated time in s).
+fn aggressive_run(spawn: Pose2) -> (f64, f64, f64, f64) {
     let cfg = DriveConfig {
         max_acceleration: 6.0,
         ..config(4096, 1.0, 1.0)
@@ -89,7 +89,7 @@ fn aggressive_run(spawn: Pose2) -> (f64, f64, f64, u64) {
         (truth.x - spawn.x).hypot(truth.y - spawn.y),
         odom.x.hypot(odom.y),
         slip.slip_ratio(),
-        slip.saturated_steps[0],
+        slip.saturated_steps[0] as f64 * world.dt(),
     )
 }
 
@@ -99,16 +99,17 @@ fn wet_kitchen_tiles_with_an_aggressive_profile_over_report_distance() {
     // the wet tiles transmit at most 0.2 g of the wheels' load: the wheels spin.
     let (true_d, odom_d, ratio, saturated) = aggressive_run(Pose2::new(8.3, 1.35, 0.0));
     println!(
-        "wet: true {true_d:.4} m, odometry {odom_d:.4} m, slip ratio {ratio:.4}, {saturated} saturated steps"
+        "wet: true {true_d:.4} m, odometry {odom_d:.4} m, slip ratio {ratio:.4}, saturated {saturated:.2} s"
     );
-    // Measured: slip ratio 0.0114, odometry 2.50 cm long over 2.175 m.
+    // Measured (dt 0.01 s): slip ratio 0.0123, odometry 2.67 cm long over 2.173 m, the left
+    // tyre saturated for 1.54 s (at dt 0.005 s: 0.0114, 2.50 cm over 2.175 m).
     assert!(ratio > 0.005, "slip ratio {ratio}");
     assert!(odom_d > true_d + 0.01, "odometry {odom_d} vs true {true_d}");
-    assert!(saturated > 100);
+    assert!(saturated > 0.5, "saturated {saturated} s");
     // The same profile on the dry corridor floor (0.8) does not slip.
     let (true_d, odom_d, ratio, saturated) = aggressive_run(Pose2::new(1.0, 4.75, 0.0));
     println!("dry: true {true_d:.4} m, odometry {odom_d:.4} m, slip ratio {ratio:.2e}");
-    assert_eq!(saturated, 0);
+    assert_eq!(saturated, 0.0);
     assert!(
         ratio.abs() < 1e-4 && (odom_d - true_d).abs() < 1e-3,
         "{ratio} {odom_d} {true_d}"
@@ -195,4 +196,101 @@ fn a_kidnap_is_invisible_to_the_encoders() {
         (truth.x - 3.0).abs() < 0.01 && (truth.y - 2.0).abs() < 0.01,
         "{truth:?}"
     );
+}
+
+#[test]
+fn tyre_creep_follows_the_traction_force_below_the_friction_limit() {
+    // Straight along the dry corridor: accelerate at 0.5 m/s^2 for 1 s, cruise 1 s, brake at
+    // 0.5 m/s^2. With C = 10 each wheel creeps by kappa = F / (C N) against the speed
+    // reference: per step, slip distance = F / (C N) * v_ref dt, F the wheel's longitudinal
+    // ground force (its tyre impulse / dt) and v_ref the larger of its ground and surface
+    // speeds when the step began (= the previous step's, rapier leaves velocities alone in
+    // between with nothing in contact). Far below the friction limit (0.8): nothing saturates.
+    let spawn = Pose2::new(1.0, 4.75, 0.0);
+    let creep = |stiffness: Option<f64>| {
+        let cfg = DriveConfig {
+            longitudinal_stiffness: stiffness,
+            ..config(4096, 1.0, 1.0)
+        };
+        let (mut world, mut robot) = apartment_with_rusty(spawn, &cfg);
+        let dt = world.dt();
+        let load = robot.drive().wheel_load;
+        let profile = |t: f64| {
+            if t < 1.0 {
+                0.5 * t
+            } else if t < 2.0 {
+                0.5
+            } else {
+                (0.5 - 0.5 * (t - 2.0)).max(0.0)
+            }
+        };
+        // [accelerating 0.3-1.0 s, braking 2.3-2.8 s]: (slip, predicted slip, ground, force * dt)
+        let mut sums = [[0.0f64; 4]; 2];
+        // The previous step's (ground, wheel) travel per wheel: v_ref dt of this one.
+        let mut previous = [(0.0f64, 0.0f64); 2];
+        for _ in 0..(2.8 / dt).round() as usize {
+            let t = world.time();
+            robot.set_twist(profile(t), 0.0);
+            let before = *robot.slip();
+            robot.step(&mut world).unwrap();
+            let after = *robot.slip();
+            let reference = previous;
+            for (i, p) in previous.iter_mut().enumerate() {
+                *p = (
+                    after.ground_travel[i] - before.ground_travel[i],
+                    after.wheel_travel[i] - before.wheel_travel[i],
+                );
+            }
+            let window = if (0.3..1.0).contains(&t) {
+                0
+            } else if (2.3..2.8).contains(&t) {
+                1
+            } else {
+                continue;
+            };
+            let contacts = robot.last_contacts().unwrap();
+            for i in 0..2 {
+                let wheel = after.wheel_travel[i] - before.wheel_travel[i];
+                let ground = after.ground_travel[i] - before.ground_travel[i];
+                let force = contacts[i].tyre_impulse[0] / dt;
+                let kappa = stiffness.map_or(0.0, |c| force / (c * load));
+                let s = &mut sums[window];
+                s[0] += wheel - ground;
+                let v_ref_dt = reference[i].0.abs().max(reference[i].1.abs());
+                s[1] += kappa * v_ref_dt;
+                s[2] += ground;
+                s[3] += force * dt;
+            }
+        }
+        (sums, robot.slip().saturated_steps, robot.model().mass)
+    };
+    let (sums, saturated, mass) = creep(Some(10.0));
+    assert_eq!(saturated, [0, 0]);
+    for (name, s, accel, t) in [
+        ("accelerating", sums[0], 0.5, 0.7),
+        ("braking", sums[1], -0.5, 0.5),
+    ] {
+        let (kappa, want) = (s[0] / s[2], s[1] / s[2]);
+        let force = s[3] / t; // both wheels, N
+        println!(
+            "creep C = 10, {name}: slip ratio {kappa:.5}, from the forces {want:.5}; ground force \
+             {force:.2} N (m a = {:.2} N)",
+            mass * accel
+        );
+        // The traction force is the robot's m a (within the casters' rolling resistance).
+        assert!(
+            (force - mass * accel).abs() < 0.15 * mass * 0.5,
+            "{force} N"
+        );
+        assert!(kappa.abs() > 0.004, "{name}: {kappa}");
+        assert!(
+            (kappa / want - 1.0).abs() < 0.01,
+            "{name}: {kappa} vs {want}"
+        );
+    }
+    // The rigid default does not creep at all (the same drive).
+    let (sums, _, _) = creep(None);
+    for s in sums {
+        assert!((s[0] / s[2]).abs() < 1e-6, "{s:?}");
+    }
 }

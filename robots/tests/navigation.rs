@@ -185,9 +185,11 @@ fn follows_a_planned_route_from_the_living_room_into_room_b() {
 }
 
 #[test]
-fn stops_for_a_closed_door_in_its_way() {
+fn stops_for_a_closed_door_waits_a_bounded_time_backs_off_and_retries() {
     // The route into room B was planned with the door open; the door shuts: the robot must stop
-    // short of it (stop distance 0.25 m from its footprint) and stay blocked.
+    // short of it (stop distance 0.25 m from its footprint), wait max_blocked_wait (5 s), back
+    // off 0.3 m, come back and wait again: never touching the door, never waiting for good.
+    // When the door opens it drives on to the goal.
     let mut world = World::apartment();
     let grid = world.rasterize(0.05, &[]).unwrap();
     let start = Pose2::new(6.0, 4.5, std::f64::consts::FRAC_PI_2);
@@ -202,19 +204,61 @@ fn stops_for_a_closed_door_in_its_way() {
         &DriveConfig::default(),
     )
     .unwrap();
-    let mut driver = Driver::new(path, FollowerConfig::default(), 20.0).unwrap();
-    let state = drive(&mut world, &mut robot, &mut driver, 8.0);
-    let p = robot.true_pose(&world).unwrap();
+    let config = FollowerConfig::default();
+    assert_eq!(
+        (config.max_blocked_wait, config.back_off_distance),
+        (5.0, 0.3)
+    );
+    let mut driver = Driver::new(path, config, 20.0).unwrap();
+    let (mut closest_front, mut first_blocked, mut first_back_off) =
+        (f64::NEG_INFINITY, None, None);
+    // (y when a back-off began, least y during it) for every back-off.
+    let mut back_offs: Vec<(f64, f64)> = Vec::new();
+    let mut previous = FollowerState::Following;
+    for _ in 0..(20.0 / world.dt()).round() as usize {
+        let state = driver.update(&world, &mut robot).unwrap();
+        robot.step(&mut world).unwrap();
+        let p = robot.true_pose(&world).unwrap();
+        assert!(world.is_free(p.x, p.y, 0.18 - 0.005), "collided at {p:?}");
+        closest_front = closest_front.max(p.y + 0.18);
+        if state == FollowerState::Blocked && first_blocked.is_none() {
+            first_blocked = Some(world.time());
+        }
+        if state == FollowerState::BackingOff {
+            if previous != FollowerState::BackingOff {
+                first_back_off.get_or_insert(world.time());
+                back_offs.push((p.y, p.y));
+            }
+            let last = back_offs.last_mut().unwrap();
+            last.1 = last.1.min(p.y);
+        }
+        previous = state;
+    }
     let free = obstacle_ahead(&world, &robot, 2.0, 5).unwrap();
     println!(
-        "stopped at {p:?}, {free:.3} m free ahead, blocked {:.1} s",
+        "front reached y {closest_front:.3}, blocked from {first_blocked:?} s, first back-off at \
+         {first_back_off:?} s, back-offs {back_offs:.3?}, blocked {:.1} s in all, {free:.3} m free",
         driver.follower().blocked_time()
     );
-    assert_eq!(state, FollowerState::Blocked);
-    // The door's face is at y = 5.45; the footprint front at p.y + 0.18.
-    assert!(p.y + 0.18 < 5.45 - 0.15, "{p:?}");
-    assert!(free > 0.15 && free < 0.3, "free ahead {free}");
-    assert!(driver.follower().blocked_time() > 2.0);
+    // The door's face is at y = 5.45; the footprint front stays short of it by the stop band.
+    assert!(closest_front < 5.45 - 0.15, "front at {closest_front}");
+    // The first wait lasts max_blocked_wait (to the control period, 0.05 s).
+    let waited = first_back_off.unwrap() - first_blocked.unwrap();
+    assert!((waited - 5.0).abs() < 0.1, "waited {waited} s");
+    // At least two rounds in 20 s, each finished one reversing the full 0.3 m (nothing
+    // behind).
+    assert!(back_offs.len() >= 2, "{back_offs:?}");
+    assert_eq!(driver.follower().back_offs() as usize, back_offs.len());
+    let finished = back_offs.len() - usize::from(previous == FollowerState::BackingOff);
+    for (from, least) in &back_offs[..finished] {
+        assert!(from - least > 0.3 - 0.02, "backed off {} m", from - least);
+    }
+    // The door opens: on to the goal.
+    world.set_door("room_b", true).unwrap();
+    let state = drive(&mut world, &mut robot, &mut driver, 30.0);
+    let p = robot.true_pose(&world).unwrap();
+    assert_eq!(state, FollowerState::Finished, "at {p:?}");
+    assert!((p.x - 6.0).hypot(p.y - 7.0) < 0.15, "{p:?}");
 }
 
 #[test]
@@ -248,4 +292,40 @@ fn random_tours_in_the_apartment_are_driven_to_the_end() {
         assert_eq!(state, FollowerState::Finished, "seed {seed} at {p:?}");
         assert!((p.x - goal.0).hypot(p.y - goal.1) < 0.15);
     }
+}
+
+#[test]
+fn follower_waits_then_backs_off_and_a_wall_behind_ends_the_back_off() {
+    // Pure follower, no physics: a robot at the origin heading +x along a 5 m route with
+    // something 0.1 m ahead (inside the 0.25 m stop distance) all the time.
+    use robots::navigation::RouteFollower;
+    let dt = 0.05;
+    let mut f = RouteFollower::new(vec![(5.0, 0.0)], FollowerConfig::default()).unwrap();
+    let pose = Pose2::new(0.0, 0.0, 0.0);
+    let mut t = 0.0;
+    let mut twist = f.command(pose, 0.1, dt);
+    while f.state() == FollowerState::Blocked && t < 10.0 {
+        assert_eq!(twist.v, 0.0);
+        t += dt;
+        twist = f.command(pose, 0.1, dt);
+    }
+    // The 101st command (t = 5.0 s of waiting) starts the back-off.
+    assert_eq!(f.state(), FollowerState::BackingOff, "after {t} s");
+    assert!((t - 5.0).abs() < dt + 1e-9, "waited {t} s");
+    assert_eq!(f.back_offs(), 1);
+    // Reversing: the speed ramps down at max_decel (1 m/s^2) to -0.15 m/s.
+    let mut v = Vec::new();
+    for _ in 0..5 {
+        v.push(f.command_with_rear(pose, 0.1, 2.0, dt).v);
+    }
+    assert_eq!(f.state(), FollowerState::BackingOff);
+    assert!(
+        (v[0] + 0.05).abs() < 1e-12 && (v[4] + 0.15).abs() < 1e-12,
+        "{v:?}"
+    );
+    // Something 0.2 m behind (inside the stop distance): the back-off ends at once, and the
+    // robot, still blocked ahead, waits again from zero.
+    f.command_with_rear(pose, 0.1, 0.2, dt);
+    assert_eq!(f.state(), FollowerState::Blocked);
+    assert_eq!(f.back_offs(), 1);
 }

@@ -50,7 +50,7 @@ fn mp_400_spawns_with_its_inverted_laser() {
     assert!(inverted);
     assert!((laser.x - 6.23).abs() < 1e-5, "{laser:?}");
     // 30+ kg on 0.0765 m spheres drives like Rusty does: 1 s at 0.3 m/s.
-    for _ in 0..200 {
+    for _ in 0..(1.0 / world.dt()).round() as usize {
         robot.set_twist(0.3, 0.0);
         robot.step(&mut world).unwrap();
     }

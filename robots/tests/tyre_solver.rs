@@ -24,6 +24,7 @@ fn wheel(y: f64, spin: f64, spin_ref: f64, mu_n_dt: f64) -> WheelContact {
         max_tyre_impulse: mu_n_dt,
         motor_impulse: 0.0,
         tyre_impulse: [0.0, 0.0],
+        long_compliance: 0.0,
     }
 }
 

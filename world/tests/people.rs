@@ -71,7 +71,7 @@ fn a_person_cannot_start_inside_furniture_or_another_person() {
     );
 }
 
-/// 10 random-tour walkers for 30 simulated seconds (6000 steps).
+/// 10 random-tour walkers for 30 simulated seconds.
 #[test]
 fn crowd_walks_without_entering_solids_or_piling_up() {
     let mut w = world(42);
@@ -91,9 +91,11 @@ fn crowd_walks_without_entering_solids_or_piling_up() {
     let mut prev = start.clone();
     let mut worst_wall = f64::INFINITY;
     let mut worst_pair = f64::INFINITY;
-    for step in 0..6000 {
+    // Sample every 0.1 s.
+    let every = (0.1 / w.dt()).round() as usize;
+    for step in 0..(30.0 / w.dt()).round() as usize {
         w.step();
-        if step % 20 == 0 {
+        if step % every == 0 {
             let now = w.people();
             for (i, p) in now.iter().enumerate() {
                 travelled[i] += (p.x - prev[i].x).hypot(p.y - prev[i].y);
@@ -168,7 +170,7 @@ fn people_are_deterministic_given_the_seed() {
             keep_clear: vec![],
         })
         .unwrap();
-        for _ in 0..1000 {
+        for _ in 0..(5.0 / w.dt()).round() as usize {
             w.step();
         }
         w.people()

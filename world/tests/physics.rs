@@ -42,7 +42,7 @@ fn a_closed_door_stops_a_body_and_an_open_one_does_not() {
     );
     // Closing the door at run time, after the world has been stepping, works the same.
     let mut later = World::apartment();
-    for _ in 0..100 {
+    for _ in 0..(0.5 / later.dt()).round() as usize {
         later.step();
     }
     later.set_door("room_b", false).unwrap();

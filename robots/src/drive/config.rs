@@ -75,6 +75,14 @@ pub struct DriveConfig {
     /// averages it with theirs; default 0.3).
     #[serde(default = "d_body_friction")]
     pub body_friction: f64,
+    /// Longitudinal tyre stiffness `C`: force per unit normal load per unit slip ratio
+    /// (dimensionless; rubber on hard floor is roughly 5-20). `None` (default): the tyre sticks
+    /// rigidly below the friction limit. With a value the tyre creeps, slip ratio
+    /// `kappa = F / (C N)` under a traction force `F` (see [`crate::drive::tyre`]), so
+    /// accelerating and braking make the encoders over- / under-report a little even on dry
+    /// floor.
+    #[serde(default)]
+    pub longitudinal_stiffness: Option<f64>,
     /// Gauss-Seidel sweeps of the wheel/tyre solve per step (default 8).
     #[serde(default = "d_solver_iterations")]
     pub solver_iterations: usize,
@@ -95,6 +103,7 @@ impl Default for DriveConfig {
             drive_load_fraction: None,
             caster_rolling_resistance: d_caster_rolling_resistance(),
             body_friction: d_body_friction(),
+            longitudinal_stiffness: None,
             solver_iterations: d_solver_iterations(),
             odometry: OdometryCalibration::default(),
         }
@@ -118,6 +127,8 @@ pub struct ResolvedDrive {
     pub caster_load: f64,
     /// Caster rolling-resistance coefficient.
     pub caster_rolling_resistance: f64,
+    /// Longitudinal tyre stiffness (force / load / slip ratio); `None` = rigid.
+    pub longitudinal_stiffness: Option<f64>,
     /// Solver sweeps.
     pub solver_iterations: usize,
 }
@@ -161,6 +172,9 @@ impl DriveConfig {
                 0,
             ));
         }
+        if let Some(c) = self.longitudinal_stiffness {
+            positive("longitudinal_stiffness", c)?;
+        }
         self.odometry.validate(SRC)?;
         let r = model.wheel_radius;
         let m = model.mass;
@@ -198,6 +212,7 @@ impl DriveConfig {
                 weight * (1.0 - fraction) / casters as f64
             },
             caster_rolling_resistance: self.caster_rolling_resistance,
+            longitudinal_stiffness: self.longitudinal_stiffness,
             solver_iterations: self.solver_iterations,
         })
     }

@@ -11,4 +11,6 @@ pub mod tyre;
 pub use config::{DriveConfig, GRAVITY, ResolvedDrive};
 pub use robot::Robot;
 pub use slip::SlipStats;
-pub use tyre::{CasterContact, ChassisState, WheelContact, solve_contacts};
+pub use tyre::{
+    CREEP_MIN_SPEED, CasterContact, ChassisState, WheelContact, creep_compliance, solve_contacts,
+};

@@ -13,7 +13,7 @@ use super::chassis::insert_chassis;
 use super::config::{DriveConfig, ResolvedDrive};
 use super::motor::{MotorReference, cap_pair};
 use super::slip::SlipStats;
-use super::tyre::{CasterContact, ChassisState, WheelContact, solve_contacts};
+use super::tyre::{CasterContact, ChassisState, WheelContact, creep_compliance, solve_contacts};
 use crate::error::RobotError;
 use crate::odometry::{DiffDriveOdometry, OdometryCalibration, WheelEncoder};
 use crate::urdf::RobotModel;
@@ -65,6 +65,14 @@ impl Robot {
         }
         let body = insert_chassis(world, model, true_pose, config.body_friction);
         let cal = config.odometry;
+        let mut odometry = DiffDriveOdometry::new(
+            model.wheel_radius * cal.wheel_radius_factor,
+            model.wheel_separation * cal.wheel_separation_factor,
+            cal.ticks_per_rev,
+        );
+        // Latch the encoders' zero counts now, so the first step's roll is integrated too
+        // (latching after the first step lost it: ~1 tick of yaw when spinning up).
+        odometry.update([0, 0]);
         Ok(Robot {
             body,
             model: model.clone(),
@@ -75,11 +83,7 @@ impl Robot {
             contacts: None,
             before_step: None,
             encoders: [WheelEncoder::new(cal.ticks_per_rev); 2],
-            odometry: DiffDriveOdometry::new(
-                model.wheel_radius * cal.wheel_radius_factor,
-                model.wheel_separation * cal.wheel_separation_factor,
-                cal.ticks_per_rev,
-            ),
+            odometry,
             slip: SlipStats::default(),
             warm: WarmStart::default(),
             casters: vec![
@@ -154,8 +158,11 @@ impl Robot {
             let w = specs[i];
             let at = to_world(w.x, w.y);
             let mu = world.friction_at(at[0], at[1]);
+            let r = [at[0] - com[0], at[1] - com[1]];
+            let u = chassis.point_velocity(r);
+            let ground = u[0] * forward[0] + u[1] * forward[1];
             WheelContact {
-                r: [at[0] - com[0], at[1] - com[1]],
+                r,
                 forward,
                 radius: w.radius,
                 inv_wheel_inertia: 1.0 / d.wheel_inertia,
@@ -165,6 +172,13 @@ impl Robot {
                 max_tyre_impulse: mu * d.wheel_load * dt,
                 motor_impulse: self.warm.motor[i],
                 tyre_impulse: self.warm.tyre[i],
+                long_compliance: creep_compliance(
+                    d.longitudinal_stiffness,
+                    ground,
+                    self.spins[i] * w.radius,
+                    d.wheel_load,
+                    dt,
+                ),
             }
         });
         // The caster contacts persist between steps: their impulses are the warm start.

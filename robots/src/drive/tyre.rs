@@ -23,15 +23,25 @@
 //! Each constraint's impulse is computed with its exact effective mass (for the tyre, the 2x2
 //! matrix `K = I2/m + c c^T / I + diag(R^2/J, 0)`, `c = (r x f, r x l)`), accumulated, and
 //! clamped to its bound, sweeping all constraints `iterations` times (Catto's sequential
-//! impulses). Below the friction limit a tyre therefore sticks exactly (no creep: the
+//! impulses). By default a tyre below the friction limit therefore sticks exactly (the
 //! zero-compliance limit of a brush tyre), and beyond it the force saturates at `mu N`: the
 //! slip-velocity-to-force law is a stiff saturating one, but written in impulses it cannot
 //! overshoot or blow up at any `dt` (each impulse removes at most the slip that exists).
+//!
+//! **Creep** (optional, [`crate::DriveConfig::longitudinal_stiffness`] `C`, force per unit
+//! load per unit slip ratio): below the limit the longitudinal force follows the brush tyre's
+//! linear range, `F = -C N kappa` with slip ratio `kappa = s_long / v_ref`,
+//! `v_ref = max(|u . f|, |w R|, CREEP_MIN_SPEED)` at the start of the step. That is a damper
+//! `F = -(C N / v_ref) s_long`, solved implicitly as a soft constraint: the longitudinal row
+//! gets the compliance `gamma = v_ref / (C N dt)` (`(K + diag(gamma, 0)) dP = -(s + gamma P)`),
+//! so a wheel pulling with a steady force `F` creeps at `kappa = F / (C N)` and the impulse is
+//! still clipped to the friction circle. Lateral grip stays rigid.
 //! Slip emerges wherever the bound binds: wheel spin under hard acceleration, skidding under
 //! hard braking or against a wall, and sideways sliding in fast turns on low friction.
 //!
-//! Not modelled (documented simplifications): load transfer under acceleration, tyre creep,
-//! rolling resistance of the drive wheels, motor back-EMF (the torque limit is flat).
+//! Not modelled (documented simplifications): load transfer under acceleration, lateral
+//! creep (slip angle), rolling resistance of the drive wheels, motor back-EMF (the torque
+//! limit is flat).
 
 /// Velocity state of the chassis during the solve (world frame, SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,6 +94,34 @@ pub struct WheelContact {
     /// Accumulated ground impulse (longitudinal, lateral), N s (in: warm start; out: this
     /// step's).
     pub tyre_impulse: [f64; 2],
+    /// Compliance of the longitudinal row, `gamma = v_ref / (C N dt)`, (m/s) / (N s); 0 = a
+    /// rigid (sticking) tyre. See [`creep_compliance`].
+    pub long_compliance: f64,
+}
+
+/// Slip-ratio reference speed floor, m/s: below it the slip ratio is taken against this speed,
+/// so a wheel starting from rest creeps by a bounded slip velocity instead of an unbounded
+/// ratio (the usual low-speed fix of the slip-ratio definition).
+pub const CREEP_MIN_SPEED: f64 = 0.05;
+
+/// The longitudinal compliance for a wheel whose ground speed along its rolling direction is
+/// `ground` and surface speed `surface` (m/s), with stiffness `stiffness` (force per unit
+/// load per unit slip ratio), normal load `load` (N) and step `dt` (s); 0 (rigid) without a
+/// stiffness.
+pub fn creep_compliance(
+    stiffness: Option<f64>,
+    ground: f64,
+    surface: f64,
+    load: f64,
+    dt: f64,
+) -> f64 {
+    match stiffness {
+        Some(c) if c > 0.0 && load > 0.0 => {
+            let v_ref = ground.abs().max(surface.abs()).max(CREEP_MIN_SPEED);
+            v_ref / (c * load * dt)
+        }
+        _ => 0.0,
+    }
 }
 
 impl WheelContact {
@@ -148,9 +186,18 @@ fn solve_wheel(body: &mut ChassisState, w: &mut WheelContact) -> f64 {
         [u[0] * f[0] + u[1] * f[1], u[0] * l[0] + u[1] * l[1]]
     };
     let to_world = |d: [f64; 2]| [d[0] * f[0] + d[1] * l[0], d[0] * f[1] + d[1] * l[1]];
-    // Case 1: the motor holds the reference.
+    // Case 1: the motor holds the reference. With creep the longitudinal row is soft:
+    // (K + diag(gamma, 0)) dP = -(s + gamma P) (module docs); gamma = 0 is the rigid row.
+    let gamma = w.long_compliance;
+    let soft = |k: [f64; 3]| [k[0] + gamma, k[1], k[2]];
     let g = ground(body);
-    let want = solve_sym2(chassis_k, [g[0] - w.spin_ref * w.radius, g[1]]);
+    let want = solve_sym2(
+        soft(chassis_k),
+        [
+            g[0] - w.spin_ref * w.radius + gamma * w.tyre_impulse[0],
+            g[1],
+        ],
+    );
     let p = clamp_disc(
         [w.tyre_impulse[0] - want[0], w.tyre_impulse[1] - want[1]],
         w.max_tyre_impulse,
@@ -179,7 +226,10 @@ fn solve_wheel(body: &mut ChassisState, w: &mut WheelContact) -> f64 {
         chassis_k[1],
         chassis_k[2],
     ];
-    let want = solve_sym2(k, [g[0] - w.spin * w.radius, g[1]]);
+    let want = solve_sym2(
+        soft(k),
+        [g[0] - w.spin * w.radius + gamma * w.tyre_impulse[0], g[1]],
+    );
     let p = clamp_disc(
         [w.tyre_impulse[0] - want[0], w.tyre_impulse[1] - want[1]],
         w.max_tyre_impulse,

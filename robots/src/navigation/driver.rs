@@ -4,7 +4,7 @@ use world::World;
 
 use super::follower::{FollowerState, RouteFollower, Twist};
 use super::follower_config::FollowerConfig;
-use super::obstacle::obstacle_ahead;
+use super::obstacle::{obstacle_ahead, obstacle_behind};
 use crate::drive::Robot;
 use crate::error::RobotError;
 
@@ -13,7 +13,7 @@ pub type DriverStatus = FollowerState;
 
 /// Drives a robot along waypoints: every `1 / control_rate_hz` seconds it reads the robot's
 /// true pose (the route is the experimenter's, not the localizer's), casts 5 rays ahead for
-/// obstacles, and sets the follower's twist on the robot.
+/// obstacles (and 5 behind while backing off), and sets the follower's twist on the robot.
 #[derive(Debug, Clone)]
 pub struct Driver {
     follower: RouteFollower,
@@ -57,7 +57,12 @@ impl Driver {
             let pose = robot.true_pose(world)?;
             let range = 2.0;
             let free = obstacle_ahead(world, robot, range, 5)?;
-            self.last = self.follower.command(pose, free, dt);
+            let behind = if self.follower.state() == FollowerState::BackingOff {
+                obstacle_behind(world, robot, range, 5)?
+            } else {
+                f64::INFINITY
+            };
+            self.last = self.follower.command_with_rear(pose, free, behind, dt);
             robot.set_twist(self.last.v, self.last.omega);
             self.since = 0.0;
         }

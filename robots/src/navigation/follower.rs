@@ -10,7 +10,12 @@
 //! `stop_distance` of free space ahead; then ramped by `max_accel` / `max_decel`. When the
 //! goal point is behind (`|alpha| > rotate_in_place_angle`) the robot turns on the spot first.
 //! Stopped by something ahead, it turns on the spot towards the goal point if the path bends
-//! away (a corner close to a wall), and otherwise waits for the way to clear.
+//! away (a corner close to a wall), and otherwise waits for the way to clear, but at most
+//! `max_blocked_wait` seconds at a time: then it reverses `back_off_distance` (stopping early
+//! if something is within `stop_distance` behind) and tries again. The wait is bounded so a
+//! robot face to face with a person who wants to pass, or pushed against by one, does not
+//! stand there for the rest of the run; the follower has no map, so it does not replan around
+//! a permanent obstruction (it keeps retrying, and reports how often it backed off).
 
 use serde::{Deserialize, Serialize};
 use world::Pose2;
@@ -32,6 +37,8 @@ pub enum FollowerState {
     Rotating,
     /// Stopped or braking for something within `stop_distance` ahead.
     Blocked,
+    /// Reversing after a wait of `max_blocked_wait` (see the module docs).
+    BackingOff,
     /// At the last waypoint.
     Finished,
 }
@@ -56,6 +63,11 @@ pub struct RouteFollower {
     started: bool,
     state: FollowerState,
     blocked_time: f64,
+    /// Time blocked since the robot last moved on (or backed off), s.
+    waited: f64,
+    /// Where the current back-off started and how long it has lasted, s.
+    backing: Option<((f64, f64), f64)>,
+    back_offs: u32,
 }
 
 impl RouteFollower {
@@ -85,6 +97,9 @@ impl RouteFollower {
             started: false,
             state: FollowerState::Following,
             blocked_time: 0.0,
+            waited: 0.0,
+            backing: None,
+            back_offs: 0,
         })
     }
 
@@ -98,15 +113,51 @@ impl RouteFollower {
         self.blocked_time
     }
 
+    /// How many times the robot backed off after waiting `max_blocked_wait`.
+    pub fn back_offs(&self) -> u32 {
+        self.back_offs
+    }
+
     /// The path being followed (with the robot's starting point first once started).
     pub fn path(&self) -> &[(f64, f64)] {
         &self.path
     }
 
     /// The twist for the next `dt` seconds given the robot's pose (world frame) and the free
-    /// distance ahead of its footprint.
+    /// distance ahead of its footprint (nothing known behind it: a back-off runs its full
+    /// distance).
     pub fn command(&mut self, pose: Pose2, free_ahead: f64, dt: f64) -> Twist {
+        self.command_with_rear(pose, free_ahead, f64::INFINITY, dt)
+    }
+
+    /// [`RouteFollower::command`] also given the free distance behind the footprint, m (a
+    /// back-off stops when it falls below `stop_distance`).
+    pub fn command_with_rear(
+        &mut self,
+        pose: Pose2,
+        free_ahead: f64,
+        free_behind: f64,
+        dt: f64,
+    ) -> Twist {
         let c = self.config.clone();
+        if let Some((from, elapsed)) = self.backing {
+            let moved = (pose.x - from.0).hypot(pose.y - from.1);
+            // The time bound ends a back-off that cannot make its distance (pushed, or wheels
+            // slipping): twice the nominal duration plus the time to reach the speed.
+            let limit = 2.0 * c.back_off_distance / c.back_off_speed
+                + c.back_off_speed / c.max_accel.min(c.max_decel);
+            if moved < c.back_off_distance && free_behind > c.stop_distance && elapsed < limit {
+                self.backing = Some((from, elapsed + dt));
+                self.state = FollowerState::BackingOff;
+                let back = Twist {
+                    v: -c.back_off_speed,
+                    omega: 0.0,
+                };
+                return self.ramp(back, dt);
+            }
+            self.backing = None;
+            self.state = FollowerState::Following;
+        }
         if !self.started {
             self.path.insert(0, (pose.x, pose.y));
             self.started = true;
@@ -145,10 +196,19 @@ impl RouteFollower {
         self.state = if slow == 0.0 {
             FollowerState::Blocked
         } else {
+            self.waited = 0.0; // moving on: the next wait starts afresh
             FollowerState::Following
         };
         if self.state == FollowerState::Blocked {
             self.blocked_time += dt;
+            self.waited += dt;
+            if self.waited >= c.max_blocked_wait {
+                self.waited = 0.0;
+                self.back_offs += 1;
+                self.backing = Some(((pose.x, pose.y), 0.0));
+                self.state = FollowerState::BackingOff;
+                return self.ramp(Twist::default(), dt);
+            }
             // Something is close straight ahead. If the path bends away from it (a corner
             // waypoint near a wall), turn towards the goal point on the spot; if the goal point
             // is straight ahead, the obstacle is on the path: wait.

@@ -34,6 +34,15 @@ fn d_slow_distance() -> f64 {
 fn d_rotate_angle() -> f64 {
     1.2
 }
+fn d_max_blocked_wait() -> f64 {
+    5.0
+}
+fn d_back_off_distance() -> f64 {
+    0.3
+}
+fn d_back_off_speed() -> f64 {
+    0.15
+}
 
 /// Follower parameters (m, m/s, m/s^2, rad/s, rad/s^2). Serde, all optional, unknown refused.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -69,6 +78,19 @@ pub struct FollowerConfig {
     /// Bearing of the goal point beyond which the robot turns on the spot, rad (default 1.2).
     #[serde(default = "d_rotate_angle")]
     pub rotate_in_place_angle: f64,
+    /// Longest wait behind something standing in the way, s (default 5: longer than a
+    /// walker's pause, 0.5-3 s in the crowd defaults, so a person who merely stops is waited
+    /// for). Then the robot backs off (see `back_off_distance`) and tries again, instead of
+    /// waiting forever face to face with a person who wants to pass, or at a closed door.
+    #[serde(default = "d_max_blocked_wait")]
+    pub max_blocked_wait: f64,
+    /// How far the robot reverses after `max_blocked_wait`, m (default 0.3: room for a person
+    /// to step past), unless something comes within `stop_distance` behind it first.
+    #[serde(default = "d_back_off_distance")]
+    pub back_off_distance: f64,
+    /// Reversing speed, m/s (default 0.15).
+    #[serde(default = "d_back_off_speed")]
+    pub back_off_speed: f64,
 }
 
 impl Default for FollowerConfig {
@@ -84,6 +106,9 @@ impl Default for FollowerConfig {
             stop_distance: d_stop_distance(),
             slow_distance: d_slow_distance(),
             rotate_in_place_angle: d_rotate_angle(),
+            max_blocked_wait: d_max_blocked_wait(),
+            back_off_distance: d_back_off_distance(),
+            back_off_speed: d_back_off_speed(),
         }
     }
 }
@@ -101,6 +126,8 @@ impl FollowerConfig {
             ("max_yaw_accel", self.max_yaw_accel),
             ("goal_tolerance", self.goal_tolerance),
             ("rotate_in_place_angle", self.rotate_in_place_angle),
+            ("max_blocked_wait", self.max_blocked_wait),
+            ("back_off_speed", self.back_off_speed),
         ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(RobotError::invalid(SRC, field, "a finite value > 0", v));
@@ -112,6 +139,14 @@ impl FollowerConfig {
                 "stop_distance",
                 "a distance >= 0",
                 self.stop_distance,
+            ));
+        }
+        if !(self.back_off_distance.is_finite() && self.back_off_distance >= 0.0) {
+            return Err(RobotError::invalid(
+                SRC,
+                "back_off_distance",
+                "a distance >= 0",
+                self.back_off_distance,
             ));
         }
         if !(self.slow_distance.is_finite() && self.slow_distance > self.stop_distance) {

@@ -13,6 +13,6 @@ pub use clearance::{OCCUPIED_THRESHOLD, blocks, squared_distance_cells};
 pub use driver::{Driver, DriverStatus};
 pub use follower::{FollowerState, RouteFollower, Twist};
 pub use follower_config::FollowerConfig;
-pub use obstacle::{obstacle_ahead, obstacle_ahead_in_scan};
+pub use obstacle::{obstacle_ahead, obstacle_ahead_in_scan, obstacle_behind};
 pub use planner::{Planner, plan_path};
 pub use tour::{Tour, random_tour};

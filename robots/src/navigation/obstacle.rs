@@ -16,9 +16,32 @@ pub fn obstacle_ahead(
     range: f64,
     rays: usize,
 ) -> Result<f64, RobotError> {
+    free_along(world, robot, range, rays, 0.0)
+}
+
+/// Free distance behind the footprint (m), as [`obstacle_ahead`] with the rays cast backwards
+/// (for a robot reversing).
+pub fn obstacle_behind(
+    world: &World,
+    robot: &Robot,
+    range: f64,
+    rays: usize,
+) -> Result<f64, RobotError> {
+    free_along(world, robot, range, rays, std::f64::consts::PI)
+}
+
+/// Free distance along the heading `yaw + turn` (see [`obstacle_ahead`]).
+fn free_along(
+    world: &World,
+    robot: &Robot,
+    range: f64,
+    rays: usize,
+    turn: f64,
+) -> Result<f64, RobotError> {
     let pose = robot.true_pose(world)?;
+    let heading = pose.yaw + turn;
     let reach = robot.model().footprint.reach();
-    let (s, c) = pose.yaw.sin_cos();
+    let (s, c) = heading.sin_cos();
     let n = rays.max(1);
     let mut best = range;
     // The moving shapes (people, doors) posed once for all the rays.
@@ -30,7 +53,7 @@ pub fn obstacle_ahead(
             reach * (2.0 * k as f64 / (n - 1) as f64 - 1.0)
         };
         let (x, y) = (pose.x - s * offset, pose.y + c * offset);
-        if let Some(t) = caster.cast(x, y, pose.yaw, range + reach) {
+        if let Some(t) = caster.cast(x, y, heading, range + reach) {
             best = best.min((t - reach).max(0.0));
         }
     }

@@ -66,6 +66,11 @@ pub fn neighbours<'a>(
 /// A shortest path from cell `start` to cell `goal` through cells where `passable(ix, iy)`
 /// holds, as cell indices including both ends; `None` when `goal` is unreachable. The start
 /// cell itself is not tested.
+///
+/// The expansion is [`neighbours`]' (same moves, same order, same step lengths), written out
+/// with the popped cell's coordinates at hand: one integer division per expansion instead of
+/// one per heuristic evaluation, and each orthogonal neighbour's passability asked once for
+/// the diagonals too. The same grid gives the same path as the plain form.
 pub fn astar(
     width: usize,
     height: usize,
@@ -78,11 +83,8 @@ pub fn astar(
         return None;
     }
     let (tx, ty) = ((goal % width) as f64, (goal / width) as f64);
-    let h = |i: usize| {
-        let (dx, dy) = (
-            ((i % width) as f64 - tx).abs(),
-            ((i / width) as f64 - ty).abs(),
-        );
+    let h = |x: usize, y: usize| {
+        let (dx, dy) = ((x as f64 - tx).abs(), (y as f64 - ty).abs());
         dx.max(dy) + (SQRT_2 - 1.0) * dx.min(dy)
     };
     let mut g = vec![f64::INFINITY; n];
@@ -90,9 +92,12 @@ pub fn astar(
     let mut heap = BinaryHeap::new();
     g[start] = 0.0;
     heap.push(Open {
-        f: h(start),
+        f: h(start % width, start / width),
         idx: start,
     });
+    let (w, hgt) = (width as i64, height as i64);
+    let ok =
+        |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < hgt && passable(x as usize, y as usize);
     while let Some(Open { f, idx }) = heap.pop() {
         if idx == goal {
             let mut path = vec![goal];
@@ -104,16 +109,36 @@ pub fn astar(
             path.reverse();
             return Some(path);
         }
-        if f > g[idx] + h(idx) + 1e-9 {
+        let (ux, uy) = (idx % width, idx / width);
+        if f > g[idx] + h(ux, uy) + 1e-9 {
             continue; // a stale heap entry
         }
-        for (m, len) in neighbours(width, height, &passable, idx) {
-            let cost = g[idx] + len;
+        let (x, y) = (ux as i64, uy as i64);
+        // Orthogonal neighbours first (MOVES[0..4]), then the diagonals, which need both of
+        // their orthogonal cells passable (no corner cutting).
+        let open = [ok(x + 1, y), ok(x - 1, y), ok(x, y + 1), ok(x, y - 1)];
+        let base = g[idx];
+        for (k, &(dx, dy)) in MOVES.iter().enumerate() {
+            let (mx, my) = (x + dx, y + dy);
+            let fits = if k < 4 {
+                open[k]
+            } else {
+                // dx = +-1 -> open[0] / open[1]; dy = +-1 -> open[2] / open[3].
+                let side_x = open[usize::from(dx < 0)];
+                let side_y = open[2 + usize::from(dy < 0)];
+                side_x && side_y && ok(mx, my)
+            };
+            if !fits {
+                continue;
+            }
+            let len = if k < 4 { 1.0 } else { SQRT_2 };
+            let m = (my * w + mx) as usize;
+            let cost = base + len;
             if cost < g[m] {
                 g[m] = cost;
                 parent[m] = idx;
                 heap.push(Open {
-                    f: cost + h(m),
+                    f: cost + h(mx as usize, my as usize),
                     idx: m,
                 });
             }
@@ -141,6 +166,88 @@ mod tests {
         for w in path.windows(2) {
             assert!(neighbours(7, 5, wall, w[0]).any(|(m, _)| m == w[1]));
         }
+    }
+
+    /// The plain form of the search (neighbours() per expansion), kept to pin that the
+    /// written-out expansion finds exactly the same paths.
+    fn astar_plain(
+        width: usize,
+        height: usize,
+        passable: impl Fn(usize, usize) -> bool,
+        start: usize,
+        goal: usize,
+    ) -> Option<Vec<usize>> {
+        let (tx, ty) = ((goal % width) as f64, (goal / width) as f64);
+        let h = |i: usize| {
+            let (dx, dy) = (
+                ((i % width) as f64 - tx).abs(),
+                ((i / width) as f64 - ty).abs(),
+            );
+            dx.max(dy) + (SQRT_2 - 1.0) * dx.min(dy)
+        };
+        let n = width * height;
+        let mut g = vec![f64::INFINITY; n];
+        let mut parent = vec![usize::MAX; n];
+        let mut heap = BinaryHeap::new();
+        g[start] = 0.0;
+        heap.push(Open {
+            f: h(start),
+            idx: start,
+        });
+        while let Some(Open { f, idx }) = heap.pop() {
+            if idx == goal {
+                let mut path = vec![goal];
+                let mut at = goal;
+                while at != start {
+                    at = parent[at];
+                    path.push(at);
+                }
+                path.reverse();
+                return Some(path);
+            }
+            if f > g[idx] + h(idx) + 1e-9 {
+                continue;
+            }
+            for (m, len) in neighbours(width, height, &passable, idx) {
+                let cost = g[idx] + len;
+                if cost < g[m] {
+                    g[m] = cost;
+                    parent[m] = idx;
+                    heap.push(Open {
+                        f: cost + h(m),
+                        idx: m,
+                    });
+                }
+            }
+        }
+        None
+    }
+
+    /// 300 seeded random grids (40 x 30, 0-45 % blocked, random ends): identical answers.
+    #[test]
+    fn written_out_search_equals_the_plain_one() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (w, h) = (40, 30);
+        let mut found = 0;
+        for trial in 0..300u64 {
+            let blocked_pct = trial % 46;
+            let cells: Vec<bool> = (0..w * h).map(|_| next() % 100 >= blocked_pct).collect();
+            let pass = |x: usize, y: usize| cells[y * w + x];
+            let (s, t) = (
+                (next() % (w * h) as u64) as usize,
+                (next() % (w * h) as u64) as usize,
+            );
+            let got = astar(w, h, pass, s, t);
+            assert_eq!(got, astar_plain(w, h, pass, s, t), "trial {trial}");
+            found += usize::from(got.is_some());
+        }
+        assert!(found > 100, "most trials have a path: {found}");
     }
 
     #[test]

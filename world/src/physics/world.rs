@@ -245,7 +245,11 @@ mod tests {
     #[test]
     fn people_steer_at_their_configured_rate() {
         let c = WorldConfig::default();
-        assert_eq!((c.people_rate_hz, c.people_steer_every()), (20.0, 10));
+        // 20 Hz at the default 100 Hz physics: every 5th step.
+        assert_eq!(
+            (c.dt, c.people_rate_hz, c.people_steer_every()),
+            (0.01, 20.0, 5)
+        );
         let fast = WorldConfig {
             people_rate_hz: 1000.0, // faster than physics: every step
             ..WorldConfig::default()
@@ -263,10 +267,11 @@ mod tests {
     #[test]
     fn time_advances_by_dt() {
         let mut w = World::apartment();
-        for _ in 0..200 {
+        for _ in 0..100 {
             w.step();
         }
-        assert_eq!(w.steps(), 200);
+        assert_eq!(w.steps(), 100);
+        assert!((w.time() - 100.0 * w.dt()).abs() < 1e-12);
         assert!((w.time() - 1.0).abs() < 1e-12);
     }
 
