@@ -82,4 +82,10 @@ impl Injector for FromSensorInjector {
             self.fallback.inject(count - got, scan, rng, out);
         }
     }
+
+    // Without this the trait's default (0) answered through `Box<dyn Injector>`, and an amcl
+    // with `injector: from_sensor` reported none of its ~1 MB proposal tables.
+    fn memory_bytes(&self) -> usize {
+        self.proposal.memory_bytes()
+    }
 }
