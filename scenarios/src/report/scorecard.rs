@@ -14,6 +14,15 @@ fn num(v: Option<f64>, digits: usize) -> String {
     v.map_or("-".into(), |x| format!("{x:.digits$}"))
 }
 
+/// The median of a spread; a censored median prints as `never`.
+fn median(s: &Spread, digits: usize) -> String {
+    match s.median {
+        Some(x) => format!("{x:.digits$}"),
+        None if s.censored > 0 => "never".into(),
+        None => "-".into(),
+    }
+}
+
 /// `median / p90 / max` of a spread of times; a censored quantile prints as `never`.
 fn times(s: &Spread, digits: usize) -> String {
     let q = |v: Option<f64>| match v {
@@ -128,7 +137,7 @@ pub fn scorecard(s: &Summary) -> String {
                         .map_or("-".into(), |s| times(s, 1)),
                     a.converge_steps
                         .as_ref()
-                        .map_or("-".into(), |s| num(s.median, 0)),
+                        .map_or("-".into(), |s| median(s, 0)),
                     a.wrong_mode
                         .as_ref()
                         .map_or("-".into(), |w| format!("{}/{}", w.successes, w.trials)),
@@ -176,17 +185,18 @@ pub fn scorecard(s: &Summary) -> String {
                         .as_ref()
                         .map_or("-".into(), |s| times(s, 0)),
                     rec.map_or("-".into(), |s| {
-                        format!(
-                            "{:.0}%",
-                            100.0 * f64::from(s.censored) / f64::from(s.n.max(1))
-                        )
+                        let pct = 100.0 * f64::from(s.censored) / f64::from(s.n.max(1));
+                        match a.recovery_censored_after_s {
+                            Some(h) => format!("{pct:.0}% (>{h:.1} s)"),
+                            None => format!("{pct:.0}%"),
+                        }
                     }),
                     a.detected
                         .as_ref()
                         .map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials)),
                     a.detection_latency_s
                         .as_ref()
-                        .map_or("-".into(), |s| num(s.median, 1)),
+                        .map_or("-".into(), |s| median(s, 1)),
                     a.localized_before_kidnap
                         .as_ref()
                         .map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials)),
@@ -211,7 +221,71 @@ pub fn scorecard(s: &Summary) -> String {
             ],
             &rows,
         ));
+        out.push('\n');
     }
+    out.push_str(&cost_table(s));
+    out
+}
+
+/// The COST table: one row per localizer label over every run of the summary. A label may
+/// carry different parameters in different scenarios (the twin rooms give every filter 2000
+/// particles); the per-(scenario, localizer) figures are in `summary.json`.
+pub fn cost_table(s: &Summary) -> String {
+    let mut labels: Vec<&str> = Vec::new();
+    for a in &s.aggregates {
+        if !labels.contains(&a.localizer.as_str()) {
+            labels.push(&a.localizer);
+        }
+    }
+    if labels.is_empty() {
+        return String::new();
+    }
+    let rows: Vec<Vec<String>> = labels
+        .iter()
+        .map(|&l| {
+            let runs: Vec<_> = s.runs.iter().filter(|r| r.key.localizer == l).collect();
+            let n = runs.len().max(1) as f64;
+            let medians: Vec<f64> = runs
+                .iter()
+                .filter_map(|r| r.cost.ms_per_update_median)
+                .collect();
+            let p95 = runs
+                .iter()
+                .filter_map(|r| r.cost.ms_per_update_p95)
+                .reduce(f64::max);
+            let corrected = runs.iter().map(|r| r.cost.corrected_share).sum::<f64>() / n;
+            let mean = runs.iter().map(|r| r.cost.particles_mean).sum::<f64>() / n;
+            let max = runs.iter().map(|r| r.cost.particles_max).max().unwrap_or(0);
+            let mem = runs.iter().filter_map(|r| r.cost.memory_bytes).max();
+            vec![
+                l.to_string(),
+                runs.len().to_string(),
+                format!("{:.0}%", 100.0 * corrected),
+                format!(
+                    "{} / {}",
+                    num(crate::scoring::quantile(&medians, 0.5), 2),
+                    num(p95, 2)
+                ),
+                format!("{mean:.0} / {max}"),
+                mem.map_or("-".into(), |b| {
+                    format!("{:.2}", b as f64 / (1024.0 * 1024.0))
+                }),
+            ]
+        })
+        .collect();
+    let mut out =
+        String::from("COST (per localizer over all runs; ms per correcting update, wall clock)\n");
+    out.push_str(&table(
+        &[
+            "localizer",
+            "runs",
+            "corrected",
+            "ms med / max p95",
+            "particles mean / max",
+            "peak MiB",
+        ],
+        &rows,
+    ));
     out
 }
 
@@ -229,5 +303,82 @@ mod tests {
     fn censored_median_prints_never() {
         let s = Spread::of(&[None, None, Some(1.0)]);
         assert_eq!(times(&s, 1), "never / never / 1.0");
+        assert_eq!(median(&s, 0), "never");
+        assert_eq!(median(&Spread::of(&[]), 0), "-");
+        assert_eq!(median(&Spread::of(&[Some(2.0), None, Some(3.0)]), 1), "3.0");
+    }
+
+    #[test]
+    fn cost_table_takes_peaks_and_shares_over_a_label_s_runs() {
+        use crate::runner::result::{RunKey, RunResult};
+        use crate::scoring::{LocalizedCriterion, StepRecord};
+        use localizers::Pose2;
+        // Two runs of `amcl`: 10 scans each, 5 resp. 10 corrected at 1 ms resp. 3 ms, 100
+        // resp. 400 particles, 1 MiB resp. 3 MiB; one run of `grid` with no memory figure.
+        let run = |scenario: &str, loc: &str, corrected: usize, ms: f64, n: usize, mem| {
+            let steps: Vec<StepRecord> = (0..10)
+                .map(|i| StepRecord {
+                    t: i as f64 * 0.1,
+                    true_pose: Pose2::new(0.0, 0.0, 0.0),
+                    estimate: Some(Pose2::new(0.0, 0.0, 0.0)),
+                    mass: 1.0,
+                    p_inject: None,
+                    lost_signal: false,
+                    update_ms: ms,
+                    corrected: i < corrected,
+                    particle_count: n,
+                    region_mass: None,
+                })
+                .collect();
+            let key = RunKey {
+                scenario: scenario.into(),
+                trial: 0,
+                localizer: loc.into(),
+            };
+            RunResult::score(
+                key,
+                TaskKind::Tracking,
+                "amcl",
+                "d".into(),
+                &steps,
+                None,
+                mem,
+                None,
+                &LocalizedCriterion::default(),
+            )
+        };
+        let s = Summary::from_runs(
+            vec![
+                run("a", "amcl", 5, 1.0, 100, Some(1 << 20)),
+                run("b", "amcl", 10, 3.0, 400, Some(3 << 20)),
+                run("a", "grid", 10, 2.0, 50, None),
+            ],
+            1,
+            "g".into(),
+            None,
+        );
+        let t = cost_table(&s);
+        let amcl = t
+            .lines()
+            .find(|l| l.trim_start().starts_with("amcl"))
+            .unwrap();
+        let cells: Vec<&str> = amcl
+            .split("  ")
+            .map(str::trim)
+            .filter(|c| !c.is_empty())
+            .collect();
+        assert_eq!(
+            cells,
+            ["amcl", "2", "75%", "2.00 / 3.00", "250 / 400", "3.00"],
+            "{t}"
+        );
+        let grid = t
+            .lines()
+            .find(|l| l.trim_start().starts_with("grid"))
+            .unwrap();
+        assert!(grid.trim_end().ends_with('-'), "{t}");
+        // The aggregate carries the same peaks for summary.json readers.
+        let agg = s.aggregate("b", "amcl").unwrap();
+        assert_eq!((agg.particles_max, agg.corrected_share), (400, 1.0));
     }
 }

@@ -51,6 +51,10 @@ pub struct Aggregate {
     pub recovery_time_s: Option<Spread>,
     /// Kidnapped: filter steps to recover.
     pub recovery_steps: Option<Spread>,
+    /// Kidnapped: the shortest horizon at which a run was censored (never recovered), seconds:
+    /// every censored run is known only to need longer than this (`None`: none censored).
+    #[serde(default)]
+    pub recovery_censored_after_s: Option<f64>,
     /// Kidnapped: runs whose localizer signalled after the kidnap.
     pub detected: Option<Rate>,
     /// Kidnapped: runs that were localized at the scan just before the kidnap (the task's
@@ -64,7 +68,13 @@ pub struct Aggregate {
     pub ms_per_update_p95: Option<f64>,
     /// Mean hypotheses per update, averaged over runs.
     pub particles_mean: f64,
-    /// Largest memory estimate over runs, bytes.
+    /// Largest hypothesis count after any update of any run.
+    #[serde(default)]
+    pub particles_max: u32,
+    /// Share of scans that ran a correction, averaged over runs.
+    #[serde(default)]
+    pub corrected_share: f64,
+    /// Largest memory estimate over runs (each run's peak), bytes.
     pub memory_bytes: Option<u64>,
 }
 
@@ -158,6 +168,11 @@ pub fn aggregate(runs: &[&RunResult]) -> Aggregate {
                     .map(|r| r.kidnap.and_then(|k| k.recovery_steps).map(f64::from)),
             )
         }),
+        recovery_censored_after_s: runs
+            .iter()
+            .filter_map(|r| r.kidnap.filter(|k| !k.recovered))
+            .map(|k| k.recovery_horizon_s)
+            .reduce(f64::min),
         detected: kid.then(|| Rate::new(count(&|r| r.kidnap.is_some_and(|k| k.detected)), n)),
         localized_before_kidnap: kid
             .then(|| Rate::new(count(&|r| r.kidnap.is_some_and(|k| k.localized_before)), n)),
@@ -170,6 +185,8 @@ pub fn aggregate(runs: &[&RunResult]) -> Aggregate {
         ms_per_update_median: quantile(&medians, 0.5),
         ms_per_update_p95: p95s,
         particles_mean: runs.iter().map(|r| r.cost.particles_mean).sum::<f64>() / f64::from(n),
+        particles_max: runs.iter().map(|r| r.cost.particles_max).max().unwrap_or(0),
+        corrected_share: runs.iter().map(|r| r.cost.corrected_share).sum::<f64>() / f64::from(n),
         memory_bytes: runs.iter().filter_map(|r| r.cost.memory_bytes).max(),
     }
 }

@@ -18,7 +18,7 @@ pub struct Replay {
     pub steps: Vec<StepRecord>,
     /// Why the localizer was stopped early, if it was (`"diverged at t = ..: ..."`).
     pub failure: Option<String>,
-    /// The localizer's memory estimate after the run, bytes.
+    /// The largest memory estimate the localizer gave after any update, bytes.
     pub memory_bytes: Option<u64>,
 }
 
@@ -170,7 +170,9 @@ pub fn replay_with(
                 None
             },
         });
-        memory_bytes = l.memory_bytes().map(|b| b as u64);
+        // The peak over the run, not the last value: an adaptive filter (KLD) is smallest
+        // once converged, and a run's memory budget is its largest footprint.
+        memory_bytes = memory_bytes.max(l.memory_bytes().map(|b| b as u64));
     }
     Replay {
         steps,
@@ -228,6 +230,39 @@ mod tests {
                 mass: 1.0,
             })
         }
+    }
+
+    /// A localizer whose footprint grows to 5000 bytes at its third update and shrinks back.
+    struct Breathing(usize);
+
+    impl Localizer for Breathing {
+        fn name(&self) -> &str {
+            "breathing"
+        }
+        fn initialize(&mut self, _init: &Initialization) -> Result<(), LocalizerError> {
+            Ok(())
+        }
+        fn update(
+            &mut self,
+            _odom: &Pose2,
+            _s: &LaserScan,
+            _p: bool,
+        ) -> Result<Diagnostics, LocalizerError> {
+            self.0 += 1;
+            Ok(Diagnostics::default())
+        }
+        fn estimate(&self) -> Option<Estimate> {
+            None
+        }
+        fn memory_bytes(&self) -> Option<usize> {
+            Some(if self.0 == 3 { 5000 } else { 1000 })
+        }
+    }
+
+    #[test]
+    fn memory_is_the_peak_over_the_run() {
+        let r = replay_with(&log(6), Box::new(Breathing(0)), &[]);
+        assert_eq!(r.memory_bytes, Some(5000));
     }
 
     fn log(n: usize) -> SensorLog {

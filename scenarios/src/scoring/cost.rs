@@ -22,7 +22,8 @@ pub struct CostScore {
     pub particles_mean: f64,
     /// Largest number of hypotheses after an update.
     pub particles_max: u32,
-    /// The localizer's own estimate of its memory, bytes (`None` if it gives none).
+    /// The localizer's own estimate of its memory, the peak over the run, bytes (`None` if
+    /// it gives none).
     pub memory_bytes: Option<u64>,
 }
 

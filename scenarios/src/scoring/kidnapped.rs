@@ -26,6 +26,11 @@ pub struct KidnapScore {
     pub recovery_time_s: Option<f64>,
     /// Filter steps from the kidnap to the start of the held run (1 = the first scan after).
     pub recovery_steps: Option<u32>,
+    /// The latest recovery time this run could have shown, seconds: from the kidnap to the
+    /// last scan, less the hold. A censored run says "recovery > horizon", no more; runs
+    /// with different kidnap times are censored at different horizons.
+    #[serde(default)]
+    pub recovery_horizon_s: f64,
 }
 
 /// Scores a kidnapped-robot trace, with the kidnap at `kidnap_t` seconds. The first step at
@@ -49,6 +54,9 @@ pub fn score_kidnap(steps: &[StepRecord], kidnap_t: f64, c: &LocalizedCriterion)
         recovered: rec.is_some(),
         recovery_time_s: rec.map(|i| steps[i].t - kidnap_t),
         recovery_steps: rec.map(|i| (i - k + 1) as u32),
+        recovery_horizon_s: steps
+            .last()
+            .map_or(0.0, |l| (l.t - kidnap_t - c.hold_s).max(0.0)),
     }
 }
 
@@ -90,6 +98,8 @@ mod tests {
         let s = score_kidnap(&trace(Some(8.5)), 3.0, &LocalizedCriterion::default());
         assert!(!s.recovered);
         assert_eq!(s.recovery_time_s, None);
+        // Last scan 9.9 s, kidnap 3.0 s, hold 2 s: a recovery starting after 4.9 s cannot hold.
+        assert!((s.recovery_horizon_s - 4.9).abs() < 1e-9, "{s:?}");
         let s = score_kidnap(&trace(None), 3.0, &LocalizedCriterion::default());
         assert!(!s.recovered && s.detected);
     }
