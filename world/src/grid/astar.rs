@@ -5,6 +5,7 @@
 //! cutting (a diagonal step needs both orthogonal cells passable), ties broken by cell index
 //! so the same grid always yields the same path.
 
+use std::cell::RefCell;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::SQRT_2;
@@ -63,6 +64,55 @@ pub fn neighbours<'a>(
         })
 }
 
+/// One thread's reusable search state. Costs and parents are stamped with the search that
+/// wrote them, so a search touches only the cells it reaches: no grid-sized fill and no fresh
+/// grid-sized allocation per search (for the people's 0.1 m grid of the Apartment those were
+/// two 86 kB buffers, freshly mapped and page-faulted in for every plan). It holds no result
+/// state: answers do not depend on what ran before on the thread.
+#[derive(Default)]
+struct Scratch {
+    stamp: Vec<u32>,
+    g: Vec<f64>,
+    parent: Vec<usize>,
+    search: u32,
+    heap: BinaryHeap<Open>,
+}
+
+impl Scratch {
+    /// Starts a search over `n` cells.
+    fn begin(&mut self, n: usize) {
+        if self.stamp.len() < n {
+            self.stamp.resize(n, 0);
+            self.g.resize(n, f64::INFINITY);
+            self.parent.resize(n, usize::MAX);
+        }
+        self.search = self.search.wrapping_add(1);
+        if self.search == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.search = 1;
+        }
+        self.heap.clear();
+    }
+
+    fn g(&self, i: usize) -> f64 {
+        if self.stamp[i] == self.search {
+            self.g[i]
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    fn set(&mut self, i: usize, g: f64, parent: usize) {
+        self.stamp[i] = self.search;
+        self.g[i] = g;
+        self.parent[i] = parent;
+    }
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
+
 /// A shortest path from cell `start` to cell `goal` through cells where `passable(ix, iy)`
 /// holds, as cell indices including both ends; `None` when `goal` is unreachable. The start
 /// cell itself is not tested.
@@ -70,7 +120,8 @@ pub fn neighbours<'a>(
 /// The expansion is [`neighbours`]' (same moves, same order, same step lengths), written out
 /// with the popped cell's coordinates at hand: one integer division per expansion instead of
 /// one per heuristic evaluation, and each orthogonal neighbour's passability asked once for
-/// the diagonals too. The same grid gives the same path as the plain form.
+/// the diagonals too; the search state is a per-thread [`Scratch`]. The same grid gives the
+/// same path as the plain form (pinned by a test).
 pub fn astar(
     width: usize,
     height: usize,
@@ -87,37 +138,51 @@ pub fn astar(
         let (dx, dy) = ((x as f64 - tx).abs(), (y as f64 - ty).abs());
         dx.max(dy) + (SQRT_2 - 1.0) * dx.min(dy)
     };
-    let mut g = vec![f64::INFINITY; n];
-    let mut parent = vec![usize::MAX; n];
-    let mut heap = BinaryHeap::new();
-    g[start] = 0.0;
-    heap.push(Open {
+    SCRATCH.with(|scratch| {
+        let mut scratch = scratch.borrow_mut();
+        search(&mut scratch, width, height, &passable, start, goal, &h)
+    })
+}
+
+/// The search proper (see [`astar`]).
+fn search(
+    s: &mut Scratch,
+    width: usize,
+    height: usize,
+    passable: &impl Fn(usize, usize) -> bool,
+    start: usize,
+    goal: usize,
+    h: &impl Fn(usize, usize) -> f64,
+) -> Option<Vec<usize>> {
+    s.begin(width * height);
+    s.set(start, 0.0, usize::MAX);
+    s.heap.push(Open {
         f: h(start % width, start / width),
         idx: start,
     });
     let (w, hgt) = (width as i64, height as i64);
     let ok =
         |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < hgt && passable(x as usize, y as usize);
-    while let Some(Open { f, idx }) = heap.pop() {
+    while let Some(Open { f, idx }) = s.heap.pop() {
         if idx == goal {
             let mut path = vec![goal];
             let mut at = goal;
             while at != start {
-                at = parent[at];
+                at = s.parent[at];
                 path.push(at);
             }
             path.reverse();
             return Some(path);
         }
         let (ux, uy) = (idx % width, idx / width);
-        if f > g[idx] + h(ux, uy) + 1e-9 {
+        let base = s.g(idx);
+        if f > base + h(ux, uy) + 1e-9 {
             continue; // a stale heap entry
         }
         let (x, y) = (ux as i64, uy as i64);
         // Orthogonal neighbours first (MOVES[0..4]), then the diagonals, which need both of
         // their orthogonal cells passable (no corner cutting).
         let open = [ok(x + 1, y), ok(x - 1, y), ok(x, y + 1), ok(x, y - 1)];
-        let base = g[idx];
         for (k, &(dx, dy)) in MOVES.iter().enumerate() {
             let (mx, my) = (x + dx, y + dy);
             let fits = if k < 4 {
@@ -134,10 +199,9 @@ pub fn astar(
             let len = if k < 4 { 1.0 } else { SQRT_2 };
             let m = (my * w + mx) as usize;
             let cost = base + len;
-            if cost < g[m] {
-                g[m] = cost;
-                parent[m] = idx;
-                heap.push(Open {
+            if cost < s.g(m) {
+                s.set(m, cost, idx);
+                s.heap.push(Open {
                     f: cost + h(mx as usize, my as usize),
                     idx: m,
                 });
@@ -223,7 +287,9 @@ mod tests {
         None
     }
 
-    /// 300 seeded random grids (40 x 30, 0-45 % blocked, random ends): identical answers.
+    /// 300 seeded random grids (20-49 x 10-34 cells, sizes changing from search to search so
+    /// the reused scratch grows and is re-stamped; 0-45 % blocked, random ends): identical
+    /// answers.
     #[test]
     fn written_out_search_equals_the_plain_one() {
         let mut state = 0x2545_f491_4f6c_dd1du64;
@@ -233,9 +299,9 @@ mod tests {
             state ^= state << 17;
             state
         };
-        let (w, h) = (40, 30);
         let mut found = 0;
         for trial in 0..300u64 {
+            let (w, h) = (20 + (trial % 30) as usize, 10 + (trial % 25) as usize);
             let blocked_pct = trial % 46;
             let cells: Vec<bool> = (0..w * h).map(|_| next() % 100 >= blocked_pct).collect();
             let pass = |x: usize, y: usize| cells[y * w + x];

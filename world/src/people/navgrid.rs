@@ -144,10 +144,24 @@ impl NavGrid {
 
     /// Every cell where a disc of radius `r` fits, in row-major order.
     pub fn passable_cells(&self, r: f64) -> Vec<(usize, usize)> {
+        self.passable_iter(r).collect()
+    }
+
+    /// How many cells a disc of radius `r` fits in (`passable_cells(r).len()`, no list built).
+    pub fn passable_count(&self, r: f64) -> usize {
+        self.clearance.iter().filter(|&&c| c as f64 >= r).count()
+    }
+
+    /// The `k`-th cell of [`NavGrid::passable_cells`] without building the list.
+    pub fn nth_passable(&self, r: f64, k: usize) -> Option<(usize, usize)> {
+        self.passable_iter(r).nth(k)
+    }
+
+    /// Passable cells in row-major order, bottom row first.
+    fn passable_iter(&self, r: f64) -> impl Iterator<Item = (usize, usize)> + '_ {
         (0..self.height)
             .flat_map(|cy| (0..self.width).map(move |cx| (cx, cy)))
-            .filter(|&(cx, cy)| self.passable(cx, cy, r))
-            .collect()
+            .filter(move |&(cx, cy)| self.passable(cx, cy, r))
     }
 }
 
@@ -176,5 +190,25 @@ mod tests {
         // Inside a wall: zero.
         let (wx, wy) = g.cell(4.0, 7.0).unwrap();
         assert_eq!(g.clearance_at(wx, wy), 0.0);
+    }
+
+    #[test]
+    fn counting_and_indexing_passable_cells_match_the_list() {
+        let spec = MapSpec::apartment();
+        let g = NavGrid::build(&spec.static_obstacles(), &spec.extent(), 0.1);
+        for r in [0.0, 0.22, 0.37, 0.6, 5.0] {
+            let cells = g.passable_cells(r);
+            assert_eq!(g.passable_count(r), cells.len(), "r {r}");
+            for k in [
+                0,
+                1,
+                cells.len() / 3,
+                cells.len().saturating_sub(1),
+                cells.len(),
+            ] {
+                assert_eq!(g.nth_passable(r, k), cells.get(k).copied(), "r {r} k {k}");
+            }
+        }
+        assert!(g.passable_count(0.37) > 1000 && g.passable_count(5.0) == 0);
     }
 }

@@ -76,11 +76,14 @@ impl Person {
                 Some((p[0], p[1]))
             }
             Behaviour::RandomTour => {
-                let cells = nav.passable_cells(self.spec.radius + GOAL_MARGIN);
-                if cells.is_empty() {
+                // The same draw and cell as indexing passable_cells(r), without the list (a
+                // ~100 kB allocation per goal on the Apartment's grid).
+                let r = self.spec.radius + GOAL_MARGIN;
+                let count = nav.passable_count(r);
+                if count == 0 {
                     return None;
                 }
-                let (cx, cy) = cells[self.rng.random_range(0..cells.len())];
+                let (cx, cy) = nav.nth_passable(r, self.rng.random_range(0..count))?;
                 Some(nav.center(cx, cy))
             }
         }
