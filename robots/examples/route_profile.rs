@@ -86,12 +86,20 @@ fn main() {
     let wall = all.elapsed().as_secs_f64();
     let per_s = |d: Duration| d.as_secs_f64() * 1e3 / seconds;
     println!(
-        "{seconds} s simulated in {wall:.3} s = {:.0}x real time; follower {:?}, blocked {:.1} s, travelled {:?}",
+        "{seconds} s simulated in {wall:.3} s = {:.0}x real time; follower {:?}, blocked {:.1} s, {} back-offs, at {:?}",
         seconds / wall,
         driver.follower().state(),
         driver.follower().blocked_time(),
+        driver.follower().back_offs(),
         robot.true_pose(&world).unwrap()
     );
+    let at = robot.true_pose(&world).unwrap();
+    for p in world.people() {
+        let d = (p.x - at.x).hypot(p.y - at.y);
+        if d < 1.5 {
+            println!("  person at ({:.2}, {:.2}), {d:.2} m away", p.x, p.y);
+        }
+    }
     for (name, d) in ["driver", "pre_step", "world.step", "post_step", "scan"]
         .iter()
         .zip(t)
