@@ -94,6 +94,24 @@ fn main() {
         robot.true_pose(&world).unwrap()
     );
     let at = robot.true_pose(&world).unwrap();
+    if std::env::var("LB_DEBUG").is_ok() {
+        let free = robots::navigation::obstacle_ahead(&world, &robot, 2.0, 5).unwrap();
+        let path = driver.follower().path();
+        println!("  free ahead {free:.3} m; path {path:.2?}");
+        for k in 0..5 {
+            let reach = robot.model().footprint.reach();
+            let off = reach * (2.0 * k as f64 / 4.0 - 1.0);
+            let (s, c) = at.yaw.sin_cos();
+            let r = world.cast_ray(
+                at.x - s * off,
+                at.y + c * off,
+                at.yaw,
+                2.0 + reach,
+                Some(robot.body()),
+            );
+            println!("  ray {k}: offset {off:.3} -> {r:?}");
+        }
+    }
     for p in world.people() {
         let d = (p.x - at.x).hypot(p.y - at.y);
         if d < 1.5 {

@@ -188,8 +188,8 @@ fn follows_a_planned_route_from_the_living_room_into_room_b() {
 fn stops_for_a_closed_door_waits_a_bounded_time_backs_off_and_retries() {
     // The route into room B was planned with the door open; the door shuts: the robot must stop
     // short of it (stop distance 0.25 m from its footprint), wait max_blocked_wait (5 s), back
-    // off 0.3 m, come back and wait again: never touching the door, never waiting for good.
-    // When the door opens it drives on to the goal.
+    // off 0.3 m, stand 2 s, come back and wait again: never touching the door, never waiting
+    // for good. When the door opens it drives on to the goal.
     let mut world = World::apartment();
     let grid = world.rasterize(0.05, &[]).unwrap();
     let start = Pose2::new(6.0, 4.5, std::f64::consts::FRAC_PI_2);
@@ -206,16 +206,20 @@ fn stops_for_a_closed_door_waits_a_bounded_time_backs_off_and_retries() {
     .unwrap();
     let config = FollowerConfig::default();
     assert_eq!(
-        (config.max_blocked_wait, config.back_off_distance),
-        (5.0, 0.3)
+        (
+            config.max_blocked_wait,
+            config.back_off_distance,
+            config.back_off_pause
+        ),
+        (5.0, 0.3, 2.0)
     );
     let mut driver = Driver::new(path, config, 20.0).unwrap();
     let (mut closest_front, mut first_blocked, mut first_back_off) =
         (f64::NEG_INFINITY, None, None);
-    // (y when a back-off began, least y during it) for every back-off.
-    let mut back_offs: Vec<(f64, f64)> = Vec::new();
+    // (y when a back-off began, least y during it, its duration in s) for every back-off.
+    let mut back_offs: Vec<(f64, f64, f64)> = Vec::new();
     let mut previous = FollowerState::Following;
-    for _ in 0..(20.0 / world.dt()).round() as usize {
+    for _ in 0..(25.0 / world.dt()).round() as usize {
         let state = driver.update(&world, &mut robot).unwrap();
         robot.step(&mut world).unwrap();
         let p = robot.true_pose(&world).unwrap();
@@ -227,10 +231,11 @@ fn stops_for_a_closed_door_waits_a_bounded_time_backs_off_and_retries() {
         if state == FollowerState::BackingOff {
             if previous != FollowerState::BackingOff {
                 first_back_off.get_or_insert(world.time());
-                back_offs.push((p.y, p.y));
+                back_offs.push((p.y, p.y, 0.0));
             }
             let last = back_offs.last_mut().unwrap();
             last.1 = last.1.min(p.y);
+            last.2 += world.dt();
         }
         previous = state;
     }
@@ -245,13 +250,18 @@ fn stops_for_a_closed_door_waits_a_bounded_time_backs_off_and_retries() {
     // The first wait lasts max_blocked_wait (to the control period, 0.05 s).
     let waited = first_back_off.unwrap() - first_blocked.unwrap();
     assert!((waited - 5.0).abs() < 0.1, "waited {waited} s");
-    // At least two rounds in 20 s, each finished one reversing the full 0.3 m (nothing
-    // behind).
+    // At least two rounds in 25 s (wait 5 s, reverse ~2.3 s, stand 2 s, return ~1.5 s), each
+    // finished one reversing the full 0.3 m (nothing behind).
     assert!(back_offs.len() >= 2, "{back_offs:?}");
     assert_eq!(driver.follower().back_offs() as usize, back_offs.len());
     let finished = back_offs.len() - usize::from(previous == FollowerState::BackingOff);
-    for (from, least) in &back_offs[..finished] {
+    for (from, least, duration) in &back_offs[..finished] {
         assert!(from - least > 0.3 - 0.02, "backed off {} m", from - least);
+        // Reversing 0.3 m at 0.15 m/s (2 s plus the ramps), then standing 2 s.
+        assert!(
+            *duration > 4.0 && *duration < 5.0,
+            "back-off took {duration} s"
+        );
     }
     // The door opens: on to the goal.
     world.set_door("room_b", true).unwrap();
@@ -323,8 +333,20 @@ fn follower_waits_then_backs_off_and_a_wall_behind_ends_the_back_off() {
         (v[0] + 0.05).abs() < 1e-12 && (v[4] + 0.15).abs() < 1e-12,
         "{v:?}"
     );
-    // Something 0.2 m behind (inside the stop distance): the back-off ends at once, and the
-    // robot, still blocked ahead, waits again from zero.
+    // Something 0.2 m behind (inside the stop distance): the reversing ends at once; the
+    // robot stands for back_off_pause (2 s: 40 commands), then, still blocked ahead, waits
+    // again from zero.
+    let mut held = Vec::new();
+    for _ in 0..40 {
+        held.push(f.command_with_rear(pose, 0.1, 0.2, dt).v);
+        assert_eq!(f.state(), FollowerState::BackingOff);
+    }
+    // From -0.15 m/s back to a standstill at the speed-up limit (0.5 m/s^2: 0.025 m/s per
+    // command).
+    assert!(
+        (held[0] + 0.125).abs() < 1e-12 && held[39] == 0.0,
+        "{held:?}"
+    );
     f.command_with_rear(pose, 0.1, 0.2, dt);
     assert_eq!(f.state(), FollowerState::Blocked);
     assert_eq!(f.back_offs(), 1);

@@ -12,7 +12,8 @@
 //! Stopped by something ahead, it turns on the spot towards the goal point if the path bends
 //! away (a corner close to a wall), and otherwise waits for the way to clear, but at most
 //! `max_blocked_wait` seconds at a time: then it reverses `back_off_distance` (stopping early
-//! if something is within `stop_distance` behind) and tries again. The wait is bounded so a
+//! if something is within `stop_distance` behind), stands for `back_off_pause` and tries
+//! again. The wait is bounded so a
 //! robot face to face with a person who wants to pass, or pushed against by one, does not
 //! stand there for the rest of the run; the follower has no map, so it does not replan around
 //! a permanent obstruction (it keeps retrying, and reports how often it backed off).
@@ -52,6 +53,16 @@ pub struct Twist {
     pub omega: f64,
 }
 
+/// A back-off: reversing from `from` for `elapsed` seconds, then (`reversing` false) standing
+/// for `held` seconds.
+#[derive(Debug, Clone, Copy)]
+struct BackOff {
+    from: (f64, f64),
+    elapsed: f64,
+    reversing: bool,
+    held: f64,
+}
+
 /// Pure-pursuit route following (see the module docs).
 #[derive(Debug, Clone)]
 pub struct RouteFollower {
@@ -65,8 +76,8 @@ pub struct RouteFollower {
     blocked_time: f64,
     /// Time blocked since the robot last moved on (or backed off), s.
     waited: f64,
-    /// Where the current back-off started and how long it has lasted, s.
-    backing: Option<((f64, f64), f64)>,
+    /// The back-off under way, if any.
+    backing: Option<BackOff>,
     back_offs: u32,
 }
 
@@ -140,20 +151,31 @@ impl RouteFollower {
         dt: f64,
     ) -> Twist {
         let c = self.config.clone();
-        if let Some((from, elapsed)) = self.backing {
-            let moved = (pose.x - from.0).hypot(pose.y - from.1);
-            // The time bound ends a back-off that cannot make its distance (pushed, or wheels
-            // slipping): twice the nominal duration plus the time to reach the speed.
-            let limit = 2.0 * c.back_off_distance / c.back_off_speed
-                + c.back_off_speed / c.max_accel.min(c.max_decel);
-            if moved < c.back_off_distance && free_behind > c.stop_distance && elapsed < limit {
-                self.backing = Some((from, elapsed + dt));
+        if let Some(mut b) = self.backing {
+            if b.reversing {
+                let moved = (pose.x - b.from.0).hypot(pose.y - b.from.1);
+                // The time bound ends a back-off that cannot make its distance (pushed, or
+                // wheels slipping): twice the nominal duration plus the time to reach the speed.
+                let limit = 2.0 * c.back_off_distance / c.back_off_speed
+                    + c.back_off_speed / c.max_accel.min(c.max_decel);
+                if moved < c.back_off_distance && free_behind > c.stop_distance && b.elapsed < limit
+                {
+                    b.elapsed += dt;
+                    self.backing = Some(b);
+                    self.state = FollowerState::BackingOff;
+                    let back = Twist {
+                        v: -c.back_off_speed,
+                        omega: 0.0,
+                    };
+                    return self.ramp(back, dt);
+                }
+                b.reversing = false;
+            }
+            if b.held < c.back_off_pause {
+                b.held += dt;
+                self.backing = Some(b);
                 self.state = FollowerState::BackingOff;
-                let back = Twist {
-                    v: -c.back_off_speed,
-                    omega: 0.0,
-                };
-                return self.ramp(back, dt);
+                return self.ramp(Twist::default(), dt);
             }
             self.backing = None;
             self.state = FollowerState::Following;
@@ -205,7 +227,12 @@ impl RouteFollower {
             if self.waited >= c.max_blocked_wait {
                 self.waited = 0.0;
                 self.back_offs += 1;
-                self.backing = Some(((pose.x, pose.y), 0.0));
+                self.backing = Some(BackOff {
+                    from: (pose.x, pose.y),
+                    elapsed: 0.0,
+                    reversing: true,
+                    held: 0.0,
+                });
                 self.state = FollowerState::BackingOff;
                 return self.ramp(Twist::default(), dt);
             }

@@ -43,6 +43,9 @@ fn d_back_off_distance() -> f64 {
 fn d_back_off_speed() -> f64 {
     0.15
 }
+fn d_back_off_pause() -> f64 {
+    2.0
+}
 
 /// Follower parameters (m, m/s, m/s^2, rad/s, rad/s^2). Serde, all optional, unknown refused.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -91,6 +94,10 @@ pub struct FollowerConfig {
     /// Reversing speed, m/s (default 0.15).
     #[serde(default = "d_back_off_speed")]
     pub back_off_speed: f64,
+    /// How long the robot stands after reversing before it tries again, s (default 2: the
+    /// person it made room for gets time to pass instead of meeting it again at once).
+    #[serde(default = "d_back_off_pause")]
+    pub back_off_pause: f64,
 }
 
 impl Default for FollowerConfig {
@@ -109,6 +116,7 @@ impl Default for FollowerConfig {
             max_blocked_wait: d_max_blocked_wait(),
             back_off_distance: d_back_off_distance(),
             back_off_speed: d_back_off_speed(),
+            back_off_pause: d_back_off_pause(),
         }
     }
 }
@@ -139,6 +147,14 @@ impl FollowerConfig {
                 "stop_distance",
                 "a distance >= 0",
                 self.stop_distance,
+            ));
+        }
+        if !(self.back_off_pause.is_finite() && self.back_off_pause >= 0.0) {
+            return Err(RobotError::invalid(
+                SRC,
+                "back_off_pause",
+                "a duration >= 0",
+                self.back_off_pause,
             ));
         }
         if !(self.back_off_distance.is_finite() && self.back_off_distance >= 0.0) {
