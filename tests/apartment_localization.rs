@@ -1,6 +1,7 @@
 //! Issue 4's end-to-end properties in the simulated Apartment (not a synthetic map): MCL tracks
-//! a known start, plain MCL rarely recovers from a kidnap, and measurement-driven Augmented MCL
-//! usually does. Seeded (master seed 1), so the counts are exact for this code; the bounds
+//! a known start, plain MCL rarely recovers from a kidnap, measurement-driven Augmented MCL
+//! usually does, and Augmented MCL with uniform injection (Table 8.3 as written) recovers more
+//! often than plain MCL but, in this scenario, not usually (see the kidnap test for why). Seeded (master seed 1), so the counts are exact for this code; the bounds
 //! leave a margin around the counts measured when the test was written (stated per test).
 
 use scenarios::report::Summary;
@@ -46,10 +47,11 @@ fn mcl_tracks_a_known_start_in_the_apartment() {
     assert!(worst < 0.2, "worst position RMSE {worst} m");
 }
 
-/// The built-in kidnapped scenario (teleport >= 3 m at a seeded time in [15, 20] s), 12 seeds.
+/// The built-in kidnapped scenario (teleport >= 3 m at a seeded time in [15, 20] s), 50 seeds
+/// (about 10 s in the test profile; 12 seeds cannot tell 4/12 from 7/12).
 const KIDNAPPED: &str = r#"
 name: kidnapped
-trials: 12
+trials: 50
 duration_s: 45
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 route:
@@ -58,27 +60,53 @@ route:
 task: {type: kidnapped, kidnap_window_s: [15, 20], min_distance_m: 3.0}
 localizers:
   - {name: mcl, spec: {type: mcl, max_particles: 1000}}
+  - {name: amcl, spec: {type: amcl, max_particles: 2000, min_particles: 300}}
   - {name: amcl_from_sensor, spec: {type: amcl, max_particles: 2000, min_particles: 300, injector: from_sensor}}
 "#;
 
+/// Issue 4's "plain MCL rarely recovers from a kidnap while Augmented MCL usually does", and
+/// where uniform injection stands. Counts measured when written (50 seeds, master seed 1),
+/// printed by the test: see the asserts. Uniform Augmented MCL recovers far more often than
+/// MCL but not "usually" here: in about 27 of the 48 kidnapped runs the route follower stalls
+/// after the teleport (it keeps pursuing the old path; < 3 m driven in the remaining ~27 s), so
+/// the update gate (`update_min_d` 0.25 m) lets through only a handful of scans, and uniform
+/// injection is a lottery that needs tens of thousands of draws. Where the robot keeps driving,
+/// uniform Augmented MCL recovered 19 of 21 runs (requested of the runner's owner).
 #[test]
 fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
     let s = run_text(KIDNAPPED);
     let mcl = s.aggregate("kidnapped", "mcl").expect("mcl");
-    let amcl = s.aggregate("kidnapped", "amcl_from_sensor").expect("amcl");
-    // Measured when written (the suite's scorecard): mcl 3/12, amcl_from_sensor 11/12.
-    assert!(
-        mcl.success.successes <= 4,
-        "mcl recovered {:?}",
-        mcl.success
+    let uniform = s.aggregate("kidnapped", "amcl").expect("amcl");
+    let sensor = s
+        .aggregate("kidnapped", "amcl_from_sensor")
+        .expect("amcl_from_sensor");
+    let n = |a: &scenarios::report::Aggregate| a.success.successes;
+    eprintln!(
+        "kidnap recoveries of 50: mcl {}, amcl (uniform) {}, amcl_from_sensor {}",
+        n(mcl),
+        n(uniform),
+        n(sensor)
     );
+    // Measured when written: mcl 3/50, amcl 23/50, amcl_from_sensor 41/50.
+    assert!(n(mcl) <= 8, "mcl recovered {:?}", mcl.success);
     assert!(
-        amcl.success.successes >= 9,
-        "amcl recovered {:?}",
-        amcl.success
+        n(sensor) >= 35,
+        "amcl_from_sensor recovered {:?}",
+        sensor.success
+    );
+    // Uniform injection: a clear gain over no injection (the KLD-interleaved injection of
+    // localizers/src/pf/inject_resample.rs; the earlier design recovered 19/50 on this tree).
+    assert!(n(uniform) >= 17, "amcl recovered {:?}", uniform.success);
+    assert!(
+        n(uniform) >= n(mcl) + 12,
+        "amcl {} vs mcl {}",
+        n(uniform),
+        n(mcl)
     );
     // The detector fired after the kidnap in most runs; plain MCL has no detector at all.
-    let detected = amcl.detected.expect("detection rate");
-    assert!(detected.successes >= 9, "{detected:?}");
+    for a in [uniform, sensor] {
+        let detected = a.detected.expect("detection rate");
+        assert!(detected.successes >= 38, "{detected:?}");
+    }
     assert_eq!(mcl.detected.map_or(0, |d| d.successes), 0);
 }
