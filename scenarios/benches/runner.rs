@@ -40,6 +40,19 @@ fn options() -> RunOptions {
     }
 }
 
+/// This process's CPU time (user + system), seconds, from `/proc/self/stat` (Linux; clock
+/// ticks assumed 100 Hz, the kernel's USER_HZ); `None` elsewhere. CPU per wall second tells a
+/// missing 2-thread speed-up on a shared machine (the pool got one core's worth) from a
+/// serial runner (it would use one core's worth while idle cores wait).
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the `(comm)`: state is field 3, utime 14, stime 15.
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
 fn whole_run(p: &[Prepared]) -> usize {
     run(p, &options(), &Silent).unwrap().runs.len()
 }
@@ -94,17 +107,21 @@ fn bench_runner(c: &mut Criterion) {
     let mut walls = Vec::new();
     for threads in [1, 2] {
         let tp = pool(threads);
+        let cpu0 = cpu_seconds();
         let t0 = Instant::now();
         let n = tp.install(|| whole_run(&many));
         let wall = t0.elapsed().as_secs_f64();
+        let cpu = cpu_seconds().zip(cpu0).map(|(b, a)| b - a);
         assert_eq!(n, runs);
         walls.push(wall);
         eprintln!(
             "run {TRIALS} trials x {} localizers, {threads} thread(s): {wall:.2} s, \
-             {:.0} ms per (trial, localizer) run, {:.0} simulated s per wall s",
+             {:.0} ms per (trial, localizer) run, {:.0} simulated s per wall s, \
+             CPU s per wall s {}",
             sc.localizers().len(),
             wall * 1e3 / runs as f64,
-            f64::from(TRIALS) * SIM_SECONDS / wall
+            f64::from(TRIALS) * SIM_SECONDS / wall,
+            cpu.map_or("-".into(), |c| format!("{:.2}", c / wall))
         );
     }
     eprintln!("2-thread speed-up: {:.2}x", walls[0] / walls[1]);
