@@ -1,4 +1,5 @@
-//! Particle-filter speed: likelihood-field weighting (ns per particle-beam), low-variance
+//! Particle-filter speed: likelihood-field weighting (ns per particle-beam), the beam model
+//! beside it (ns per particle-beam, one grid ray cast per beam), low-variance
 //! resampling (ns per particle) and a whole update (propagate, weight, resample; ms per
 //! update) at M = 1000, 10 000 and 100 000 with 100 beams, single-threaded and with rayon.
 //!
@@ -19,7 +20,9 @@ use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use localizers::models::normal::sample_standard_normal;
-use localizers::models::{LikelihoodField, LikelihoodFieldParams, SensorModel};
+use localizers::models::{
+    BeamModel, BeamModelParams, LikelihoodField, LikelihoodFieldParams, SensorModel,
+};
 use localizers::pf::{
     ClusterParams, FilterConfig, FreeSpace, NoRecovery, ParticleFilter, dominant_cluster,
     low_variance_resample,
@@ -128,6 +131,46 @@ fn weighting(c: &mut Criterion) {
     g.finish();
 }
 
+/// The beam model (Table 6.1 mixture with DDA ray casting on the grid) on the same scan and
+/// clouds as `lf_weighting`, for the ns-per-particle-beam comparison. No 100 000 size: at a ray
+/// cast per beam one iteration would take about a second.
+fn beam_weighting(c: &mut Criterion) {
+    let map = pf_support::asymmetric_map(0.05);
+    let mount = pf_support::mount();
+    let truth = Pose2::new(5.5, 4.0, 0.3);
+    let params = BeamModelParams {
+        max_beams: BEAMS,
+        ..BeamModelParams::default()
+    };
+    let beam = BeamModel::new(Arc::new(map.clone()), mount, params).unwrap();
+    let scan = beam.prepare(&pf_support::synth_scan(
+        &map, &mount, &truth, 360, 0.0, None,
+    ));
+    assert_eq!(beam.used_beams(&scan), BEAMS);
+    let free = FreeSpace::new(&map).unwrap();
+    let mut g = c.benchmark_group("beam_weighting");
+    g.sample_size(10);
+    for &n in &SIZES[..2] {
+        let tracked = cloud(&truth, n, 1);
+        let mut rng = filter_rng(2);
+        let global: Vec<Pose2> = (0..n).map(|_| free.sample(&mut rng)).collect();
+        let mut out = vec![0.0; n];
+        g.throughput(Throughput::Elements((n * BEAMS) as u64));
+        for (label, poses) in [("tracked", &tracked), ("global", &global)] {
+            g.bench_with_input(
+                BenchmarkId::new(format!("1thread_{label}"), n),
+                &n,
+                |b, _| {
+                    b.iter_custom(|it| {
+                        cpu_time(it, || beam.log_likelihood_batch(&scan, poses, &mut out))
+                    })
+                },
+            );
+        }
+    }
+    g.finish();
+}
+
 fn resampling(c: &mut Criterion) {
     let mut g = c.benchmark_group("low_variance_resample");
     g.sample_size(20);
@@ -212,5 +255,12 @@ fn estimate(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, weighting, resampling, whole_update, estimate);
+criterion_group!(
+    benches,
+    weighting,
+    beam_weighting,
+    resampling,
+    whole_update,
+    estimate
+);
 criterion_main!(benches);
