@@ -5,6 +5,7 @@ pub mod evaluate;
 pub mod events;
 pub mod execute;
 pub mod partition;
+pub mod rejoin;
 pub mod result;
 pub mod seeding;
 pub mod simulate;

@@ -16,6 +16,7 @@ use robots::{DriveConfig, Robot, RobotModel, UrdfOptions};
 use world::people::{Behaviour, CrowdSpec as WorldCrowd, NavGrid, PersonId, PersonSpec};
 use world::{MapSpec, Pose2, World, WorldConfig};
 
+use super::rejoin::rejoin_route;
 use super::seeding::{mirrored_pairs, translated_pairs};
 use crate::log::{LogEvent, SensorLog, StartBelief, Tick};
 use crate::seed::derive_seed;
@@ -314,7 +315,8 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
         max_yaw_accel: (2.0 * s.route.max_omega_radps.value).max(3.0),
         ..robots::FollowerConfig::default()
     };
-    let mut driver = robots::Driver::new(path, follower_cfg, CONTROL_HZ)?;
+    let route = path.clone();
+    let mut driver = robots::Driver::new(path, follower_cfg.clone(), CONTROL_HZ)?;
 
     // The initial belief.
     let task = &s.task;
@@ -419,6 +421,13 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
                 ))
             })?;
             robot.teleport(&mut world, to)?;
+            // Keep driving: back to where the robot was heading, then the rest of the route
+            // (the old driver would pursue its old carrot from behind a wall and stall).
+            if let Some(rest) =
+                rejoin_route(&nav_now, &route, (from.x, from.y), (to.x, to.y), reach)
+            {
+                driver = robots::Driver::new(rest, follower_cfg.clone(), CONTROL_HZ)?;
+            }
             kidnap_t = Some(t);
             pending.push(LogEvent::Kidnap {
                 from: lpose(from),
