@@ -1,9 +1,13 @@
-//! Ray casting for the LiDAR. Static solids are found through a uniform grid built once in
-//! `World::new` ([`super::static_grid`]; they never move); closed doors, parentless colliders
-//! inserted later and every collider attached to a rigid body (people, robots) are tested
-//! directly at their CURRENT pose, so a door switched or a body teleported a moment ago is
-//! seen correctly without waiting for a physics step. Every test is parry's exact
-//! `Shape::cast_ray`; the grid and a bounding-circle check only skip shapes a ray cannot hit.
+//! Ray casting for the LiDAR. `World::scan` serves a whole scan at once by the edge sweep
+//! ([`super::sweep`]: each static edge facing the sensor against only the beams it spans, then
+//! each moving shape against only the beams its bounding circle spans; ranges within 1e-5 m of
+//! rapier's query). Single rays (`World::cast_ray`, [`RayCaster`]) and a scan from inside a
+//! static solid walk the uniform grid built once in `World::new` ([`super::static_grid`]; bit
+//! for bit rapier's query). Closed doors, parentless colliders inserted later and every
+//! collider attached to a rigid body (people, robots) are tested at their CURRENT pose, so a
+//! door switched or a body teleported a moment ago is seen correctly without waiting for a
+//! physics step. Moving shapes always get parry's exact `Shape::cast_ray`; the grid, the
+//! bearing intervals and a bounding-circle check only skip shapes a ray cannot hit.
 
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rapier2d::parry::shape::SharedShape;
@@ -13,6 +17,7 @@ use super::noise::measure;
 use super::scan::LaserScan;
 use super::spec::LidarSpec;
 use super::static_grid::Mailbox;
+use super::sweep::{Beams, beam_rays, movable_hits, static_hits};
 use crate::error::WorldError;
 use crate::geometry::Pose2;
 use crate::physics::{ColliderKind, World};
@@ -22,15 +27,15 @@ const CULL_MARGIN: f64 = 1e-3;
 
 /// A shape that is not in the static grid, posed for one scan, with its bounding circle
 /// (centre x, y and radius, metres) for a cheap per-ray rejection.
-struct Movable {
-    shape: SharedShape,
-    pose: Pose,
-    circle: (f64, f64, f64),
+pub(super) struct Movable {
+    pub(super) shape: SharedShape,
+    pub(super) pose: Pose,
+    pub(super) circle: (f64, f64, f64),
 }
 
 /// The shapes that are not in the static grid, posed for one scan.
-struct Movables {
-    shapes: Vec<Movable>,
+pub(super) struct Movables {
+    pub(super) shapes: Vec<Movable>,
 }
 
 impl Movables {
@@ -50,7 +55,7 @@ impl Movables {
 }
 
 impl World {
-    fn movables(&self, exclude: Option<RigidBodyHandle>) -> Movables {
+    pub(super) fn movables(&self, exclude: Option<RigidBodyHandle>) -> Movables {
         let mut m = Movables { shapes: Vec::new() };
         for d in &self.doors {
             if let Some(c) = self.physics.colliders.get(d.collider)
@@ -173,31 +178,36 @@ impl World {
             ));
         }
         let movables = self.movables(exclude);
-        let mut mailbox = Mailbox::new(&self.static_grid);
-        let origin = Vector::new(sensor_pose.x as f32, sensor_pose.y as f32);
-        let inc = spec.angle_increment();
-        let sign = if inverted { -1.0 } else { 1.0 };
-        // Beam directions by rotating the first one by the increment, beam after beam (the
-        // angle-addition formula), instead of a libm sin/cos per beam: each rotation adds a
-        // rounding of ~1e-16, so after 10^4 beams the direction is off by ~1e-12 rad, four
-        // orders below the f32 rounding (6e-8) the ray direction gets anyway.
-        let (mut s, mut c) = (sensor_pose.yaw + sign * spec.angle_min).sin_cos();
-        let (step_s, step_c) = (sign * inc).sin_cos();
-        let ranges = (0..spec.beams)
-            .map(|_| {
-                let ray = Ray::new(origin, Vector::new(c as f32, s as f32));
-                (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
-                let truth = self
-                    .first_hit(&movables, &mut mailbox, &ray, spec.range_max as f32)
-                    .map(|t| t as f64);
-                // A return exactly at range_max is "no return" (LaserScan: valid is < range_max).
-                let truth = truth.filter(|&r| r < spec.range_max);
+        let rays = beam_rays(sensor_pose, inverted, spec);
+        let beams = Beams::new(&rays, sensor_pose, inverted, spec);
+        // The whole-scan edge sweep ([`super::sweep`]); the per-beam grid walk only when the
+        // sweep cannot serve the pose (sensor inside a static solid).
+        let truths = match static_hits(&self.static_grid, &beams) {
+            Some(mut best) => {
+                movable_hits(&movables, &beams, &mut best);
+                best
+            }
+            None => {
+                let mut mailbox = Mailbox::new(&self.static_grid);
+                rays.iter()
+                    .map(|ray| {
+                        self.first_hit(&movables, &mut mailbox, ray, spec.range_max as f32)
+                            .map_or(spec.range_max, |t| t as f64)
+                    })
+                    .collect()
+            }
+        };
+        let ranges = truths
+            .into_iter()
+            .map(|t| {
+                // A return at or beyond range_max is "no return" (LaserScan: valid is < range_max).
+                let truth = Some(t).filter(|&r| r < spec.range_max);
                 measure(truth, &spec.noise, spec.range_min, spec.range_max, rng)
             })
             .collect();
         Ok(LaserScan {
             angle_min: spec.angle_min,
-            angle_increment: inc,
+            angle_increment: spec.angle_increment(),
             range_min: spec.range_min,
             range_max: spec.range_max,
             ranges,

@@ -6,6 +6,7 @@ mod noise;
 mod scan;
 mod spec;
 mod static_grid;
+mod sweep;
 
 pub use cast::RayCaster;
 pub use noise::gaussian;

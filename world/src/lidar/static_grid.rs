@@ -22,6 +22,10 @@ const MAX_CELLS_PER_AXIS: usize = 1024;
 /// Static cuboids binned on a uniform grid.
 pub(crate) struct StaticGrid {
     solids: Vec<(Cuboid, Pose)>,
+    /// The corners of every cuboid in `solids`, world frame, counter-clockwise (for the
+    /// LiDAR's edge sweep, [`super::sweep`]); f64 of the f32 pose and half extents, so an
+    /// axis-aligned box's corners are exactly the box parry casts against.
+    corners: Vec<[(f64, f64); 4]>,
     /// Solids that are not cuboids (none in maps the world builds): always tested.
     others: Vec<(SharedShape, Pose)>,
     min: (f64, f64),
@@ -53,6 +57,7 @@ impl StaticGrid {
     /// Bins the colliders `handles` of `colliders` (the map's static solids).
     pub(crate) fn build(colliders: &ColliderSet, handles: &[ColliderHandle]) -> Self {
         let mut solids = Vec::new();
+        let mut corners = Vec::new();
         let mut others = Vec::new();
         let mut boxes = Vec::new();
         for h in handles {
@@ -66,7 +71,14 @@ impl StaticGrid {
                         a.maxs.x as f64 + PAD,
                         a.maxs.y as f64 + PAD,
                     ));
-                    solids.push((*cub, *c.position()));
+                    let pose = *c.position();
+                    let (h, r, t) = (cub.half_extents, pose.rotation, pose.translation);
+                    let (cs, sn) = (r.cos() as f64, r.sin() as f64);
+                    let (hx, hy) = (h.x as f64, h.y as f64);
+                    corners.push([(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)].map(|(x, y)| {
+                        (cs * x - sn * y + t.x as f64, sn * x + cs * y + t.y as f64)
+                    }));
+                    solids.push((*cub, pose));
                 }
                 None => others.push((c.shared_shape().clone(), *c.position())),
             }
@@ -115,6 +127,7 @@ impl StaticGrid {
         }
         StaticGrid {
             solids,
+            corners,
             others,
             min: (x0, y0),
             cell,
@@ -123,6 +136,16 @@ impl StaticGrid {
             start,
             items,
         }
+    }
+
+    /// The counter-clockwise world-frame corners of every static cuboid.
+    pub(crate) fn corners(&self) -> &[[(f64, f64); 4]] {
+        &self.corners
+    }
+
+    /// True when some static solid is not a cuboid (then only the grid walk handles it).
+    pub(crate) fn has_others(&self) -> bool {
+        !self.others.is_empty()
     }
 
     /// Number of solids binned.

@@ -1,0 +1,310 @@
+//! The whole-scan edge sweep: instead of walking every beam through the static grid, every
+//! static edge that faces the sensor is intersected with exactly the beams whose bearings it
+//! spans, keeping the nearest hit per beam (a scan-line rasterization of the map's edges in
+//! polar coordinates about the sensor). Then every moving shape (closed door, person, robot)
+//! is tested, with parry's own `Shape::cast_ray`, against only the beams its bounding circle
+//! spans. Per beam the result is the same first hit as the per-ray query: the first hit on a
+//! convex solid seen from outside is where the ray crosses one of its edges that face the
+//! sensor (back faces are exit points, farther away), so only facing edges matter.
+//!
+//! Agreement with rapier's query: the edge hits are computed in f64 from the very f32 ray
+//! (origin and direction) that parry casts and from the box's exact corners, so they differ
+//! from parry's f32 slab test only by parry's own rounding, ~1e-6 m at 10 m: the ranges agree
+//! to 1e-5 m (pinned by `sweep_scan_matches_rapier_query` over seeded poses), no longer bit
+//! for bit. The bearing intervals are only a filter, widened by one beam (plus the f32
+//! rounding of the direction) on each side, and every candidate gets the exact test.
+
+use rapier2d::prelude::*;
+
+use super::cast::Movables;
+use super::spec::LidarSpec;
+use super::static_grid::StaticGrid;
+use crate::geometry::Pose2;
+
+/// The rays of a scan from `sensor_pose` (see `World::scan`), beam by beam: f32 origin, unit
+/// direction. Directions come from rotating the first one by the increment, beam after beam
+/// (the angle-addition formula), instead of a libm sin/cos per beam: each rotation adds a
+/// rounding of ~1e-16, so after 10^4 beams the direction is off by ~1e-12 rad, four orders
+/// below the f32 rounding (6e-8) the ray direction gets anyway.
+pub(super) fn beam_rays(sensor_pose: Pose2, inverted: bool, spec: &LidarSpec) -> Vec<Ray> {
+    let origin = Vector::new(sensor_pose.x as f32, sensor_pose.y as f32);
+    let sign = if inverted { -1.0 } else { 1.0 };
+    let (mut s, mut c) = (sensor_pose.yaw + sign * spec.angle_min).sin_cos();
+    let (step_s, step_c) = (sign * spec.angle_increment()).sin_cos();
+    (0..spec.beams)
+        .map(|_| {
+            let ray = Ray::new(origin, Vector::new(c as f32, s as f32));
+            (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
+            ray
+        })
+        .collect()
+}
+
+/// One scan's beams, as the sweep needs them.
+pub(super) struct Beams<'a> {
+    /// The rays parry casts, beam by beam (f32 origin and unit direction).
+    pub rays: &'a [Ray],
+    /// World heading of beam 0, radians.
+    pub heading0: f64,
+    /// Signed heading step from one beam to the next, radians (negative when inverted).
+    pub step: f64,
+    /// Maximum range, metres: only hits nearer than this count.
+    pub range_max: f64,
+}
+
+impl<'a> Beams<'a> {
+    /// The beams `rays` (from [`beam_rays`]) of a scan from `sensor_pose`.
+    pub fn new(rays: &'a [Ray], sensor_pose: Pose2, inverted: bool, spec: &LidarSpec) -> Self {
+        let sign = if inverted { -1.0 } else { 1.0 };
+        Beams {
+            rays,
+            heading0: sensor_pose.yaw + sign * spec.angle_min,
+            step: sign * spec.angle_increment(),
+            range_max: spec.range_max,
+        }
+    }
+
+    /// Calls `f(i)` for every beam `i` whose bearing may lie within `[lo, hi]` (world headings
+    /// in beam units, `lo <= hi`, `hi - lo` below one turn), every turn's copy included.
+    fn each_in(&self, lo: f64, hi: f64, mut f: impl FnMut(usize)) {
+        let n = self.rays.len();
+        let period = std::f64::consts::TAU / self.step.abs();
+        // Direction rounding (f32, ~6e-8 rad) in beam units, plus one whole beam.
+        let pad = 1.0 + 1e-6 / self.step.abs();
+        let base = lo.rem_euclid(period) - lo;
+        let (lo, hi) = (lo + base - pad, hi + base + pad);
+        let mut m = -1.0;
+        while lo + m * period <= n as f64 {
+            let a = (lo + m * period).ceil().max(0.0);
+            let b = (hi + m * period).floor().min(n as f64 - 1.0);
+            if a <= b {
+                (a as usize..=b as usize).for_each(&mut f);
+            }
+            m += 1.0;
+        }
+    }
+
+    /// The bearing of world point `(x, y)` from `o`, in beam units (beam `i` is at `i`).
+    fn beam_of(&self, o: (f64, f64), x: f64, y: f64) -> f64 {
+        ((y - o.1).atan2(x - o.0) - self.heading0) / self.step
+    }
+}
+
+/// The nearest static hit per beam, `range_max` where there is none; `None` when the sweep
+/// cannot serve this scan (the sensor inside or on a static solid, or a non-cuboid static
+/// shape) and the per-beam grid walk must.
+pub(super) fn static_hits(grid: &StaticGrid, beams: &Beams) -> Option<Vec<f64>> {
+    if grid.has_others() {
+        return None;
+    }
+    let Some(first) = beams.rays.first() else {
+        return Some(Vec::new());
+    };
+    let o = (first.origin.x as f64, first.origin.y as f64);
+    let dirs: Vec<(f64, f64)> = beams
+        .rays
+        .iter()
+        .map(|r| (r.dir.x as f64, r.dir.y as f64))
+        .collect();
+    let mut best = vec![beams.range_max; dirs.len()];
+    for poly in grid.corners() {
+        // Distance from the sensor to the solid's bounding box: beyond range_max, no beam
+        // reaches it.
+        let (mut x0, mut y0, mut x1, mut y1) = (poly[0].0, poly[0].1, poly[0].0, poly[0].1);
+        for &(x, y) in &poly[1..] {
+            (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+        }
+        let gx = (x0 - o.0).max(o.0 - x1).max(0.0);
+        let gy = (y0 - o.1).max(o.1 - y1).max(0.0);
+        if gx * gx + gy * gy >= beams.range_max * beams.range_max {
+            continue;
+        }
+        let mut facing_any = false;
+        for k in 0..4 {
+            let (p, q) = (poly[k], poly[(k + 1) % 4]);
+            let (ex, ey) = (q.0 - p.0, q.1 - p.1);
+            // Outward normal of a counter-clockwise polygon's edge is (ey, -ex).
+            let (wx, wy) = (p.0 - o.0, p.1 - o.1);
+            if -(wx * ey - wy * ex) <= 0.0 {
+                continue; // back face, or the sensor on its line
+            }
+            facing_any = true;
+            let bp = beams.beam_of(o, p.0, p.1);
+            let bq = beams.beam_of(o, q.0, q.1);
+            let period = std::f64::consts::TAU / beams.step.abs();
+            // A facing edge spans less than half a turn: take the short way from p to q.
+            let span = (bq - bp + 0.5 * period).rem_euclid(period) - 0.5 * period;
+            let (lo, hi) = if span < 0.0 {
+                (bp + span, bp)
+            } else {
+                (bp, bp + span)
+            };
+            beams.each_in(lo, hi, |i| {
+                let (dx, dy) = dirs[i];
+                let denom = dx * ey - dy * ex;
+                if denom == 0.0 {
+                    return;
+                }
+                let t = (wx * ey - wy * ex) / denom;
+                let s = (wx * dy - wy * dx) / denom;
+                if (0.0..=1.0).contains(&s) && t >= 0.0 && t < best[i] {
+                    best[i] = t;
+                }
+            });
+        }
+        if !facing_any {
+            return None; // inside or on the boundary of this solid
+        }
+    }
+    Some(best)
+}
+
+/// Lowers `best` (per beam, metres) to the nearest hit on any moving shape, each tested only
+/// on the beams its bounding circle spans.
+pub(super) fn movable_hits(movables: &Movables, beams: &Beams, best: &mut [f64]) {
+    let Some(first) = beams.rays.first() else {
+        return;
+    };
+    let o = (first.origin.x as f64, first.origin.y as f64);
+    for m in &movables.shapes {
+        let (cx, cy, r) = m.circle;
+        let d = (cx - o.0).hypot(cy - o.1);
+        if d - r >= beams.range_max {
+            continue;
+        }
+        let n = best.len();
+        let mut test = |i: usize| {
+            let limit = best[i] as f32;
+            if let Some(t) = m.shape.cast_ray(&m.pose, &beams.rays[i], limit, true)
+                && (t as f64) < best[i]
+            {
+                best[i] = t as f64;
+            }
+        };
+        if d <= r {
+            (0..n).for_each(&mut test);
+            continue;
+        }
+        let mid = beams.beam_of(o, cx, cy);
+        let half = (r / d).asin() / beams.step.abs();
+        beams.each_in(mid - half, mid + half, &mut test);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{RngExt, SeedableRng};
+    use rand_xoshiro::Xoshiro256PlusPlus;
+    use rapier2d::prelude::*;
+
+    use super::{Beams, beam_rays, movable_hits, static_hits};
+    use crate::geometry::Pose2;
+    use crate::lidar::{LidarNoise, LidarSpec};
+    use crate::people::CrowdSpec;
+    use crate::physics::World;
+
+    /// Tolerance of the sweep against rapier's query, metres: parry's f32 slab test rounds the
+    /// hit by ~1e-6 m at map scale; the sweep's f64 edge hit on the same ray does not.
+    const TOL: f64 = 1e-5;
+
+    /// 300 seeded scans (360 or 1000 beams, random fields of view, a third inverted, range
+    /// 3-15 m) from poses inside and outside the Apartment, with 10 people walking and room B's
+    /// door closed half the time: every beam of the sweep equals rapier's broad-phase query
+    /// over all enabled colliders (same f32 ray) to within `TOL`, hit for hit (108 000+ rays).
+    #[test]
+    fn sweep_scan_matches_rapier_query() {
+        let mut w = World::apartment();
+        w.add_crowd(&CrowdSpec {
+            count: 10,
+            radius: 0.22,
+            speed: 1.0,
+            pause: [0.5, 3.0],
+            keep_clear: vec![],
+        })
+        .unwrap();
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(21);
+        let (mut hits, mut rays_total, mut people_hits, mut worst) = (0, 0, 0, 0.0f64);
+        for k in 0..300 {
+            if k % 10 == 0 {
+                w.set_door("room_b", k % 20 == 0).unwrap();
+                for _ in 0..25 {
+                    w.step();
+                }
+            }
+            let pose = Pose2::new(
+                rng.random_range(-1.0..13.0),
+                rng.random_range(-1.0..10.0),
+                rng.random_range(-3.2..3.2),
+            );
+            let fov: f64 = rng.random_range(0.5..1.0) * std::f64::consts::TAU;
+            let spec = LidarSpec {
+                beams: if k % 4 == 0 { 1000 } else { 360 },
+                angle_min: -0.5 * fov,
+                angle_max: 0.5 * fov,
+                range_max: rng.random_range(3.0..15.0),
+                noise: LidarNoise::off(),
+                ..LidarSpec::default()
+            };
+            let inverted = k % 3 == 0;
+            let rays = beam_rays(pose, inverted, &spec);
+            let beams = Beams::new(&rays, pose, inverted, &spec);
+            let Some(mut best) = static_hits(&w.static_grid, &beams) else {
+                continue; // inside a solid: the per-beam walk serves it (tested elsewhere)
+            };
+            movable_hits(&w.movables(None), &beams, &mut best);
+            let filter = QueryFilter::default();
+            for (i, ray) in rays.iter().enumerate() {
+                let want = w
+                    .physics
+                    .cast_ray(ray, spec.range_max as f32, true, filter)
+                    .map(|(h, t)| (w.physics.colliders[h].parent().is_some(), t as f64))
+                    .filter(|&(_, t)| t < spec.range_max);
+                let got = Some(best[i]).filter(|&t| t < spec.range_max);
+                match (got, want) {
+                    (None, None) => {}
+                    (Some(g), Some((person, t))) => {
+                        assert!((g - t).abs() <= TOL, "scan {k} beam {i}: {g} vs {t}");
+                        worst = worst.max((g - t).abs());
+                        hits += 1;
+                        people_hits += usize::from(person);
+                    }
+                    _ => panic!("scan {k} beam {i} from {pose:?}: {got:?} vs {want:?}"),
+                }
+                rays_total += 1;
+            }
+        }
+        println!("{rays_total} rays, {hits} hits ({people_hits} on people), worst {worst:e} m");
+        assert!(rays_total > 100_000, "{rays_total}");
+        assert!(
+            hits > rays_total / 2 && people_hits > 500,
+            "{hits} {people_hits}"
+        );
+    }
+
+    /// From inside a wall (the Apartment's south wall spans y in [-0.05, 0.05]) the sweep
+    /// declines and the per-beam walk answers: parry's solid cast reports 0 for every beam, as
+    /// rapier's query does.
+    #[test]
+    fn scan_from_inside_a_wall_reads_zero_everywhere() {
+        let w = World::apartment();
+        let pose = Pose2::new(5.0, 0.0, 0.3);
+        let spec = LidarSpec::default();
+        let rays = beam_rays(pose, false, &spec);
+        assert!(static_hits(&w.static_grid, &Beams::new(&rays, pose, false, &spec)).is_none());
+        let scan = w
+            .scan(
+                pose,
+                false,
+                &spec,
+                None,
+                &mut Xoshiro256PlusPlus::seed_from_u64(1),
+            )
+            .unwrap();
+        assert_eq!(scan.ranges.len(), spec.beams);
+        assert!(
+            scan.ranges.iter().all(|&r| r == 0.0),
+            "{:?}",
+            &scan.ranges[..8]
+        );
+    }
+}
