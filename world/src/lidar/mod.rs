@@ -7,6 +7,7 @@ mod scan;
 mod spec;
 mod static_grid;
 mod sweep;
+mod ziggurat;
 
 pub use cast::RayCaster;
 pub use noise::gaussian;

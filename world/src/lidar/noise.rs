@@ -1,11 +1,14 @@
 //! Applying the noise model to a true range. Deterministic given the RNG state: every beam
-//! draws exactly three numbers, whichever branch it takes, so switching one noise part on or
-//! off does not shift the random stream of the others.
+//! draws exactly three 64-bit words, whichever branch it takes, so switching one noise part on
+//! or off does not shift the random stream of the others. The range noise is a standard
+//! normal by the ziggurat ([`super::ziggurat`], two of the three words), ~5 ns against
+//! Box-Muller's ln + cos ~30 ns; [`gaussian`] (used outside the LiDAR) stays Box-Muller.
 
-use rand::RngExt;
+use rand::{Rng, RngExt};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::spec::LidarNoise;
+use super::ziggurat::normal;
 
 /// A standard normal sample by the Box-Muller transform (portable: no platform-dependent
 /// library; two uniforms in, one normal out).
@@ -41,9 +44,9 @@ pub(crate) fn measure(
         return truth.map_or(f32::INFINITY, |r| r as f32);
     }
     let u: f64 = rng.random::<f64>();
-    // The normal's uniforms are drawn on every beam (the stream never depends on the branch),
-    // but its ln and cos (~40 ns) are only evaluated for a beam that reports its hit.
-    let (u1, u2) = box_muller_uniforms(rng);
+    // The normal's two words are drawn on every beam (the stream never depends on the
+    // branch), but the ziggurat only runs for a beam that reports its hit.
+    let (first, seed) = (rng.next_u64(), rng.next_u64());
     if u < noise.p_max {
         return f32::INFINITY;
     }
@@ -55,12 +58,42 @@ pub(crate) fn measure(
     match truth {
         None => f32::INFINITY,
         Some(r) => {
-            let m = (r + noise.sigma_hit * box_muller(u1, u2)).max(0.0);
+            let m = (r + noise.sigma_hit * normal(first, seed)).max(0.0);
             if m >= range_max {
                 f32::INFINITY
             } else {
                 m as f32
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::{Rng, SeedableRng};
+    use rand_xoshiro::Xoshiro256PlusPlus;
+
+    use super::measure;
+    use crate::lidar::LidarNoise;
+
+    /// Whichever branch a beam takes (dropout, random reading, hit, no hit), it consumes
+    /// exactly three words of the stream: 3 000 beams leave the RNG where 9 000 draws do.
+    #[test]
+    fn every_beam_draws_three_words() {
+        let noise = LidarNoise {
+            sigma_hit: 0.05,
+            p_rand: 0.2,
+            p_max: 0.2,
+        };
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
+        let mut twin = rng.clone();
+        for k in 0..3_000 {
+            let truth = (k % 3 != 0).then_some(4.0);
+            measure(truth, &noise, 0.1, 12.0, &mut rng);
+        }
+        for _ in 0..9_000 {
+            twin.next_u64();
+        }
+        assert_eq!(rng.next_u64(), twin.next_u64());
     }
 }
