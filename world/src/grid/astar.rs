@@ -6,22 +6,29 @@
 //! so the same grid always yields the same path.
 
 use std::cell::RefCell;
+#[cfg(test)]
 use std::cmp::Ordering;
+use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::f64::consts::SQRT_2;
 
+/// An open-list entry of the plain search (kept in the tests as the reference).
+#[cfg(test)]
 #[derive(Clone, Copy, PartialEq)]
 struct Open {
     f: f64,
     idx: usize,
 }
+#[cfg(test)]
 impl Eq for Open {}
+#[cfg(test)]
 impl Ord for Open {
     fn cmp(&self, o: &Self) -> Ordering {
         // BinaryHeap is a max-heap: reverse for the smallest f, then the smallest index.
         o.f.total_cmp(&self.f).then_with(|| o.idx.cmp(&self.idx))
     }
 }
+#[cfg(test)]
 impl PartialOrd for Open {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
@@ -75,7 +82,21 @@ struct Scratch {
     g: Vec<f64>,
     parent: Vec<usize>,
     search: u32,
-    heap: BinaryHeap<Open>,
+    heap: BinaryHeap<Reverse<u128>>,
+}
+
+/// The open-list key of `(f, idx)`: f's bits above the index. For f >= 0 (costs and the
+/// heuristic never go negative) the IEEE bits order as the numbers do, so the u128 order is
+/// exactly "smallest f, then smallest index" (the plain search's `Open` order, kept in the tests) at the price
+/// of one integer compare.
+fn key(f: f64, idx: usize) -> Reverse<u128> {
+    debug_assert!(f >= 0.0);
+    Reverse(((f.to_bits() as u128) << 64) | idx as u128)
+}
+
+/// `(f, idx)` of a [`key`].
+fn unkey(k: Reverse<u128>) -> (f64, usize) {
+    (f64::from_bits((k.0 >> 64) as u64), k.0 as u64 as usize)
 }
 
 impl Scratch {
@@ -156,14 +177,12 @@ fn search(
 ) -> Option<Vec<usize>> {
     s.begin(width * height);
     s.set(start, 0.0, usize::MAX);
-    s.heap.push(Open {
-        f: h(start % width, start / width),
-        idx: start,
-    });
+    s.heap.push(key(h(start % width, start / width), start));
     let (w, hgt) = (width as i64, height as i64);
     let ok =
         |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < hgt && passable(x as usize, y as usize);
-    while let Some(Open { f, idx }) = s.heap.pop() {
+    while let Some(k) = s.heap.pop() {
+        let (f, idx) = unkey(k);
         if idx == goal {
             let mut path = vec![goal];
             let mut at = goal;
@@ -201,10 +220,7 @@ fn search(
             let cost = base + len;
             if cost < s.g(m) {
                 s.set(m, cost, idx);
-                s.heap.push(Open {
-                    f: cost + h(mx as usize, my as usize),
-                    idx: m,
-                });
+                s.heap.push(key(cost + h(mx as usize, my as usize), m));
             }
         }
     }

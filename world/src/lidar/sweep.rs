@@ -139,16 +139,19 @@ pub(super) fn static_hits(grid: &StaticGrid, beams: &Beams) -> Option<Vec<f64>> 
             } else {
                 (bp, bp + span)
             };
+            // t = c / denom and s = s_num / denom; on a facing edge c < 0, so a hit ahead
+            // (t >= 0) needs denom < 0, and then s in [0, 1] is s_num in [denom, 0]: the
+            // candidate is rejected without a division, and a hit costs one.
+            let c = wx * ey - wy * ex;
             beams.each_in(lo, hi, |i| {
                 let (dx, dy) = dirs[i];
                 let denom = dx * ey - dy * ex;
-                if denom == 0.0 {
-                    return;
-                }
-                let t = (wx * ey - wy * ex) / denom;
-                let s = (wx * dy - wy * dx) / denom;
-                if (0.0..=1.0).contains(&s) && t >= 0.0 && t < best[i] {
-                    best[i] = t;
+                let s_num = wx * dy - wy * dx;
+                if denom < 0.0 && s_num <= 0.0 && s_num >= denom {
+                    let t = c / denom;
+                    if t < best[i] {
+                        best[i] = t;
+                    }
                 }
             });
         }
