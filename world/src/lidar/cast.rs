@@ -40,12 +40,28 @@ pub(super) struct Movables {
 
 impl Movables {
     fn push(&mut self, shape: SharedShape, pose: Pose) {
-        let a = shape.compute_aabb(&pose);
-        let (cx, cy) = (
-            0.5 * (a.mins.x as f64 + a.maxs.x as f64),
-            0.5 * (a.mins.y as f64 + a.maxs.y as f64),
-        );
-        let r = 0.5 * (a.maxs.x as f64 - a.mins.x as f64).hypot(a.maxs.y as f64 - a.mins.y as f64);
+        // A ball (every person) is its own bounding circle; anything else gets its box's
+        // circumcircle. (Squares and sqrt rather than libm `hypot`: the margin dwarfs the
+        // rounding.)
+        let (cx, cy, r) = match shape.as_ball() {
+            Some(b) => (
+                pose.translation.x as f64,
+                pose.translation.y as f64,
+                b.radius as f64,
+            ),
+            None => {
+                let a = shape.compute_aabb(&pose);
+                let (w, h) = (
+                    a.maxs.x as f64 - a.mins.x as f64,
+                    a.maxs.y as f64 - a.mins.y as f64,
+                );
+                (
+                    0.5 * (a.mins.x as f64 + a.maxs.x as f64),
+                    0.5 * (a.mins.y as f64 + a.maxs.y as f64),
+                    0.5 * (w * w + h * h).sqrt(),
+                )
+            }
+        };
         self.shapes.push(Movable {
             shape,
             pose,
