@@ -58,6 +58,7 @@ fn main() {
     let steps = (seconds / world.dt()).round() as usize;
     let scan_every = (1.0 / (lidar.rate_hz * world.dt())).round() as usize;
     let mut t = [Duration::ZERO; 5];
+    let cpu0 = thread_cpu_ns();
     let all = Instant::now();
     for k in 0..steps {
         let t0 = Instant::now();
@@ -84,6 +85,13 @@ fn main() {
         }
     }
     let wall = all.elapsed().as_secs_f64();
+    if let (Some(a), Some(b)) = (cpu0, thread_cpu_ns()) {
+        let cpu = (b - a) as f64 * 1e-9;
+        println!(
+            "simulation loop CPU time {cpu:.4} s = {:.0}x real time per core (setup excluded)",
+            seconds / cpu
+        );
+    }
     let per_s = |d: Duration| d.as_secs_f64() * 1e3 / seconds;
     println!(
         "{seconds} s simulated in {wall:.3} s = {:.0}x real time; follower {:?}, blocked {:.1} s, {} back-offs, at {:?}",
@@ -131,4 +139,16 @@ fn env_or(name: &str, default: f64) -> f64 {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(default)
+}
+
+/// This thread's CPU time so far, nanoseconds (Linux `/proc/thread-self/schedstat`, first
+/// field); `None` where that file does not exist. Unlike the wall clock it does not count the
+/// time the other engineers' builds hold the core.
+fn thread_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
 }

@@ -69,8 +69,9 @@ impl<'a> Beams<'a> {
     fn each_in(&self, lo: f64, hi: f64, mut f: impl FnMut(usize)) {
         let n = self.rays.len();
         let period = std::f64::consts::TAU / self.step.abs();
-        // Direction rounding (f32, ~6e-8 rad) in beam units, plus one whole beam.
-        let pad = 1.0 + 1e-6 / self.step.abs();
+        // Direction rounding (f32, ~6e-8 rad) and the bearing approximation's error, in beam
+        // units, plus one whole beam.
+        let pad = 1.0 + (1e-6 + FAST_ATAN2_ERROR) / self.step.abs();
         let base = lo.rem_euclid(period) - lo;
         let (lo, hi) = (lo + base - pad, hi + base + pad);
         let mut m = -1.0;
@@ -86,8 +87,32 @@ impl<'a> Beams<'a> {
 
     /// The bearing of world point `(x, y)` from `o`, in beam units (beam `i` is at `i`).
     fn beam_of(&self, o: (f64, f64), x: f64, y: f64) -> f64 {
-        ((y - o.1).atan2(x - o.0) - self.heading0) / self.step
+        (fast_atan2(y - o.1, x - o.0) - self.heading0) / self.step
     }
+}
+
+/// Bound on `|fast_atan2(y, x) - y.atan2(x)|`, radians (the approximation's maximum error is
+/// ~1e-3 rad; pinned by a test over a million directions).
+const FAST_ATAN2_ERROR: f64 = 2e-3;
+
+/// `atan2(y, x)` to within [`FAST_ATAN2_ERROR`]: one division and a cubic (the rational
+/// approximation `atan z ~ pi/4 z - z (z - 1)(0.2447 + 0.0663 z)` on [0, 1], Rajan et al.
+/// 2006, "Efficient approximations for the arctangent function") instead of libm's ~30 ns.
+/// The bearings only choose which beams to test (widened by the error), never a range.
+fn fast_atan2(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax == 0.0 && ay == 0.0 {
+        return 0.0;
+    }
+    let atan01 = |z: f64| FRAC_PI_4 * z - z * (z - 1.0) * (0.2447 + 0.0663 * z);
+    let a = if ax >= ay {
+        atan01(ay / ax)
+    } else {
+        FRAC_PI_2 - atan01(ax / ay)
+    };
+    let a = if x < 0.0 { PI - a } else { a };
+    if y < 0.0 { -a } else { a }
 }
 
 /// The nearest static hit per beam, `range_max` where there is none; `None` when the sweep
@@ -200,7 +225,24 @@ mod tests {
     use rand_xoshiro::Xoshiro256PlusPlus;
     use rapier2d::prelude::*;
 
-    use super::{Beams, beam_rays, movable_hits, static_hits};
+    use super::{Beams, FAST_ATAN2_ERROR, beam_rays, fast_atan2, movable_hits, static_hits};
+
+    /// A million directions round the circle (and the axes exactly): within the stated bound,
+    /// and the bound is not loose by more than 2x (the worst error is above 1e-3 rad).
+    #[test]
+    fn fast_atan2_is_within_its_bound() {
+        let mut worst = 0.0f64;
+        let n = 1_000_000;
+        for k in 0..=n {
+            let a = -std::f64::consts::PI + std::f64::consts::TAU * k as f64 / n as f64;
+            let (y, x) = (3.7 * a.sin(), 3.7 * a.cos());
+            worst = worst.max((fast_atan2(y, x) - y.atan2(x)).abs());
+        }
+        for (y, x) in [(0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0), (1.0, 1.0)] {
+            worst = worst.max((fast_atan2(y, x) - f64::atan2(y, x)).abs());
+        }
+        assert!(worst < FAST_ATAN2_ERROR && worst > 1e-3, "{worst}");
+    }
     use crate::geometry::Pose2;
     use crate::lidar::{LidarNoise, LidarSpec};
     use crate::people::CrowdSpec;
