@@ -112,27 +112,33 @@ impl Crowd {
         let closed_doors = fixed_extras(physics, statics, doors);
         let mut mailbox = Mailbox::new(statics);
         let mut obstacles = Vec::new();
+        let mut neighbours: Vec<Neighbour> = Vec::new();
+        let mut near_movers: Points = Vec::new();
         let mut velocities = Vec::with_capacity(self.people.len());
         for (person, me) in self.people.iter_mut().zip(&states) {
             let pos = (me.x, me.y);
             let desired = person.desired_velocity(nav, pos, dt);
-            let neighbours: Vec<Neighbour> = states
-                .iter()
-                .filter(|o| {
-                    let (dx, dy) = (o.x - me.x, o.y - me.y);
-                    o.id != me.id && dx * dx + dy * dy < 9.0
-                })
-                .map(|o| Neighbour {
-                    x: o.x,
-                    y: o.y,
-                    radius: o.radius,
-                })
-                .collect();
+            // Buffers reused person after person (same contents, no allocation per person).
+            neighbours.clear();
+            neighbours.extend(
+                states
+                    .iter()
+                    .filter(|o| {
+                        let (dx, dy) = (o.x - me.x, o.y - me.y);
+                        o.id != me.id && dx * dx + dy * dy < 9.0
+                    })
+                    .map(|o| Neighbour {
+                        x: o.x,
+                        y: o.y,
+                        radius: o.radius,
+                    }),
+            );
             obstacles.clear();
             let p = Vector::new(pos.0 as f32, pos.1 as f32);
             statics.nearest_points(p, params.obstacle_range, &mut mailbox, &mut obstacles);
-            obstacles.extend(mover_points(&closed_doors, pos, params.obstacle_range));
-            let near_movers = mover_points(&movers, pos, params.mover_range);
+            mover_points(&closed_doors, pos, params.obstacle_range, &mut obstacles);
+            near_movers.clear();
+            mover_points(&movers, pos, params.mover_range, &mut near_movers);
             let around = Surroundings {
                 neighbours: &neighbours,
                 obstacles: &obstacles,
@@ -220,18 +226,19 @@ fn movers(physics: &PhysicsWorld) -> Vec<(SharedShape, Pose)> {
     out
 }
 
-/// Nearest points of the movers within `range` of `pos`.
-fn mover_points(movers: &[(SharedShape, Pose)], pos: (f64, f64), range: f64) -> Points {
+/// Appends to `out` the nearest points of the movers within `range` of `pos`.
+fn mover_points(movers: &[(SharedShape, Pose)], pos: (f64, f64), range: f64, out: &mut Points) {
     let p = Vector::new(pos.0 as f32, pos.1 as f32);
-    movers
-        .iter()
-        .map(|(shape, pose)| {
-            let proj = shape.project_point(pose, p, true);
-            (proj.point.x as f64, proj.point.y as f64)
-        })
-        .filter(|q| {
-            let (dx, dy) = (q.0 - pos.0, q.1 - pos.1);
-            dx * dx + dy * dy <= range * range
-        })
-        .collect()
+    out.extend(
+        movers
+            .iter()
+            .map(|(shape, pose)| {
+                let proj = shape.project_point(pose, p, true);
+                (proj.point.x as f64, proj.point.y as f64)
+            })
+            .filter(|q| {
+                let (dx, dy) = (q.0 - pos.0, q.1 - pos.1);
+                dx * dx + dy * dy <= range * range
+            }),
+    );
 }
