@@ -1,8 +1,8 @@
 //! Issue 4's end-to-end properties in the simulated Apartment (not a synthetic map): MCL tracks
-//! a known start, plain MCL rarely recovers from a kidnap, measurement-driven Augmented MCL
-//! usually does, and Augmented MCL with uniform injection (Table 8.3 as written) recovers more
-//! often than plain MCL but, in this scenario, not usually (see the kidnap test for why). Seeded (master seed 1), so the counts are exact for this code; the bounds
-//! leave a margin around the counts measured when the test was written (stated per test).
+//! a known start, plain MCL rarely recovers from a kidnap, and Augmented MCL usually does with
+//! either injector (uniform, Table 8.3 as written, and sensor-driven). Seeded (master seed 1),
+//! so the counts are exact for this code; the bounds leave a margin around the counts measured
+//! when the test was written (stated per test).
 
 use scenarios::report::Summary;
 use scenarios::runner::{RunOptions, Silent, prepare, run};
@@ -64,14 +64,14 @@ localizers:
   - {name: amcl_from_sensor, spec: {type: amcl, max_particles: 2000, min_particles: 300, injector: from_sensor}}
 "#;
 
-/// Issue 4's "plain MCL rarely recovers from a kidnap while Augmented MCL usually does", and
-/// where uniform injection stands. Counts measured when written (50 seeds, master seed 1),
-/// printed by the test: see the asserts. Uniform Augmented MCL recovers far more often than
-/// MCL but not "usually" here: in about 27 of the 48 kidnapped runs the route follower stalls
-/// after the teleport (it keeps pursuing the old path; < 3 m driven in the remaining ~27 s), so
-/// the update gate (`update_min_d` 0.25 m) lets through only a handful of scans, and uniform
-/// injection is a lottery that needs tens of thousands of draws. Where the robot keeps driving,
-/// uniform Augmented MCL recovered 19 of 21 runs (requested of the runner's owner).
+/// Issue 4's "plain MCL rarely recovers from a kidnap while Augmented MCL usually does", with
+/// uniform injection (Table 8.3 as written) and with the sensor-driven injector. Counts measured
+/// when written (50 seeds, master seed 1, runner from a704454 on, where the robot rejoins its route after
+/// the teleport) are printed by the test and stated at the asserts; the bounds leave a margin
+/// for unrelated changes to the simulation. For scale, on the same simulation the earlier
+/// resampler (KLD on the resampled set, then p_inject of those slots replaced) recovered 33/50
+/// with uniform injection, median 16.2 s, against 46/50, median 7.0 s, now; that difference is
+/// pinned without the simulator in `localizers/tests/pf_injection.rs`.
 #[test]
 fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
     let s = run_text(KIDNAPPED);
@@ -87,18 +87,18 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
         n(uniform),
         n(sensor)
     );
-    // Measured when written: mcl 3/50, amcl 23/50, amcl_from_sensor 41/50.
-    assert!(n(mcl) <= 8, "mcl recovered {:?}", mcl.success);
+    // Measured when written: mcl 6/50, amcl 46/50, amcl_from_sensor 47/50.
+    assert!(n(mcl) <= 12, "mcl recovered {:?}", mcl.success);
+    // "Usually": a clear majority (at least 76%) for both injectors; 38 also excludes the
+    // earlier resampler's 33.
+    assert!(n(uniform) >= 38, "amcl recovered {:?}", uniform.success);
     assert!(
-        n(sensor) >= 35,
+        n(sensor) >= 40,
         "amcl_from_sensor recovered {:?}",
         sensor.success
     );
-    // Uniform injection: a clear gain over no injection (the KLD-interleaved injection of
-    // localizers/src/pf/inject_resample.rs; the earlier design recovered 19/50 on this tree).
-    assert!(n(uniform) >= 17, "amcl recovered {:?}", uniform.success);
     assert!(
-        n(uniform) >= n(mcl) + 12,
+        n(uniform) >= n(mcl) + 25,
         "amcl {} vs mcl {}",
         n(uniform),
         n(mcl)
@@ -106,7 +106,7 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
     // The detector fired after the kidnap in most runs; plain MCL has no detector at all.
     for a in [uniform, sensor] {
         let detected = a.detected.expect("detection rate");
-        assert!(detected.successes >= 38, "{detected:?}");
+        assert!(detected.successes >= 40, "{detected:?}");
     }
     assert_eq!(mcl.detected.map_or(0, |d| d.successes), 0);
 }
