@@ -65,10 +65,10 @@ localizers:
 "#;
 
 /// Issue 4's "plain MCL rarely recovers from a kidnap while Augmented MCL usually does", with
-/// uniform injection (Table 8.3 as written) and with the sensor-driven injector. Counts measured
-/// when written (50 seeds, master seed 1, runner from a704454 on, where the robot rejoins its route after
-/// the teleport) are printed by the test and stated at the asserts; the bounds leave a margin
-/// for unrelated changes to the simulation. For scale, on the same simulation the earlier
+/// uniform injection (Table 8.3 as written) and with the sensor-driven injector. Counts
+/// measured when written (50 seeds, master seed 1, with the runner from a704454 on, where the
+/// robot rejoins its route after the teleport) are printed by the test and stated at the
+/// asserts; the bounds leave a margin for unrelated changes to the simulation. For scale, on the same simulation the earlier
 /// resampler (KLD on the resampled set, then p_inject of those slots replaced) recovered 33/50
 /// with uniform injection, median 16.2 s, against 46/50, median 7.0 s, now; that difference is
 /// pinned without the simulator in `localizers/tests/pf_injection.rs`.
