@@ -1,0 +1,101 @@
+//! The route section: waypoints or a random tour, with their values.
+
+use crate::spec::error::{At, SpecError, invalid};
+use crate::spec::scenario::ScenarioSpec;
+
+use super::common::{at, positive};
+
+/// Exactly one of `waypoints` and `random_tour`, with sane values.
+pub(super) fn validate_route(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
+    let r = &s.route;
+    match (&r.waypoints, &r.random_tour) {
+        (Some(_), Some(_)) | (None, None) => {
+            return Err(invalid(
+                file,
+                At::default(),
+                "route",
+                "exactly one of `waypoints` and `random_tour`",
+                if r.waypoints.is_some() {
+                    "both"
+                } else {
+                    "neither"
+                },
+            ));
+        }
+        (Some(w), None) => {
+            let need = if s.start.is_some() { 1 } else { 2 };
+            if w.value.len() < need {
+                return Err(invalid(
+                    file,
+                    at(w),
+                    "route.waypoints",
+                    format!("at least {need} waypoints"),
+                    w.value.len().to_string(),
+                ));
+            }
+            if let Some(p) = w
+                .value
+                .iter()
+                .find(|p| !(p[0].is_finite() && p[1].is_finite()))
+            {
+                return Err(invalid(
+                    file,
+                    at(w),
+                    "route.waypoints",
+                    "finite coordinates",
+                    format!("{p:?}"),
+                ));
+            }
+        }
+        (None, Some(t)) => {
+            if t.goals == 0 {
+                return Err(invalid(
+                    file,
+                    At::default(),
+                    "route.random_tour.goals",
+                    "at least 1",
+                    "0",
+                ));
+            }
+            if !(t.clearance_m.is_finite() && t.clearance_m >= 0.0) {
+                return Err(invalid(
+                    file,
+                    At::default(),
+                    "route.random_tour.clearance_m",
+                    "a clearance >= 0 m",
+                    t.clearance_m.to_string(),
+                ));
+            }
+        }
+    }
+    positive(
+        file,
+        at(&r.max_speed_mps),
+        "route.max_speed_mps",
+        r.max_speed_mps.value,
+    )?;
+    positive(
+        file,
+        at(&r.max_accel_mps2),
+        "route.max_accel_mps2",
+        r.max_accel_mps2.value,
+    )?;
+    positive(
+        file,
+        at(&r.max_omega_radps),
+        "route.max_omega_radps",
+        r.max_omega_radps.value,
+    )?;
+    if let Some(p) = &s.start
+        && !(p.value.x.is_finite() && p.value.y.is_finite() && p.value.yaw_deg.is_finite())
+    {
+        return Err(invalid(
+            file,
+            at(p),
+            "start",
+            "a finite pose",
+            format!("{:?}", p.value),
+        ));
+    }
+    Ok(())
+}

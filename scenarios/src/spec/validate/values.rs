@@ -1,0 +1,123 @@
+//! [`validate_values`]: the pass that needs nothing but the file.
+
+use super::events::validate_events;
+use super::route::validate_route;
+use super::task::validate_task;
+use crate::spec::error::{At, SpecError, invalid};
+use crate::spec::scenario::ScenarioSpec;
+
+use super::common::{at, is_valid_label, positive, rect_ok};
+
+/// Checks every value that can be checked without the world.
+pub fn validate_values(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
+    let none = At::default();
+    if !is_valid_label(&s.name) || s.name.contains(['[', ']', '=', ',']) {
+        return Err(invalid(
+            file,
+            none,
+            "name",
+            "a name of letters, digits, `_`, `-`, `.`",
+            format!("{:?}", s.name),
+        ));
+    }
+    if s.trials.value == 0 {
+        return Err(invalid(file, at(&s.trials), "trials", "at least 1", "0"));
+    }
+    let dur = s.duration_s.value;
+    positive(file, at(&s.duration_s), "duration_s", dur)?;
+    validate_route(s, file)?;
+    validate_task(s, file)?;
+    validate_events(s, file)?;
+    if let Err(e) = s.lidar.validate(file) {
+        return Err(invalid(file, none, "lidar", "a valid LiDAR", e.to_string()));
+    }
+    positive(file, none, "crowd.speed_mps", s.crowd.speed_mps)?;
+    positive(
+        file,
+        none,
+        "odometry.wheel_radius_factor",
+        s.odometry.wheel_radius_factor,
+    )?;
+    positive(
+        file,
+        none,
+        "odometry.wheel_separation_factor",
+        s.odometry.wheel_separation_factor,
+    )?;
+    if s.odometry.ticks_per_rev == 0 {
+        return Err(invalid(
+            file,
+            none,
+            "odometry.ticks_per_rev",
+            "at least 1",
+            "0",
+        ));
+    }
+    for (i, z) in s.friction_zones.iter().enumerate() {
+        rect_ok(file, &format!("friction_zones[{i}].rect"), z.rect)?;
+        if !(z.friction.is_finite() && z.friction >= 0.0) {
+            return Err(invalid(
+                file,
+                none,
+                &format!("friction_zones[{i}].friction"),
+                "a friction coefficient >= 0",
+                z.friction.to_string(),
+            ));
+        }
+    }
+    positive(
+        file,
+        none,
+        "localizer_map.resolution_m",
+        s.localizer_map.resolution_m,
+    )?;
+    for (i, r) in s.regions.iter().enumerate() {
+        rect_ok(file, &format!("regions[{i}].rect"), r.rect)?;
+    }
+    let c = &s.criterion;
+    positive(
+        file,
+        none,
+        "criterion.max_position_error_m",
+        c.max_position_error_m,
+    )?;
+    positive(
+        file,
+        none,
+        "criterion.max_heading_error_deg",
+        c.max_heading_error_deg,
+    )?;
+    positive(file, none, "criterion.hold_s", c.hold_s)?;
+    if let Some(ls) = &s.localizers {
+        if ls.is_empty() {
+            return Err(invalid(
+                file,
+                none,
+                "localizers",
+                "at least one localizer",
+                "[]",
+            ));
+        }
+        for (i, l) in ls.iter().enumerate() {
+            if !is_valid_label(&l.name) {
+                return Err(invalid(
+                    file,
+                    none,
+                    &format!("localizers[{i}].name"),
+                    "a label of letters, digits, `_`, `-`, `.`",
+                    format!("{:?}", l.name),
+                ));
+            }
+            if ls[..i].iter().any(|o| o.name == l.name) {
+                return Err(invalid(
+                    file,
+                    none,
+                    &format!("localizers[{i}].name"),
+                    "a name no other localizer of this scenario uses",
+                    format!("{:?} twice", l.name),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
