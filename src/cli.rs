@@ -1,0 +1,196 @@
+//! The command line's grammar (clap): subcommands and the shared run options.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+/// Physics-simulated, end-to-end evaluation of 2D LiDAR localizers.
+#[derive(Parser)]
+#[command(name = "locbench", version, about)]
+pub(crate) struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands; none given means `suite`.
+#[derive(Subcommand)]
+pub(crate) enum Command {
+    /// Run the built-in suite on the Apartment (the default command).
+    Suite(RunArgs),
+    /// Run scenario files.
+    Run {
+        /// Scenario YAML files.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        #[command(flatten)]
+        args: RunArgs,
+    },
+    /// Compare two summaries; exits 1 when NEW regressed beyond tolerance.
+    Compare {
+        /// Baseline: a summary.json or a results directory.
+        baseline: PathBuf,
+        /// New: a summary.json or a results directory.
+        new: PathBuf,
+        /// Allowed relative increase of the position RMSE.
+        #[arg(long, default_value_t = 0.2)]
+        rmse_tolerance: f64,
+        /// Allowed relative increase of convergence and recovery times.
+        #[arg(long, default_value_t = 0.5)]
+        time_tolerance: f64,
+        /// Allowed relative increase of the update time (not compared unless given).
+        #[arg(long)]
+        cost_tolerance: Option<f64>,
+    },
+    /// Merge the results of partitioned runs into one.
+    Merge {
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+        /// Part results directories (or their summary.json files).
+        #[arg(required = true)]
+        parts: Vec<PathBuf>,
+    },
+    /// Maps: export for ROS, render to PNG.
+    Map {
+        #[command(subcommand)]
+        command: MapCommand,
+    },
+    /// Print the scan a LiDAR at a pose would take, as JSON.
+    Scan {
+        /// Sensor x, metres.
+        #[arg(long, allow_hyphen_values = true)]
+        x: f64,
+        /// Sensor y, metres.
+        #[arg(long, allow_hyphen_values = true)]
+        y: f64,
+        /// Sensor heading, radians.
+        #[arg(long, allow_hyphen_values = true)]
+        yaw: f64,
+        /// `off` for a noise-free scan.
+        #[arg(long, default_value = "on")]
+        noise: String,
+        /// Door state overrides, `ID=open|closed`.
+        #[arg(long)]
+        door: Vec<String>,
+        /// People placed at random free spots.
+        #[arg(long, default_value_t = 0)]
+        people: usize,
+        /// Seed for people and noise.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// A locbench map file or a ROS map_server YAML (default: the Apartment).
+        #[arg(long)]
+        map: Option<PathBuf>,
+    },
+    /// Robots: inspect what is derived from a URDF.
+    Robot {
+        #[command(subcommand)]
+        command: RobotCommand,
+    },
+}
+
+/// `locbench map ...`.
+#[derive(Subcommand)]
+pub(crate) enum MapCommand {
+    /// Write the map in ROS map_server format (YAML + PGM).
+    Export {
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+        /// Cell size, metres.
+        #[arg(long, default_value_t = 0.05)]
+        resolution: f64,
+        /// Door state overrides, `ID=open|closed`.
+        #[arg(long)]
+        door: Vec<String>,
+        /// A locbench map file or a ROS map_server YAML (default: the Apartment).
+        #[arg(long)]
+        map: Option<PathBuf>,
+    },
+    /// Render a map to PNG.
+    Show {
+        /// Output PNG.
+        #[arg(long)]
+        out: PathBuf,
+        /// Door state overrides, `ID=open|closed`.
+        #[arg(long)]
+        door: Vec<String>,
+        /// A locbench map file or a ROS map_server YAML (default: the Apartment).
+        #[arg(long)]
+        map: Option<PathBuf>,
+    },
+}
+
+/// `locbench robot ...`.
+#[derive(Subcommand)]
+pub(crate) enum RobotCommand {
+    /// Print wheel separation, radius, footprint, mass and laser mount derived from a URDF.
+    Inspect {
+        /// The URDF file (default: the built-in Rusty).
+        file: Option<PathBuf>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Options shared by `suite` and `run`.
+#[derive(Args, Clone)]
+pub(crate) struct RunArgs {
+    /// Master seed every random stream derives from.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Results directory.
+    #[arg(long, default_value = "results")]
+    pub out: PathBuf,
+    /// Keep results in memory only (no results directory).
+    #[arg(long)]
+    pub no_write: bool,
+    /// Skip per-run CSV and TUM files.
+    #[arg(long)]
+    pub no_series: bool,
+    /// Also write each simulated sensor log (JSON) under `logs/`.
+    #[arg(long)]
+    pub write_logs: bool,
+    /// Reuse finished runs found in the results directory.
+    #[arg(long)]
+    pub resume: bool,
+    /// Worker threads (default: all cores).
+    #[arg(long, short = 'j')]
+    pub jobs: Option<usize>,
+    /// Run a stable share `hash:M/N` of the simulations.
+    #[arg(long)]
+    pub partition: Option<String>,
+    /// Parameter sweep `key=v1,v2,...` (repeatable), e.g. `mcl.max_particles=256,512`.
+    #[arg(long = "set")]
+    pub sets: Vec<String>,
+    /// Override every scenario's trial count.
+    #[arg(long)]
+    pub trials: Option<u32>,
+    /// Only scenarios whose name starts with one of these.
+    #[arg(long)]
+    pub only: Vec<String>,
+    /// No progress bar and no scorecard (CI).
+    #[arg(long, short = 'q')]
+    pub quiet: bool,
+}
+
+impl Default for RunArgs {
+    fn default() -> Self {
+        RunArgs::parse_from::<[&str; 0], &str>([])
+    }
+}
+
+impl RunArgs {
+    /// Parses run options alone (the defaults of `suite` with no arguments).
+    pub(crate) fn parse_from<I: IntoIterator<Item = T>, T: Into<std::ffi::OsString> + Clone>(
+        it: I,
+    ) -> Self {
+        #[derive(Parser)]
+        struct Wrap {
+            #[command(flatten)]
+            a: RunArgs,
+        }
+        Wrap::parse_from(std::iter::once("locbench".into()).chain(it.into_iter().map(Into::into))).a
+    }
+}

@@ -1,0 +1,111 @@
+//! Running scenarios from the command line, and reading result directories back.
+
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use scenarios::report::{Summary, scorecard};
+use scenarios::runner::{Partition, ProgressReporter, Reporter, RunOptions, Silent, prepare, run};
+use scenarios::spec::{LoadedScenario, apply_set, parse_set};
+
+use crate::cli::RunArgs;
+
+/// Filters, sweeps and runs `scenarios` with the command line's options, then prints the
+/// scorecard (and writes the results directory unless `--no-write`).
+pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> Result<()> {
+    if !a.only.is_empty() {
+        scenarios.retain(|s| a.only.iter().any(|o| s.seed_name.starts_with(o.as_str())));
+        if scenarios.is_empty() {
+            bail!("--only {:?} matches no scenario", a.only);
+        }
+    }
+    for s in &a.sets {
+        let set = parse_set(s).map_err(anyhow::Error::msg)?;
+        scenarios = apply_set(scenarios, &set).map_err(anyhow::Error::msg)?;
+    }
+    if let Some(n) = a.trials {
+        if n == 0 {
+            bail!("--trials must be at least 1");
+        }
+        for s in &mut scenarios {
+            s.spec.trials.value = n;
+        }
+    }
+    let partition = a
+        .partition
+        .as_deref()
+        .map(Partition::parse)
+        .transpose()
+        .map_err(anyhow::Error::msg)?;
+    // Everything is checked before anything runs.
+    let prepared = scenarios
+        .iter()
+        .map(prepare)
+        .collect::<Result<Vec<_>, _>>()?;
+    let opts = RunOptions {
+        master_seed: a.seed,
+        partition,
+        out_dir: (!a.no_write).then(|| a.out.clone()),
+        resume: a.resume,
+        write_series: !a.no_series,
+        git_revision: None,
+        write_logs: a.write_logs,
+    };
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(j) = a.jobs {
+        pool = pool.num_threads(j.max(1));
+    }
+    let pool = pool.build().context("starting worker threads")?;
+    let progress;
+    let reporter: &dyn Reporter = if a.quiet {
+        &Silent
+    } else {
+        progress = ProgressReporter::new();
+        &progress
+    };
+    let started = std::time::Instant::now();
+    let summary = pool.install(|| run(&prepared, &opts, reporter))?;
+    if !a.quiet {
+        print!("{}", scorecard(&summary));
+        println!(
+            "{} runs in {:.1} s (master seed {}, git {}){}",
+            summary.runs.len(),
+            started.elapsed().as_secs_f64(),
+            summary.master_seed,
+            summary.git_revision,
+            if a.no_write {
+                String::new()
+            } else {
+                format!("; results in {}", a.out.display())
+            }
+        );
+    }
+    Ok(())
+}
+
+/// Reads `summary.json` from a results directory or from the file itself.
+pub(crate) fn read_summary(p: &Path) -> Result<Summary> {
+    let file = if p.is_dir() {
+        p.join("summary.json")
+    } else {
+        p.to_path_buf()
+    };
+    let text = std::fs::read_to_string(&file)
+        .with_context(|| format!("{}: cannot read", file.display()))?;
+    Summary::from_json(&text, &file.display().to_string()).map_err(anyhow::Error::msg)
+}
+
+/// Copies the directory tree `from` into `to` (for `merge`: the parts' per-run files).
+pub(crate) fn copy_dir(from: &Path, to: &Path) -> Result<()> {
+    std::fs::create_dir_all(to).with_context(|| format!("{}: cannot create", to.display()))?;
+    for e in std::fs::read_dir(from).with_context(|| format!("{}: cannot read", from.display()))? {
+        let e = e?;
+        let dest = to.join(e.file_name());
+        if e.file_type()?.is_dir() {
+            copy_dir(&e.path(), &dest)?;
+        } else {
+            std::fs::copy(e.path(), &dest)
+                .with_context(|| format!("{}: cannot copy", dest.display()))?;
+        }
+    }
+    Ok(())
+}
