@@ -1,162 +1,36 @@
 //! The world/robot stepping loop: simulate one (scenario, trial) into a [`SensorLog`].
 //!
-//! Per physics step (the world's `dt`, 5 ms by default): due events (doors, people, the
+//! Per physics step (the world's `dt`, 10 ms by default): due events (doors, people, the
 //! kidnap) are applied, a scan is recorded when a scan period starts, the robots crate's
 //! route `Driver` (pure pursuit from the TRUE pose at 50 Hz, so the route is the same for every
-//! localizer) sets the twist, then `robot.pre_step`, `world.step`, `robot.post_step`. Every random stream is seeded by [`derive_seed`] from the master seed,
-//! the scenario, the trial and a purpose: `world` (people), `lidar` (noise), `route`
-//! (random tour and start), `kidnap` (time and target), `init` (initial belief).
+//! localizer) sets the twist, then `robot.pre_step`, `world.step`, `robot.post_step`. Every
+//! random stream is seeded by [`derive_seed`] from the master seed, the scenario, the trial
+//! and a purpose: `world` (people), `lidar` (noise), `route` (random tour and start), `kidnap`
+//! (time and target), `init` (initial belief).
 
 use std::sync::Arc;
 
-use localizers::{CellState, Initialization, OccupancyGrid, Pose2 as LPose, SensorMount};
+use localizers::{Initialization, Pose2 as LPose, SensorMount};
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
-use robots::{DriveConfig, Robot, RobotModel, UrdfOptions};
+use robots::Robot;
 use world::people::{Behaviour, CrowdSpec as WorldCrowd, NavGrid, PersonId, PersonSpec};
-use world::{MapSpec, Pose2, World, WorldConfig};
+use world::{Pose2, World, WorldConfig};
 
 use super::rejoin::rejoin_route;
 use super::seeding::{mirrored_pairs, translated_pairs};
 use crate::log::{LogEvent, SensorLog, StartBelief, Tick};
 use crate::seed::derive_seed;
-use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::load::LoadedScenario;
-use crate::spec::validate::{DEFAULT_MIN_KIDNAP_DISTANCE_M, FreeSpace, validate_geometry};
-use crate::spec::{MapSource, Seeding, TaskKind};
+use crate::spec::validate::DEFAULT_MIN_KIDNAP_DISTANCE_M;
+use crate::spec::{Seeding, TaskKind};
 
 /// Control rate of the route follower, Hz.
 const CONTROL_HZ: f64 = 50.0;
 /// Extra clearance around the footprint for random starts, goals and kidnap targets, metres.
-const PLACEMENT_MARGIN_M: f64 = 0.1;
+pub(super) const PLACEMENT_MARGIN_M: f64 = 0.1;
 
-/// Why a simulation could not run.
-#[derive(Debug, thiserror::Error)]
-pub enum SimError {
-    /// The world refused something (an event's door, a person's start...).
-    #[error("world: {0}")]
-    World(#[from] world::WorldError),
-    /// The robot refused something.
-    #[error("robot: {0}")]
-    Robot(#[from] robots::RobotError),
-    /// No valid placement or plan was found.
-    #[error("{0}")]
-    Setup(String),
-}
-
-/// What every trial of a scenario shares: the map and the robot, loaded and checked once.
-#[derive(Debug, Clone)]
-pub struct Prepared {
-    /// The scenario.
-    pub scenario: LoadedScenario,
-    /// The world map with the scenario's friction zones added.
-    pub map: MapSpec,
-    /// The robot.
-    pub model: RobotModel,
-    /// The drive, with the scenario's odometry calibration.
-    pub drive: DriveConfig,
-}
-
-struct WorldFree<'a>(&'a World);
-impl FreeSpace for WorldFree<'_> {
-    fn is_free(&self, x: f64, y: f64, clearance: f64) -> bool {
-        self.0.is_free(x, y, clearance)
-    }
-    fn has_door(&self, id: &str) -> bool {
-        self.0.door_open(id).is_some()
-    }
-}
-
-/// Loads the map and robot of a scenario and checks its poses and routes against the world,
-/// so a scenario that cannot run is refused before anything runs.
-pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
-    let file = sc.source.as_str();
-    let s = &sc.spec;
-    let mut map = match &s.map {
-        MapSource::Apartment => MapSpec::apartment(),
-        MapSource::File(p) | MapSource::Ros(p) => MapSpec::from_any_file(p)
-            .map_err(|e| invalid(file, At::default(), "map", "a loadable map", e.to_string()))?,
-    };
-    for (i, z) in s.friction_zones.iter().enumerate() {
-        let rect = world::Rect::new(z.rect[0], z.rect[1], z.rect[2], z.rect[3]);
-        // Scenario zones come first: the first zone containing a point wins.
-        map.friction_zones.insert(
-            i,
-            world::FrictionZone {
-                id: format!("scenario_zone_{i}"),
-                rect,
-                friction: z.friction,
-            },
-        );
-    }
-    let model = match &s.robot.urdf {
-        None => RobotModel::rusty(),
-        Some(p) => RobotModel::from_urdf_file(p, &UrdfOptions::default()).map_err(|e| {
-            invalid(
-                file,
-                At::default(),
-                "robot.urdf",
-                "a usable URDF",
-                e.to_string(),
-            )
-        })?,
-    };
-    let mut drive = s.robot.drive.clone().unwrap_or_default();
-    drive.odometry = robots::OdometryCalibration {
-        wheel_radius_factor: s.odometry.wheel_radius_factor,
-        wheel_separation_factor: s.odometry.wheel_separation_factor,
-        ticks_per_rev: s.odometry.ticks_per_rev,
-    };
-    let mut w = World::new(&map, WorldConfig::default())
-        .map_err(|e| invalid(file, At::default(), "map", "a valid world", e.to_string()))?;
-    for (id, st) in &s.doors {
-        w.set_door(id, st.is_open()).map_err(|e| {
-            invalid(
-                file,
-                At::default(),
-                &format!("doors.{id}"),
-                "a door of the map",
-                e.to_string(),
-            )
-        })?;
-    }
-    validate_geometry(s, file, &WorldFree(&w), model.footprint.reach())?;
-    Ok(Prepared {
-        scenario: sc.clone(),
-        map,
-        model,
-        drive,
-    })
-}
-
-/// Converts the world's rasterized grid to the localizers' grid (0 free, 100 occupied,
-/// -1 unknown; anything else by map_server's 0.65 / 0.196 thresholds on a 0..100 scale).
-pub fn to_localizer_grid(g: &world::OccupancyGrid) -> Result<OccupancyGrid, SimError> {
-    if g.origin.yaw.abs() > 1e-12 {
-        return Err(SimError::Setup(
-            "a rasterized grid with a yawed origin".into(),
-        ));
-    }
-    let cells = g
-        .data
-        .iter()
-        .map(|&v| match v {
-            v if v < 0 => CellState::Unknown,
-            v if v >= 65 => CellState::Occupied,
-            v if v <= 19 => CellState::Free,
-            _ => CellState::Unknown,
-        })
-        .collect();
-    OccupancyGrid::new(
-        g.width,
-        g.height,
-        g.resolution,
-        g.origin.x,
-        g.origin.y,
-        cells,
-    )
-    .map_err(|e| SimError::Setup(format!("localizer map: {e}")))
-}
+use super::prepare::{Prepared, SimError, to_localizer_grid};
 
 fn lpose(p: Pose2) -> LPose {
     LPose::new(p.x, p.y, p.yaw)

@@ -1,0 +1,139 @@
+//! Loading once per scenario what every trial shares ([`prepare`]), and the one conversion
+//! of the world's rasterized map into the grid a localizer is given.
+
+use localizers::{CellState, OccupancyGrid};
+use robots::{DriveConfig, RobotModel, UrdfOptions};
+use world::{MapSpec, World, WorldConfig};
+
+use crate::spec::MapSource;
+use crate::spec::error::{At, SpecError, invalid};
+use crate::spec::load::LoadedScenario;
+use crate::spec::validate::{FreeSpace, validate_geometry};
+
+/// Why a simulation could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    /// The world refused something (an event's door, a person's start...).
+    #[error("world: {0}")]
+    World(#[from] world::WorldError),
+    /// The robot refused something.
+    #[error("robot: {0}")]
+    Robot(#[from] robots::RobotError),
+    /// No valid placement or plan was found.
+    #[error("{0}")]
+    Setup(String),
+}
+
+/// What every trial of a scenario shares: the map and the robot, loaded and checked once.
+#[derive(Debug, Clone)]
+pub struct Prepared {
+    /// The scenario.
+    pub scenario: LoadedScenario,
+    /// The world map with the scenario's friction zones added.
+    pub map: MapSpec,
+    /// The robot.
+    pub model: RobotModel,
+    /// The drive, with the scenario's odometry calibration.
+    pub drive: DriveConfig,
+}
+
+pub(super) struct WorldFree<'a>(&'a World);
+impl FreeSpace for WorldFree<'_> {
+    fn is_free(&self, x: f64, y: f64, clearance: f64) -> bool {
+        self.0.is_free(x, y, clearance)
+    }
+    fn has_door(&self, id: &str) -> bool {
+        self.0.door_open(id).is_some()
+    }
+}
+
+/// Loads the map and robot of a scenario and checks its poses and routes against the world,
+/// so a scenario that cannot run is refused before anything runs.
+pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
+    let file = sc.source.as_str();
+    let s = &sc.spec;
+    let mut map = match &s.map {
+        MapSource::Apartment => MapSpec::apartment(),
+        MapSource::File(p) | MapSource::Ros(p) => MapSpec::from_any_file(p)
+            .map_err(|e| invalid(file, At::default(), "map", "a loadable map", e.to_string()))?,
+    };
+    for (i, z) in s.friction_zones.iter().enumerate() {
+        let rect = world::Rect::new(z.rect[0], z.rect[1], z.rect[2], z.rect[3]);
+        // Scenario zones come first: the first zone containing a point wins.
+        map.friction_zones.insert(
+            i,
+            world::FrictionZone {
+                id: format!("scenario_zone_{i}"),
+                rect,
+                friction: z.friction,
+            },
+        );
+    }
+    let model = match &s.robot.urdf {
+        None => RobotModel::rusty(),
+        Some(p) => RobotModel::from_urdf_file(p, &UrdfOptions::default()).map_err(|e| {
+            invalid(
+                file,
+                At::default(),
+                "robot.urdf",
+                "a usable URDF",
+                e.to_string(),
+            )
+        })?,
+    };
+    let mut drive = s.robot.drive.clone().unwrap_or_default();
+    drive.odometry = robots::OdometryCalibration {
+        wheel_radius_factor: s.odometry.wheel_radius_factor,
+        wheel_separation_factor: s.odometry.wheel_separation_factor,
+        ticks_per_rev: s.odometry.ticks_per_rev,
+    };
+    let mut w = World::new(&map, WorldConfig::default())
+        .map_err(|e| invalid(file, At::default(), "map", "a valid world", e.to_string()))?;
+    for (id, st) in &s.doors {
+        w.set_door(id, st.is_open()).map_err(|e| {
+            invalid(
+                file,
+                At::default(),
+                &format!("doors.{id}"),
+                "a door of the map",
+                e.to_string(),
+            )
+        })?;
+    }
+    validate_geometry(s, file, &WorldFree(&w), model.footprint.reach())?;
+    Ok(Prepared {
+        scenario: sc.clone(),
+        map,
+        model,
+        drive,
+    })
+}
+
+/// Converts the world's rasterized grid to the localizers' grid (0 free, 100 occupied,
+/// -1 unknown; anything else by map_server's 0.65 / 0.196 thresholds on a 0..100 scale).
+pub fn to_localizer_grid(g: &world::OccupancyGrid) -> Result<OccupancyGrid, SimError> {
+    if g.origin.yaw.abs() > 1e-12 {
+        return Err(SimError::Setup(
+            "a rasterized grid with a yawed origin".into(),
+        ));
+    }
+    let cells = g
+        .data
+        .iter()
+        .map(|&v| match v {
+            v if v < 0 => CellState::Unknown,
+            v if v >= 65 => CellState::Occupied,
+            v if v <= 19 => CellState::Free,
+            _ => CellState::Unknown,
+        })
+        .collect();
+    OccupancyGrid::new(
+        g.width,
+        g.height,
+        g.resolution,
+        g.origin.x,
+        g.origin.y,
+        cells,
+    )
+    .map_err(|e| SimError::Setup(format!("localizer map: {e}")))
+}
