@@ -6,11 +6,9 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use rand::SeedableRng;
-use robots::navigation::{Driver, FollowerConfig, Planner, random_tour};
+use robots::navigation::{Driver, TourScene, TourSceneSpec};
 use robots::{DriveConfig, Robot, RobotModel};
-use world::people::CrowdSpec;
-use world::{LidarNoise, LidarSpec, MapSpec, Pose2, World, WorldConfig, Xoshiro256PlusPlus};
+use world::{LidarNoise, LidarSpec, Pose2, World, Xoshiro256PlusPlus};
 
 const SIM_SECONDS: f64 = 10.0;
 
@@ -22,41 +20,16 @@ struct Setup {
 }
 
 fn setup(seed: u64) -> Setup {
-    let start = Pose2::new(3.5, 3.0, 0.0);
-    let mut world = World::new(
-        &MapSpec::apartment(),
-        WorldConfig {
-            seed,
-            ..WorldConfig::default()
-        },
-    )
+    let scene = TourScene::apartment(&TourSceneSpec {
+        seed,
+        ..TourSceneSpec::default()
+    })
     .unwrap();
-    let grid = world.rasterize(0.05, &[]).unwrap();
-    let planner = Planner::new(&grid, 0.3).unwrap();
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-    let tour = random_tour(&planner, (start.x, start.y), &mut rng, 6, 3.0).unwrap();
-    world
-        .add_crowd(&CrowdSpec {
-            count: 10,
-            radius: 0.22,
-            speed: 1.0,
-            pause: [0.5, 3.0],
-            keep_clear: vec![[start.x, start.y, 0.8]],
-        })
-        .unwrap();
-    let robot = Robot::spawn(
-        &mut world,
-        &RobotModel::rusty(),
-        start,
-        &DriveConfig::default(),
-    )
-    .unwrap();
-    let driver = Driver::new(tour.waypoints, FollowerConfig::default(), 20.0).unwrap();
     Setup {
-        world,
-        robot,
-        driver,
-        rng,
+        world: scene.world,
+        robot: scene.robot,
+        driver: scene.driver,
+        rng: scene.rng,
     }
 }
 

@@ -5,11 +5,8 @@
 
 use std::time::{Duration, Instant};
 
-use rand::SeedableRng;
-use robots::navigation::{Driver, FollowerConfig, Planner, random_tour};
-use robots::{DriveConfig, Robot, RobotModel};
-use world::people::CrowdSpec;
-use world::{LidarNoise, LidarSpec, MapSpec, Pose2, World, WorldConfig, Xoshiro256PlusPlus};
+use robots::navigation::{TourScene, TourSceneSpec};
+use world::{LidarNoise, LidarSpec, WorldConfig};
 
 fn main() {
     let seconds: f64 = std::env::args()
@@ -17,40 +14,23 @@ fn main() {
         .and_then(|a| a.parse().ok())
         .unwrap_or(60.0);
     let seed = 11;
-    let start = Pose2::new(3.5, 3.0, 0.0);
-    let mut world = World::new(
-        &MapSpec::apartment(),
-        WorldConfig {
-            seed,
+    let TourScene {
+        mut world,
+        mut robot,
+        mut driver,
+        mut rng,
+    } = TourScene::apartment(&TourSceneSpec {
+        seed,
+        world: WorldConfig {
             dt: env_or("LB_DT", WorldConfig::default().dt),
             ..WorldConfig::default()
         },
-    )
-    .unwrap();
-    let grid = world.rasterize(0.05, &[]).unwrap();
-    let planner = Planner::new(&grid, 0.3).unwrap();
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-    let tour = random_tour(&planner, (start.x, start.y), &mut rng, 6, 3.0).unwrap();
-    world
-        .add_crowd(&CrowdSpec {
-            count: 10,
-            radius: 0.22,
-            speed: 1.0,
-            pause: [0.5, 3.0],
-            keep_clear: vec![[start.x, start.y, 0.8]],
-        })
-        .unwrap();
-    let mut robot = Robot::spawn(
-        &mut world,
-        &RobotModel::rusty(),
-        start,
-        &DriveConfig::default(),
-    )
+        ..TourSceneSpec::default()
+    })
     .unwrap();
     if env_or("LB_CCD", 1.0) == 0.0 {
         world.physics_mut().bodies[robot.body()].enable_ccd(false);
     }
-    let mut driver = Driver::new(tour.waypoints, FollowerConfig::default(), 20.0).unwrap();
     let lidar = LidarSpec {
         noise: LidarNoise::typical(),
         ..LidarSpec::default()

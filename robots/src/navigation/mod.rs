@@ -8,6 +8,7 @@ mod follower_config;
 mod obstacle;
 mod planner;
 mod tour;
+mod tour_scene;
 
 pub use clearance::{OCCUPIED_THRESHOLD, blocks, squared_distance_cells};
 pub use driver::{Driver, DriverStatus};
@@ -16,3 +17,4 @@ pub use follower_config::FollowerConfig;
 pub use obstacle::{obstacle_ahead, obstacle_ahead_in_scan, obstacle_behind};
 pub use planner::{Planner, plan_path};
 pub use tour::{Tour, random_tour};
+pub use tour_scene::{TourScene, TourSceneSpec};
