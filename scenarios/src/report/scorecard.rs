@@ -78,151 +78,130 @@ fn cost(a: &Aggregate) -> String {
     )
 }
 
-/// The scorecard of a summary: a tracking, a global and a kidnapped table (those present).
+/// Appends one task's table: `title`, then a row per aggregate of `task` (scenario,
+/// localizer, runs, then `cells`) under `header` (the three leading columns included).
+fn section(
+    out: &mut String,
+    s: &Summary,
+    task: TaskKind,
+    title: &str,
+    header: &[&str],
+    cells: impl Fn(&Aggregate) -> Vec<String>,
+) {
+    let rows: Vec<Vec<String>> = s
+        .aggregates
+        .iter()
+        .filter(|a| a.task == task)
+        .map(|a| {
+            let mut r = common(a);
+            r.extend(cells(a));
+            r.push(cost(a));
+            r
+        })
+        .collect();
+    if rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(out, "{title}");
+    let mut h = vec!["scenario", "localizer", "runs"];
+    h.extend_from_slice(header);
+    h.push("ms med / p95");
+    out.push_str(&table(&h, &rows));
+    out.push('\n');
+}
+
+/// `successes/trials` of an optional rate, `-` when absent.
+fn count(r: Option<&Rate>) -> String {
+    r.map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials))
+}
+
+/// The scorecard of a summary: a tracking, a global and a kidnapped table (those present),
+/// then the COST table.
 pub fn scorecard(s: &Summary) -> String {
     let mut out = String::new();
-    let pick =
-        |t: TaskKind| -> Vec<&Aggregate> { s.aggregates.iter().filter(|a| a.task == t).collect() };
-    let tr = pick(TaskKind::Tracking);
-    if !tr.is_empty() {
-        let _ = writeln!(
-            out,
-            "TRACKING (success = localized >= 95% of steps; medians across seeds)"
-        );
-        let rows: Vec<Vec<String>> = tr
-            .iter()
-            .map(|a| {
-                let mut r = common(a);
-                r.extend([
-                    rate(&a.success),
-                    num(a.rmse_position_m.median, 3),
-                    num(a.rmse_heading_deg.median, 2),
-                    num(a.time_lost_s.median, 1),
-                    a.failures.to_string(),
-                    cost(a),
-                ]);
-                r
-            })
-            .collect();
-        out.push_str(&table(
-            &[
-                "scenario",
-                "localizer",
-                "runs",
-                "success [95% CI]",
-                "rmse m",
-                "rmse deg",
-                "lost s",
-                "fail",
-                "ms med / p95",
-            ],
-            &rows,
-        ));
-        out.push('\n');
-    }
-    let gl = pick(TaskKind::Global);
-    if !gl.is_empty() {
-        let _ = writeln!(
-            out,
-            "GLOBAL (converged = localized and staying so 2 s; times med / p90 / max)"
-        );
-        let rows: Vec<Vec<String>> = gl
-            .iter()
-            .map(|a| {
-                let mut r = common(a);
-                r.extend([
-                    rate(&a.success),
-                    a.converge_time_s
-                        .as_ref()
-                        .map_or("-".into(), |s| times(s, 1)),
-                    a.converge_steps
-                        .as_ref()
-                        .map_or("-".into(), |s| median(s, 0)),
-                    a.wrong_mode
-                        .as_ref()
-                        .map_or("-".into(), |w| format!("{}/{}", w.successes, w.trials)),
-                    a.bimodal_s
-                        .as_ref()
-                        .map_or("-".into(), |s| num(s.median, 1)),
-                    a.failures.to_string(),
-                    cost(a),
-                ]);
-                r
-            })
-            .collect();
-        out.push_str(&table(
-            &[
-                "scenario",
-                "localizer",
-                "runs",
-                "converged [95% CI]",
-                "time s",
-                "steps",
-                "wrong mode",
-                "bimodal s",
-                "fail",
-                "ms med / p95",
-            ],
-            &rows,
-        ));
-        out.push('\n');
-    }
-    let kd = pick(TaskKind::Kidnapped);
-    if !kd.is_empty() {
-        let _ = writeln!(
-            out,
-            "KIDNAPPED (recovered = localized again and staying so 2 s; never = censored)"
-        );
-        let rows: Vec<Vec<String>> = kd
-            .iter()
-            .map(|a| {
-                let rec = a.recovery_time_s.as_ref();
-                let mut r = common(a);
-                r.extend([
-                    rate(&a.success),
-                    rec.map_or("-".into(), |s| times(s, 1)),
-                    a.recovery_steps
-                        .as_ref()
-                        .map_or("-".into(), |s| times(s, 0)),
-                    rec.map_or("-".into(), |s| {
-                        let pct = 100.0 * f64::from(s.censored) / f64::from(s.n.max(1));
-                        match a.recovery_censored_after_s {
-                            Some(h) => format!("{pct:.0}% (>{h:.1} s)"),
-                            None => format!("{pct:.0}%"),
-                        }
-                    }),
-                    a.detected
-                        .as_ref()
-                        .map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials)),
-                    a.detection_latency_s
-                        .as_ref()
-                        .map_or("-".into(), |s| median(s, 1)),
-                    a.localized_before_kidnap
-                        .as_ref()
-                        .map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials)),
-                    cost(a),
-                ]);
-                r
-            })
-            .collect();
-        out.push_str(&table(
-            &[
-                "scenario",
-                "localizer",
-                "runs",
-                "recovered [95% CI]",
-                "time s",
-                "steps",
-                "never",
-                "detected",
-                "detect s",
-                "loc. before",
-                "ms med / p95",
-            ],
-            &rows,
-        ));
-        out.push('\n');
-    }
+    section(
+        &mut out,
+        s,
+        TaskKind::Tracking,
+        "TRACKING (success = localized >= 95% of steps; medians across seeds)",
+        &["success [95% CI]", "rmse m", "rmse deg", "lost s", "fail"],
+        |a| {
+            vec![
+                rate(&a.success),
+                num(a.rmse_position_m.median, 3),
+                num(a.rmse_heading_deg.median, 2),
+                num(a.time_lost_s.median, 1),
+                a.failures.to_string(),
+            ]
+        },
+    );
+    section(
+        &mut out,
+        s,
+        TaskKind::Global,
+        "GLOBAL (converged = localized and staying so 2 s; times med / p90 / max)",
+        &[
+            "converged [95% CI]",
+            "time s",
+            "steps",
+            "wrong mode",
+            "bimodal s",
+            "fail",
+        ],
+        |a| {
+            vec![
+                rate(&a.success),
+                a.converge_time_s
+                    .as_ref()
+                    .map_or("-".into(), |s| times(s, 1)),
+                a.converge_steps
+                    .as_ref()
+                    .map_or("-".into(), |s| median(s, 0)),
+                count(a.wrong_mode.as_ref()),
+                a.bimodal_s
+                    .as_ref()
+                    .map_or("-".into(), |s| num(s.median, 1)),
+                a.failures.to_string(),
+            ]
+        },
+    );
+    section(
+        &mut out,
+        s,
+        TaskKind::Kidnapped,
+        "KIDNAPPED (recovered = localized again and staying so 2 s; never = censored)",
+        &[
+            "recovered [95% CI]",
+            "time s",
+            "steps",
+            "never",
+            "detected",
+            "detect s",
+            "loc. before",
+        ],
+        |a| {
+            let rec = a.recovery_time_s.as_ref();
+            vec![
+                rate(&a.success),
+                rec.map_or("-".into(), |s| times(s, 1)),
+                a.recovery_steps
+                    .as_ref()
+                    .map_or("-".into(), |s| times(s, 0)),
+                rec.map_or("-".into(), |s| {
+                    let pct = 100.0 * f64::from(s.censored) / f64::from(s.n.max(1));
+                    match a.recovery_censored_after_s {
+                        Some(h) => format!("{pct:.0}% (>{h:.1} s)"),
+                        None => format!("{pct:.0}%"),
+                    }
+                }),
+                count(a.detected.as_ref()),
+                a.detection_latency_s
+                    .as_ref()
+                    .map_or("-".into(), |s| median(s, 1)),
+                count(a.localized_before_kidnap.as_ref()),
+            ]
+        },
+    );
     out.push_str(&cost_table(s));
     out
 }
