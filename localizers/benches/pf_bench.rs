@@ -93,26 +93,18 @@ fn weighting(c: &mut Criterion) {
         let mut out = vec![0.0; n];
         g.throughput(Throughput::Elements((n * BEAMS) as u64));
         for (label, poses) in [("tracked", &tracked), ("global", &global)] {
-            lf.set_simd(true);
-            g.bench_with_input(
-                BenchmarkId::new(format!("simd_1thread_{label}"), n),
-                &n,
-                |b, _| {
-                    b.iter_custom(|it| {
-                        cpu_time(it, || lf.log_likelihood_batch(&scan, poses, &mut out))
-                    })
-                },
-            );
-            lf.set_simd(false);
-            g.bench_with_input(
-                BenchmarkId::new(format!("scalar_1thread_{label}"), n),
-                &n,
-                |b, _| {
-                    b.iter_custom(|it| {
-                        cpu_time(it, || lf.log_likelihood_batch(&scan, poses, &mut out))
-                    })
-                },
-            );
+            for (kind, simd) in [("simd", true), ("scalar", false)] {
+                lf.set_simd(simd);
+                g.bench_with_input(
+                    BenchmarkId::new(format!("{kind}_1thread_{label}"), n),
+                    &n,
+                    |b, _| {
+                        b.iter_custom(|it| {
+                            cpu_time(it, || lf.log_likelihood_batch(&scan, poses, &mut out))
+                        })
+                    },
+                );
+            }
             lf.set_simd(true);
             g.bench_with_input(
                 BenchmarkId::new(format!("simd_rayon_{label}"), n),

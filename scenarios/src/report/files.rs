@@ -112,18 +112,8 @@ mod tests {
 
     #[test]
     fn tum_quaternion_of_a_quarter_turn() {
-        let s = StepRecord {
-            t: 1.5,
-            true_pose: Pose2::new(1.0, 2.0, std::f64::consts::FRAC_PI_2),
-            estimate: None,
-            mass: 0.0,
-            p_inject: None,
-            lost_signal: false,
-            update_ms: 0.0,
-            corrected: false,
-            particle_count: 0,
-            region_mass: None,
-        };
+        let s =
+            StepRecord::without_estimate(1.5, Pose2::new(1.0, 2.0, std::f64::consts::FRAC_PI_2));
         let (truth, est) = tum(&[s]);
         // yaw pi/2: qz = sin(pi/4) = 0.707106781, qw = cos(pi/4).
         assert_eq!(

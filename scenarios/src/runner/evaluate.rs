@@ -5,7 +5,7 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::Instant;
 
-use localizers::{Diagnostics, Localizer, LocalizerSpec, Pose2};
+use localizers::{Diagnostics, Localizer, LocalizerSpec};
 
 use crate::log::{SensorLog, StartBelief};
 use crate::scoring::StepRecord;
@@ -51,22 +51,6 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "panic".into())
 }
 
-/// A step with no estimate (after a failure).
-fn blank(t: f64, true_pose: Pose2) -> StepRecord {
-    StepRecord {
-        t,
-        true_pose,
-        estimate: None,
-        mass: 0.0,
-        p_inject: None,
-        lost_signal: false,
-        update_ms: 0.0,
-        corrected: false,
-        particle_count: 0,
-        region_mass: None,
-    }
-}
-
 /// Replays `log` into a localizer built from `spec` with `seed`. Regions, when given, are
 /// filled from the particles, which are then requested at every step.
 pub fn replay(log: &SensorLog, spec: &LocalizerSpec, seed: u64, regions: &[RegionSpec]) -> Replay {
@@ -82,7 +66,11 @@ pub fn replay(log: &SensorLog, spec: &LocalizerSpec, seed: u64, regions: &[Regio
 
 fn failed_from_start(log: &SensorLog, why: String) -> Replay {
     Replay {
-        steps: log.ticks.iter().map(|t| blank(t.t, t.true_pose)).collect(),
+        steps: log
+            .ticks
+            .iter()
+            .map(|t| StepRecord::without_estimate(t.t, t.true_pose))
+            .collect(),
         failure: Some(why),
         memory_bytes: None,
     }
@@ -115,7 +103,7 @@ pub fn replay_with(
     let want_particles = !regions.is_empty();
     for tick in &log.ticks {
         let Some(l) = loc.as_mut() else {
-            steps.push(blank(tick.t, tick.true_pose));
+            steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
             continue;
         };
         let started = Instant::now();
@@ -129,7 +117,7 @@ pub fn replay_with(
             Ok(Err(e)) => {
                 failure = Some(format!("diverged at t = {:.2} s: {e}", tick.t));
                 loc = None;
-                steps.push(blank(tick.t, tick.true_pose));
+                steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
                 continue;
             }
             Err(p) => {
@@ -139,7 +127,7 @@ pub fn replay_with(
                     panic_text(&*p)
                 ));
                 loc = None;
-                steps.push(blank(tick.t, tick.true_pose));
+                steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
                 continue;
             }
         };
@@ -151,7 +139,7 @@ pub fn replay_with(
                 tick.t, e.pose
             ));
             loc = None;
-            steps.push(blank(tick.t, tick.true_pose));
+            steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
             continue;
         }
         steps.push(StepRecord {
@@ -185,6 +173,7 @@ pub fn replay_with(
 mod tests {
     use super::*;
     use crate::log::{StartBelief, Tick};
+    use localizers::Pose2;
     use localizers::{
         CellState, Estimate, Initialization, LaserScan, LocalizerError, OccupancyGrid, SensorMount,
     };

@@ -34,6 +34,23 @@ pub struct StepRecord {
 }
 
 impl StepRecord {
+    /// A step at `t` with no estimate (before initialisation or after a failure): no mass, no
+    /// injection, no correction, no hypotheses.
+    pub fn without_estimate(t: f64, true_pose: Pose2) -> StepRecord {
+        StepRecord {
+            t,
+            true_pose,
+            estimate: None,
+            mass: 0.0,
+            p_inject: None,
+            lost_signal: false,
+            update_ms: 0.0,
+            corrected: false,
+            particle_count: 0,
+            region_mass: None,
+        }
+    }
+
     /// Position error of the estimate in metres (`None` without an estimate).
     pub fn position_error(&self) -> Option<f64> {
         self.estimate.map(|e| e.distance(&self.true_pose))
