@@ -150,15 +150,35 @@ pub fn astar(
     start: usize,
     goal: usize,
 ) -> Option<Vec<usize>> {
+    astar_with_heuristic(width, height, passable, start, goal, |_, _| 0.0)
+}
+
+/// The octile distance in cells between `(x, y)` and `(tx, ty)`: the exact length of a
+/// shortest 8-connected path on an open grid.
+pub fn octile(x: usize, y: usize, tx: usize, ty: usize) -> f64 {
+    let (dx, dy) = (x.abs_diff(tx) as f64, y.abs_diff(ty) as f64);
+    dx.max(dy) + (SQRT_2 - 1.0) * dx.min(dy)
+}
+
+/// [`astar`] with a tighter heuristic: the search uses `max(octile, extra(x, y))`, so
+/// `extra` must be a consistent lower bound on the remaining path length in cells from
+/// `(x, y)` to `goal` (0 adds nothing; landmark bounds qualify, see
+/// `world::people::Landmarks`). Shortest paths have the same length whatever the bound; a
+/// tighter bound only expands fewer cells (and may pick another among equally short paths).
+pub fn astar_with_heuristic(
+    width: usize,
+    height: usize,
+    passable: impl Fn(usize, usize) -> bool,
+    start: usize,
+    goal: usize,
+    extra: impl Fn(usize, usize) -> f64,
+) -> Option<Vec<usize>> {
     let n = width * height;
     if start >= n || goal >= n {
         return None;
     }
-    let (tx, ty) = ((goal % width) as f64, (goal / width) as f64);
-    let h = |x: usize, y: usize| {
-        let (dx, dy) = ((x as f64 - tx).abs(), (y as f64 - ty).abs());
-        dx.max(dy) + (SQRT_2 - 1.0) * dx.min(dy)
-    };
+    let (tx, ty) = (goal % width, goal / width);
+    let h = |x: usize, y: usize| octile(x, y, tx, ty).max(extra(x, y));
     SCRATCH.with(|scratch| {
         let mut scratch = scratch.borrow_mut();
         search(&mut scratch, width, height, &passable, start, goal, &h)

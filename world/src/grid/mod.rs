@@ -1,6 +1,8 @@
-//! Occupancy grids: the nav_msgs-like type, rasterizing a world into one, and A* on cells.
+//! Occupancy grids: the nav_msgs-like type, rasterizing a world into one, A* on cells and
+//! Dijkstra distance fields.
 
 pub mod astar;
+pub mod dijkstra;
 mod occupancy;
 mod rasterize;
 

@@ -10,6 +10,7 @@ use super::navgrid::NavGrid;
 use super::person::Person;
 use super::social_force::{Neighbour, Surroundings, acceleration};
 use super::spec::{PersonId, PersonState, SocialForceParams};
+use super::tables::{WalkerTables, tables_for};
 use crate::lidar::{Mailbox, StaticGrid};
 use crate::map::MapSpec;
 use crate::physics::{ColliderKind, DoorStates};
@@ -34,8 +35,9 @@ pub struct Crowd {
     pub(crate) next_id: u64,
     pub(crate) people: Vec<Person>,
     pub(crate) params: SocialForceParams,
-    /// The grid for one door state (the `open` flags in map order).
-    nav: Option<(Vec<bool>, NavGrid)>,
+    /// The grid for one door state (the `open` flags in map order), with its per-radius
+    /// planning tables.
+    nav: Option<(Vec<bool>, NavGrid, Vec<WalkerTables>)>,
     /// Placement RNG (start positions of crowds).
     pub(crate) rng: Xoshiro256PlusPlus,
 }
@@ -56,13 +58,13 @@ impl Crowd {
     /// The planning grid for the current door state, rebuilt if a door changed since.
     pub(crate) fn nav(&mut self, spec: &MapSpec, doors: &DoorStates) -> &NavGrid {
         let key: Vec<bool> = doors.iter().map(|d| d.open).collect();
-        let stale = self.nav.as_ref().is_none_or(|(k, _)| *k != key);
+        let stale = self.nav.as_ref().is_none_or(|(k, _, _)| *k != key);
         if stale {
             let obstacles =
                 spec.obstacles_with_doors(|id| doors.iter().find(|d| d.id == id).map(|d| d.open));
             let grid = NavGrid::build(&obstacles, &spec.extent(), NAV_RESOLUTION);
             let had_grid = self.nav.is_some();
-            self.nav = Some((key, grid));
+            self.nav = Some((key, grid, Vec::new()));
             if had_grid {
                 for p in &mut self.people {
                     p.needs_plan = true; // a door changed: old paths may cross it
@@ -107,7 +109,11 @@ impl Crowd {
         self.nav(spec, doors);
         let states = self.states(physics);
         let params = self.params;
-        let nav = &self.nav.as_ref().expect("built above").1;
+        let (_, nav, tables) = self.nav.as_mut().expect("built above");
+        for p in &self.people {
+            tables_for(tables, nav, p.spec.radius);
+        }
+        let (nav, tables) = (&*nav, &*tables);
         let movers = movers(physics);
         let closed_doors = fixed_extras(physics, statics, doors);
         let mut mailbox = Mailbox::new(statics);
@@ -117,7 +123,11 @@ impl Crowd {
         let mut velocities = Vec::with_capacity(self.people.len());
         for (person, me) in self.people.iter_mut().zip(&states) {
             let pos = (me.x, me.y);
-            let desired = person.desired_velocity(nav, pos, dt);
+            let mine = tables
+                .iter()
+                .find(|t| t.radius == person.spec.radius)
+                .expect("tables built above for every radius");
+            let desired = person.desired_velocity(nav, mine, pos, dt);
             // Buffers reused person after person (same contents, no allocation per person).
             neighbours.clear();
             neighbours.extend(

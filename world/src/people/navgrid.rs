@@ -135,11 +135,17 @@ impl NavGrid {
     pub fn segment_passable(&self, a: (f64, f64), b: (f64, f64), r: f64) -> bool {
         let len = (b.0 - a.0).hypot(b.1 - a.1);
         let n = (len / (0.5 * self.resolution)).ceil().max(1.0) as usize;
-        (0..=n).all(|k| {
+        let sample = |k: usize| {
             let t = k as f64 / n as f64;
             self.cell(a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
                 .is_some_and(|(cx, cy)| self.passable(cx, cy, r))
-        })
+        };
+        // The same samples, every one tested, in a coarse-to-fine order: a solid band is at
+        // least a wall's thickness plus 2r wide (a dozen samples), so a blocked segment is
+        // usually refused within the first, 8-sample-stride pass instead of after a scan up
+        // to the wall (the planner's string pulling asks mostly blocked segments).
+        const STRIDE: usize = 8;
+        (0..=n).step_by(STRIDE).all(sample) && (0..=n).filter(|k| k % STRIDE != 0).all(sample)
     }
 
     /// Every cell where a disc of radius `r` fits, in row-major order.

@@ -5,8 +5,9 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use rapier2d::prelude::{ColliderHandle, RigidBodyHandle};
 
 use super::navgrid::NavGrid;
-use super::planner::plan;
+use super::planner::plan_with;
 use super::spec::{Behaviour, PersonId, PersonSpec};
+use super::tables::WalkerTables;
 
 /// Switch to the next path point when this close, metres.
 const WAYPOINT_REACHED: f64 = 0.3;
@@ -18,8 +19,6 @@ const STUCK_WINDOW: f64 = 3.0;
 const STUCK_PROGRESS: f64 = 0.2;
 /// Replans without progress before the goal is abandoned.
 const MAX_REPLANS: u32 = 2;
-/// Extra clearance (beyond the radius) asked of random goals, metres.
-const GOAL_MARGIN: f64 = 0.15;
 
 pub(crate) struct Person {
     pub(crate) id: PersonId,
@@ -68,7 +67,7 @@ impl Person {
         }
     }
 
-    fn pick_goal(&mut self, nav: &NavGrid) -> Option<(f64, f64)> {
+    fn pick_goal(&mut self, nav: &NavGrid, tables: &WalkerTables) -> Option<(f64, f64)> {
         match &self.spec.behaviour {
             Behaviour::Route { waypoints } => {
                 let p = waypoints[self.next_waypoint % waypoints.len()];
@@ -76,14 +75,13 @@ impl Person {
                 Some((p[0], p[1]))
             }
             Behaviour::RandomTour => {
-                // The same draw and cell as indexing passable_cells(r), without the list (a
-                // ~100 kB allocation per goal on the Apartment's grid).
-                let r = self.spec.radius + GOAL_MARGIN;
-                let count = nav.passable_count(r);
+                // A uniform draw over the cells where the walker fits with a margin (listed
+                // once per grid in the tables, not rescanned per goal).
+                let count = tables.goal_count();
                 if count == 0 {
                     return None;
                 }
-                let (cx, cy) = nav.nth_passable(r, self.rng.random_range(0..count))?;
+                let (cx, cy) = tables.goal_cell(nav, self.rng.random_range(0..count))?;
                 Some(nav.center(cx, cy))
             }
         }
@@ -98,7 +96,7 @@ impl Person {
         };
     }
 
-    fn replan(&mut self, nav: &NavGrid, pos: (f64, f64)) {
+    fn replan(&mut self, nav: &NavGrid, tables: &WalkerTables, pos: (f64, f64)) {
         self.needs_plan = false;
         self.watch_timer = 0.0;
         self.watch_start = f64::INFINITY;
@@ -106,12 +104,13 @@ impl Person {
         for _ in 0..8 {
             let goal = match self.goal {
                 Some(g) => g,
-                None => match self.pick_goal(nav) {
+                None => match self.pick_goal(nav, tables) {
                     Some(g) => g,
                     None => return,
                 },
             };
-            if let Some(path) = plan(nav, pos, goal, self.spec.radius) {
+            if let Some(path) = plan_with(nav, Some(&tables.landmarks), pos, goal, self.spec.radius)
+            {
                 self.goal = Some(goal);
                 self.path = path;
                 self.path_idx = 0;
@@ -122,10 +121,12 @@ impl Person {
         self.path.clear();
     }
 
-    /// The velocity this person wants for the coming step, m/s.
+    /// The velocity this person wants for the coming step, m/s (`tables` are for this
+    /// person's radius on `nav`).
     pub(crate) fn desired_velocity(
         &mut self,
         nav: &NavGrid,
+        tables: &WalkerTables,
         pos: (f64, f64),
         dt: f64,
     ) -> (f64, f64) {
@@ -134,7 +135,7 @@ impl Person {
             return (0.0, 0.0);
         }
         if self.needs_plan || self.goal.is_none() {
-            self.replan(nav, pos);
+            self.replan(nav, tables, pos);
         }
         let Some(goal) = self.goal else {
             return (0.0, 0.0);

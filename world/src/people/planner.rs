@@ -1,8 +1,9 @@
 //! A* on the `NavGrid` (8-connected, octile heuristic) with line-of-sight shortcutting, so
 //! people walk straight across open rooms and only bend at doorways and furniture.
 
+use super::landmarks::Landmarks;
 use super::navgrid::NavGrid;
-use crate::grid::astar::astar;
+use crate::grid::astar::astar_with_heuristic;
 
 /// The nearest cell (within `search` cells) where a disc of radius `r` fits.
 fn nearest_passable(g: &NavGrid, x: f64, y: f64, r: f64, search: usize) -> Option<(usize, usize)> {
@@ -30,15 +31,40 @@ fn nearest_passable(g: &NavGrid, x: f64, y: f64, r: f64, search: usize) -> Optio
 /// `world::people::plan_path`), as waypoints ending at `goal`
 /// (the start itself excluded); `None` when the goal is unreachable.
 pub fn plan(g: &NavGrid, start: (f64, f64), goal: (f64, f64), r: f64) -> Option<Vec<(f64, f64)>> {
+    plan_with(g, None, start, goal, r)
+}
+
+/// [`plan`] guided by landmark distances (`Landmarks` built on `g` for radius `r`; ignored
+/// when built for another radius): paths as short as [`plan`]'s, found expanding far fewer
+/// cells.
+pub fn plan_with(
+    g: &NavGrid,
+    landmarks: Option<&Landmarks>,
+    start: (f64, f64),
+    goal: (f64, f64),
+    r: f64,
+) -> Option<Vec<(f64, f64)>> {
+    // A goal in line of sight is where the string pulling below would jump straight to (it
+    // tries the farthest point, the goal, first, and the segment test covers both end cells),
+    // so skip the search: most goals are in the walker's own room.
+    if g.segment_passable(start, goal, r) {
+        return Some(vec![goal]);
+    }
     let s = nearest_passable(g, start.0, start.1, r, 4)?;
     let t = nearest_passable(g, goal.0, goal.1, r, 2)?;
     let w = g.width;
-    let cells = astar(
+    let goal_cell = t.1 * w + t.0;
+    let lm = landmarks.filter(|l| l.radius() == r);
+    if lm.is_some_and(|l| l.separated(s.1 * w + s.0, goal_cell)) {
+        return None; // a door is closed between them: skip flooding the start's region
+    }
+    let cells = astar_with_heuristic(
         w,
         g.height,
         |x, y| g.passable(x, y, r),
         s.1 * w + s.0,
-        t.1 * w + t.0,
+        goal_cell,
+        |x, y| lm.map_or(0.0, |l| l.bound(y * w + x, goal_cell)),
     )?;
     let mut pts: Vec<(f64, f64)> = cells.iter().map(|&i| g.center(i % w, i / w)).collect();
     pts[0] = start;

@@ -1,0 +1,261 @@
+//! `Landmarks`: the ALT heuristic (A*, Landmarks, Triangle inequality; Goldberg and Harrelson
+//! 2005) for the people's planner. For a landmark cell L with exact distances d_L, the
+//! triangle inequality gives |d_L(goal) - d_L(n)| <= dist(n, goal) for every cell n, a
+//! consistent lower bound; the max over a few far-apart landmarks is one too. Indoors it is
+//! far tighter than the octile distance (which ignores walls), so A* stops flooding the room
+//! it starts in when the goal is through a doorway.
+
+use super::navgrid::NavGrid;
+use crate::grid::dijkstra::distance_field;
+
+/// How many landmarks: the bound is a max over them, and 8 f64 distances per cell fill one
+/// 64-byte cache line, so a heuristic evaluation is one memory access.
+pub const LANDMARKS: usize = 8;
+
+/// Landmark distance tables for one grid and one disc radius.
+#[derive(Debug, Clone)]
+pub struct Landmarks {
+    /// The disc radius the distances were computed for, metres.
+    radius: f64,
+    /// The landmark cells (row-major indices), farthest-point order.
+    cells: Vec<usize>,
+    /// `dist[cell * LANDMARKS + k]`: path length in cells from landmark k to `cell`
+    /// (infinite where unreachable; unused slots infinite when fewer landmarks exist).
+    dist: Vec<f64>,
+}
+
+impl Landmarks {
+    /// Picks up to [`LANDMARKS`] landmarks for discs of radius `r` on `g` by farthest-point
+    /// selection (each new one the passable cell farthest, by path length, from those chosen:
+    /// landmarks at the map's extremities give the tightest bounds) and stores their distance
+    /// fields. Costs one Dijkstra per landmark plus one to start.
+    pub fn build(g: &NavGrid, r: f64) -> Landmarks {
+        let (w, h) = (g.width, g.height);
+        let pass = |x: usize, y: usize| g.passable(x, y, r);
+        let n = w * h;
+        let mut dist = vec![f64::INFINITY; n * LANDMARKS];
+        let mut cells = Vec::with_capacity(LANDMARKS);
+        let Some((sx, sy)) = g.nth_passable(r, 0) else {
+            return Landmarks {
+                radius: r,
+                cells,
+                dist,
+            };
+        };
+        // Distance from the nearest chosen landmark (first: from an arbitrary passable cell).
+        let mut nearest = distance_field(w, h, pass, sy * w + sx);
+        for k in 0..LANDMARKS {
+            let far = nearest
+                .iter()
+                .enumerate()
+                .filter(|(_, d)| d.is_finite() && **d > 0.0)
+                .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))
+                .map(|(i, _)| i);
+            let Some(l) = far else { break };
+            let field = distance_field(w, h, pass, l);
+            for (i, d) in field.iter().enumerate() {
+                dist[i * LANDMARKS + k] = *d;
+                // The arbitrary first cell only seeds the search for landmark 0.
+                if k == 0 || *d < nearest[i] {
+                    nearest[i] = *d;
+                }
+            }
+            cells.push(l);
+        }
+        Landmarks {
+            radius: r,
+            cells,
+            dist,
+        }
+    }
+
+    /// The disc radius these tables are for, metres.
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// The landmark cells, row-major indices.
+    pub fn cells(&self) -> &[usize] {
+        &self.cells
+    }
+
+    /// True when some landmark reaches exactly one of the two cells: they are then in
+    /// different connected regions (a closed door between them), and no path joins them.
+    /// False says nothing (both may lie in regions no landmark reaches).
+    pub fn separated(&self, a: usize, b: usize) -> bool {
+        let da = &self.dist[a * LANDMARKS..(a + 1) * LANDMARKS];
+        let db = &self.dist[b * LANDMARKS..(b + 1) * LANDMARKS];
+        da.iter()
+            .zip(db)
+            .any(|(x, y)| x.is_finite() != y.is_finite())
+    }
+
+    /// A lower bound on the path length in cells from `cell` to `goal`: the max over the
+    /// landmarks that reach both of |d_L(goal) - d_L(cell)| (0 when none does).
+    pub fn bound(&self, cell: usize, goal: usize) -> f64 {
+        let a = &self.dist[cell * LANDMARKS..(cell + 1) * LANDMARKS];
+        let b = &self.dist[goal * LANDMARKS..(goal + 1) * LANDMARKS];
+        let mut best = 0.0f64;
+        for k in 0..LANDMARKS {
+            let d = (b[k] - a[k]).abs();
+            // inf - inf is NaN and inf - finite is inf: neither is a bound (the landmark
+            // misses one of the two cells), so only finite differences count.
+            if d.is_finite() && d > best {
+                best = d;
+            }
+        }
+        best
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::astar::{astar, octile};
+    use crate::map::MapSpec;
+
+    fn apartment_grid() -> NavGrid {
+        let spec = MapSpec::apartment();
+        NavGrid::build(&spec.static_obstacles(), &spec.extent(), 0.1)
+    }
+
+    #[test]
+    fn landmarks_are_spread_and_reach_their_own_cells() {
+        let g = apartment_grid();
+        let lm = Landmarks::build(&g, 0.25);
+        assert_eq!(lm.cells().len(), LANDMARKS);
+        for (k, &c) in lm.cells().iter().enumerate() {
+            assert_eq!(lm.dist[c * LANDMARKS + k], 0.0);
+            assert!(g.passable(c % g.width, c / g.width, 0.25));
+        }
+        // Farthest-point selection: any two landmarks are at least 2 m of path apart.
+        for (i, &a) in lm.cells().iter().enumerate() {
+            for k in 0..i {
+                let d = lm.dist[a * LANDMARKS + k];
+                assert!(
+                    d * g.resolution > 2.0,
+                    "landmarks {k} and {i} {d} cells apart"
+                );
+            }
+        }
+    }
+
+    /// 400 seeded start/goal pairs on the Apartment grid: the bound never exceeds the true
+    /// shortest path (admissible), and through doorways it beats the octile distance.
+    #[test]
+    fn bound_is_admissible_and_tighter_than_octile() {
+        let g = apartment_grid();
+        let r = 0.25;
+        let lm = Landmarks::build(&g, r);
+        let cells = g.passable_cells(r);
+        let mut state = 0x1234_5678_9abc_def1u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (mut tighter, mut found) = (0, 0);
+        for _ in 0..400 {
+            let a = cells[(next() % cells.len() as u64) as usize];
+            let b = cells[(next() % cells.len() as u64) as usize];
+            let (s, t) = (a.1 * g.width + a.0, b.1 * g.width + b.0);
+            let Some(path) = astar(g.width, g.height, |x, y| g.passable(x, y, r), s, t) else {
+                continue;
+            };
+            found += 1;
+            let len: f64 = path
+                .windows(2)
+                .map(|w| {
+                    octile(
+                        w[0] % g.width,
+                        w[0] / g.width,
+                        w[1] % g.width,
+                        w[1] / g.width,
+                    )
+                })
+                .sum();
+            let bound = lm.bound(s, t);
+            assert!(bound <= len + 1e-9, "bound {bound} > path {len}");
+            if bound > octile(a.0, a.1, b.0, b.1) + 1.0 {
+                tighter += 1;
+            }
+        }
+        assert!(found > 350, "{found}");
+        assert!(
+            tighter > found / 4,
+            "tighter than octile in {tighter}/{found}"
+        );
+    }
+
+    /// 300 seeded pairs with room B's door closed: A* guided by the landmarks finds paths
+    /// exactly as long as plain octile A* (the bound is consistent, so optimality holds), both
+    /// refuse the same unreachable goals, and `separated` never refuses a reachable one.
+    #[test]
+    fn guided_search_keeps_shortest_lengths() {
+        let spec = MapSpec::apartment();
+        let closed = spec.obstacles_with_doors(|_| Some(false));
+        let g = NavGrid::build(&closed, &spec.extent(), 0.1);
+        let r = 0.25;
+        let lm = Landmarks::build(&g, r);
+        let cells = g.passable_cells(r);
+        let mut state = 0x0bad_cafe_f00d_1234u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let len = |p: &[usize]| -> f64 {
+            p.windows(2)
+                .map(|w| {
+                    octile(
+                        w[0] % g.width,
+                        w[0] / g.width,
+                        w[1] % g.width,
+                        w[1] / g.width,
+                    )
+                })
+                .sum()
+        };
+        let (mut found, mut refused, mut told) = (0, 0, 0);
+        for _ in 0..300 {
+            let a = cells[(next() % cells.len() as u64) as usize];
+            let b = cells[(next() % cells.len() as u64) as usize];
+            let (s, t) = (a.1 * g.width + a.0, b.1 * g.width + b.0);
+            let pass = |x: usize, y: usize| g.passable(x, y, r);
+            let plain = astar(g.width, g.height, pass, s, t);
+            let guided =
+                crate::grid::astar::astar_with_heuristic(g.width, g.height, pass, s, t, |x, y| {
+                    lm.bound(y * g.width + x, t)
+                });
+            match (&plain, &guided) {
+                (Some(p), Some(q)) => {
+                    found += 1;
+                    assert!(!lm.separated(s, t));
+                    assert!((len(p) - len(q)).abs() < 1e-9, "{} vs {}", len(p), len(q));
+                }
+                (None, None) => {
+                    refused += 1;
+                    told += usize::from(lm.separated(s, t));
+                }
+                _ => panic!("plain {plain:?} vs guided {guided:?}"),
+            }
+        }
+        assert!(
+            found > 150 && refused > 5,
+            "found {found}, refused {refused}"
+        );
+        // `separated` is sound (never claimed for a reachable pair, asserted above) and here
+        // tells apart most unreachable ones (those where a landmark is on one side).
+        assert!(told * 2 > refused, "told apart {told} of {refused}");
+    }
+
+    #[test]
+    fn a_grid_with_no_room_for_the_disc_has_no_landmarks() {
+        let g = apartment_grid();
+        let lm = Landmarks::build(&g, 50.0);
+        assert!(lm.cells().is_empty());
+        assert_eq!(lm.bound(0, 1), 0.0);
+    }
+}
