@@ -1,7 +1,9 @@
 //! Where the drive_route benchmark's time goes: the same scenario (Rusty on a random tour of
 //! the Apartment, 10 people, a 360-beam scan at 10 Hz), simulated for a given number of
 //! seconds with each part timed separately. `cargo run --release -p robots --example
-//! route_profile -- 120` (also a convenient `perf record` target).
+//! route_profile -- 120` (also a convenient `perf record` target). Environment knobs for
+//! experiments: `LB_DT` (physics step, s), `LB_PEOPLE` (crowd size, default 10), `LB_CCD=0`
+//! (the chassis without CCD).
 
 use std::time::{Duration, Instant};
 
@@ -25,6 +27,7 @@ fn main() {
             dt: env_or("LB_DT", WorldConfig::default().dt),
             ..WorldConfig::default()
         },
+        people: env_or("LB_PEOPLE", 10.0) as usize,
         ..TourSceneSpec::default()
     })
     .unwrap();

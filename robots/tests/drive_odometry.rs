@@ -101,8 +101,9 @@ fn wet_kitchen_tiles_with_an_aggressive_profile_over_report_distance() {
     println!(
         "wet: true {true_d:.4} m, odometry {odom_d:.4} m, slip ratio {ratio:.4}, saturated {saturated:.2} s"
     );
-    // Measured (dt 0.01 s): slip ratio 0.0123, odometry 2.67 cm long over 2.173 m, the left
-    // tyre saturated for 1.54 s (at dt 0.005 s: 0.0114, 2.50 cm over 2.175 m).
+    // Measured (dt 0.02 s): slip ratio 0.0180, odometry 3.89 cm long over 2.161 m, the left
+    // tyre saturated for 1.52 s (at dt 0.01 s: 0.0123, 2.67 cm over 2.173 m; at dt 0.005 s:
+    // 0.0114, 2.50 cm over 2.175 m).
     assert!(ratio > 0.005, "slip ratio {ratio}");
     assert!(odom_d > true_d + 0.01, "odometry {odom_d} vs true {true_d}");
     assert!(saturated > 0.5, "saturated {saturated} s");

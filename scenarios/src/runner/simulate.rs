@@ -1,6 +1,6 @@
 //! The world/robot stepping loop: simulate one (scenario, trial) into a [`SensorLog`].
 //!
-//! Per physics step (the world's `dt`, 10 ms by default): due events (doors, people, the
+//! Per physics step (the world's `dt`, 20 ms by default): due events (doors, people, the
 //! kidnap) are applied, a scan is recorded when a scan period starts, the robots crate's
 //! route `Driver` (pure pursuit from the TRUE pose at 50 Hz, so the route is the same for every
 //! localizer) sets the twist, then `robot.pre_step`, `world.step`, `robot.post_step`. Every

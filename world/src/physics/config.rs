@@ -3,7 +3,11 @@
 use serde::{Deserialize, Serialize};
 
 fn default_dt() -> f64 {
-    0.01
+    0.02
+}
+
+fn default_prediction_distance() -> f64 {
+    0.08
 }
 
 fn default_solver_iterations() -> usize {
@@ -11,36 +15,47 @@ fn default_solver_iterations() -> usize {
 }
 
 fn default_people_rate_hz() -> f64 {
-    20.0
+    25.0
 }
 
 /// Options for [`crate::World::new`]. Serde so a scenario file can carry it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WorldConfig {
-    /// Fixed physics step, seconds (default 0.01 s = 100 Hz). Small enough for everything the
-    /// suite simulates: the tyre solve works in impulses and is exact at any step (no
-    /// stiffness to resolve); a robot at its 1.5 m/s wheel-speed cap moves 15 mm per step,
-    /// under rapier's 20 mm speculative-contact margin, and its chassis has CCD besides
-    /// (the seeded 2 m/s wall-ramming test never tunnels); people walk at most 1.3 m/s and
-    /// steer every 5th step (20 Hz). Every robots and world test (slip on the wet tiles, spin
-    /// in place, calibration error, door and wall contacts) holds unchanged at this step, and
-    /// it halves the cost of a simulated second against the earlier 0.005 s.
+    /// Fixed physics step, seconds (default 0.02 s = 50 Hz, Webots' order of step; its default
+    /// is 32 ms). Small enough for everything the suite simulates: the tyre solve works in
+    /// impulses and is exact at any step (no stiffness to resolve); contacts are caught
+    /// before impact by the speculative margin [`WorldConfig::prediction_distance`], sized
+    /// for this step, and the robot's chassis has CCD besides. Every robots and world test
+    /// (slip on the wet tiles, spin in place, calibration error, the seeded 2 m/s
+    /// wall-ramming test that allows 5 mm of contact softness, door and person contacts)
+    /// holds at this step. Rapier's step costs about the same whatever its length, so a
+    /// simulated second costs 0.75x what it did at 0.01 s (`route_profile`: 946 M -> 723 M
+    /// instructions per 120 simulated s).
     #[serde(default = "default_dt")]
     pub dt: f64,
+    /// Rapier's speculative-contact distance, metres (`normalized_prediction_distance` at
+    /// length unit 1; default 0.08). A contact is created once two shapes are this close and
+    /// keeps them from closing more than the gap in one step, so it must exceed the fastest
+    /// approach per step: robot and person head-on at 2 + 1.3 m/s over 0.02 s is 6.6 cm.
+    /// Measured at dt 0.02 s: 0.05 lets the 2 m/s wall-ramming robot sink more than 5 mm into
+    /// a wall, 0.08 does not. Rapier's own default, 0.02, suits steps of 1/60 s and slower
+    /// bodies.
+    #[serde(default = "default_prediction_distance")]
+    pub prediction_distance: f64,
     /// Seed for everything random the world does itself (people's routes and pauses).
     #[serde(default)]
     pub seed: u64,
     /// Rapier solver iterations per step (default 4).
     #[serde(default = "default_solver_iterations")]
     pub solver_iterations: usize,
-    /// How often the people steer (social force + path following), Hz (default 20). Between
-    /// updates each person keeps the velocity it chose (rapier's contacts still act on it), so
-    /// a person's reaction time is one update period, 50 ms: well inside a walker's own
-    /// (Helbing's relaxation time is 0.5 s), and the explicit update stays stable (the stiffest
-    /// term, the wall force's gradient ~40 s^-2 at contact, gives k dt^2 = 0.1 << 4), while the
-    /// per-step cost of a crowd drops by the physics/steering rate ratio (5 at dt = 10 ms).
-    /// Rounded to a whole number of physics steps (at least one).
+    /// How often the people steer (social force + path following), Hz (default 25: every
+    /// 2nd step at the default 50 Hz physics). Between updates each person keeps the velocity
+    /// it chose (rapier's contacts still act on it), so a person's reaction time is one update
+    /// period, 40 ms: well inside a walker's own (Helbing's relaxation time is 0.5 s), and the
+    /// explicit update stays stable (the stiffest term, the wall force's gradient ~40 s^-2 at
+    /// contact, gives k dt^2 = 0.064 << 4), while the per-step cost of a crowd drops by the
+    /// physics/steering rate ratio. Rounded to a whole number of physics steps (at least one).
     #[serde(default = "default_people_rate_hz")]
     pub people_rate_hz: f64,
 }
@@ -50,6 +65,7 @@ impl Default for WorldConfig {
         WorldConfig {
             dt: default_dt(),
             seed: 0,
+            prediction_distance: default_prediction_distance(),
             solver_iterations: default_solver_iterations(),
             people_rate_hz: default_people_rate_hz(),
         }

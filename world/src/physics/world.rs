@@ -42,6 +42,14 @@ impl World {
                 config.dt.to_string(),
             ));
         }
+        if !(config.prediction_distance.is_finite() && config.prediction_distance > 0.0) {
+            return Err(WorldError::invalid(
+                "<world config>",
+                "prediction_distance",
+                "a distance > 0 metres",
+                config.prediction_distance.to_string(),
+            ));
+        }
         if config.solver_iterations == 0 {
             return Err(WorldError::invalid(
                 "<world config>",
@@ -62,6 +70,9 @@ impl World {
         physics.gravity = Vector::ZERO;
         physics.integration_parameters.dt = config.dt as f32;
         physics.integration_parameters.num_solver_iterations = config.solver_iterations;
+        physics
+            .integration_parameters
+            .normalized_prediction_distance = config.prediction_distance as f32;
 
         let static_colliders: Vec<ColliderHandle> = spec
             .static_obstacles()
@@ -245,10 +256,10 @@ mod tests {
     #[test]
     fn people_steer_at_their_configured_rate() {
         let c = WorldConfig::default();
-        // 20 Hz at the default 100 Hz physics: every 5th step.
+        // 25 Hz at the default 50 Hz physics: every 2nd step.
         assert_eq!(
             (c.dt, c.people_rate_hz, c.people_steer_every()),
-            (0.01, 20.0, 5)
+            (0.02, 25.0, 2)
         );
         let fast = WorldConfig {
             people_rate_hz: 1000.0, // faster than physics: every step
@@ -261,6 +272,14 @@ mod tests {
                 ..WorldConfig::default()
             };
             assert!(World::new(&MapSpec::apartment(), cfg).is_err(), "{bad}");
+            let cfg = WorldConfig {
+                prediction_distance: bad,
+                ..WorldConfig::default()
+            };
+            let err = World::new(&MapSpec::apartment(), cfg)
+                .err()
+                .expect("refused");
+            assert!(err.to_string().contains("prediction_distance"), "{err}");
         }
     }
 
@@ -272,7 +291,7 @@ mod tests {
         }
         assert_eq!(w.steps(), 100);
         assert!((w.time() - 100.0 * w.dt()).abs() < 1e-12);
-        assert!((w.time() - 1.0).abs() < 1e-12);
+        assert!((w.time() - 2.0).abs() < 1e-12, "100 steps of 0.02 s");
     }
 
     #[test]
