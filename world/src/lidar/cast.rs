@@ -7,17 +7,19 @@
 //! collider attached to a rigid body (people, robots) are tested at their CURRENT pose, so a
 //! door switched or a body teleported a moment ago is seen correctly without waiting for a
 //! physics step. Moving shapes always get parry's exact `Shape::cast_ray`; the grid, the
-//! bearing intervals and a bounding-circle check only skip shapes a ray cannot hit.
+//! bearing intervals and a bounding-circle check only skip shapes a ray cannot hit. A scan
+//! works in per-thread buffers ([`super::scratch`]) and allocates only the ranges it returns.
 
 use rand_xoshiro::Xoshiro256PlusPlus;
-use rapier2d::parry::shape::SharedShape;
+use rapier2d::parry::shape::Shape;
 use rapier2d::prelude::*;
 
-use super::noise::measure;
+use super::noise::{Draw, measure_drawn};
 use super::scan::LaserScan;
+use super::scratch::{Scratch, with_scratch};
 use super::spec::LidarSpec;
 use super::static_grid::Mailbox;
-use super::sweep::{Beams, beam_rays, movable_hits, static_hits};
+use super::sweep::{Beams, fill_beams, movable_hits, static_hits_into};
 use crate::error::WorldError;
 use crate::geometry::Pose2;
 use crate::physics::{ColliderKind, World};
@@ -25,21 +27,21 @@ use crate::physics::{ColliderKind, World};
 /// Margin of the bounding-circle rejection, metres (far above f32 rounding at map scale).
 const CULL_MARGIN: f64 = 1e-3;
 
-/// A shape that is not in the static grid, posed for one scan, with its bounding circle
-/// (centre x, y and radius, metres) for a cheap per-ray rejection.
-pub(super) struct Movable {
-    pub(super) shape: SharedShape,
+/// A shape that is not in the static grid (borrowed from its collider), posed for one scan,
+/// with its bounding circle (centre x, y and radius, metres) for a cheap per-ray rejection.
+pub(super) struct Movable<'w> {
+    pub(super) shape: &'w dyn Shape,
     pub(super) pose: Pose,
     pub(super) circle: (f64, f64, f64),
 }
 
 /// The shapes that are not in the static grid, posed for one scan.
-pub(super) struct Movables {
-    pub(super) shapes: Vec<Movable>,
+pub(super) struct Movables<'w> {
+    pub(super) shapes: Vec<Movable<'w>>,
 }
 
-impl Movables {
-    fn push(&mut self, shape: SharedShape, pose: Pose) {
+impl<'w> Movables<'w> {
+    fn push(&mut self, shape: &'w dyn Shape, pose: Pose) {
         // A ball (every person) is its own bounding circle; anything else gets its box's
         // circumcircle. (Squares and sqrt rather than libm `hypot`: the margin dwarfs the
         // rounding.)
@@ -71,13 +73,13 @@ impl Movables {
 }
 
 impl World {
-    pub(super) fn movables(&self, exclude: Option<RigidBodyHandle>) -> Movables {
+    pub(super) fn movables(&self, exclude: Option<RigidBodyHandle>) -> Movables<'_> {
         let mut m = Movables { shapes: Vec::new() };
         for d in &self.doors {
             if let Some(c) = self.physics.colliders.get(d.collider)
                 && !d.open
             {
-                m.push(c.shared_shape().clone(), *c.position());
+                m.push(c.shape(), *c.position());
             }
         }
         let mut attached = 0;
@@ -94,7 +96,7 @@ impl World {
                     continue;
                 }
                 let local = c.position_wrt_parent().copied().unwrap_or(Pose::IDENTITY);
-                m.push(c.shared_shape().clone(), *rb.position() * local);
+                m.push(c.shape(), *rb.position() * local);
             }
         }
         // Parentless colliders someone inserted besides the map's (rare): listed only when the
@@ -110,7 +112,7 @@ impl World {
                         ColliderKind::Door(_) | ColliderKind::Static(_)
                     )
                 {
-                    m.push(c.shared_shape().clone(), *c.position());
+                    m.push(c.shape(), *c.position());
                 }
             }
         }
@@ -194,33 +196,9 @@ impl World {
             ));
         }
         let movables = self.movables(exclude);
-        let rays = beam_rays(sensor_pose, inverted, spec);
-        let beams = Beams::new(&rays, sensor_pose, inverted, spec);
-        // The whole-scan edge sweep ([`super::sweep`]); the per-beam grid walk only when the
-        // sweep cannot serve the pose (sensor inside a static solid).
-        let truths = match static_hits(&self.static_grid, &beams) {
-            Some(mut best) => {
-                movable_hits(&movables, &beams, &mut best);
-                best
-            }
-            None => {
-                let mut mailbox = Mailbox::new(&self.static_grid);
-                rays.iter()
-                    .map(|ray| {
-                        self.first_hit(&movables, &mut mailbox, ray, spec.range_max as f32)
-                            .map_or(spec.range_max, |t| t as f64)
-                    })
-                    .collect()
-            }
-        };
-        let ranges = truths
-            .into_iter()
-            .map(|t| {
-                // A return at or beyond range_max is "no return" (LaserScan: valid is < range_max).
-                let truth = Some(t).filter(|&r| r < spec.range_max);
-                measure(truth, &spec.noise, spec.range_min, spec.range_max, rng)
-            })
-            .collect();
+        let ranges = with_scratch(|scratch| {
+            self.ranges(sensor_pose, inverted, spec, &movables, rng, scratch)
+        });
         Ok(LaserScan {
             angle_min: spec.angle_min,
             angle_increment: spec.angle_increment(),
@@ -229,12 +207,71 @@ impl World {
             ranges,
         })
     }
+
+    /// The measured ranges of a scan (see [`World::scan`]), worked out in `scratch`.
+    fn ranges(
+        &self,
+        sensor_pose: Pose2,
+        inverted: bool,
+        spec: &LidarSpec,
+        movables: &Movables,
+        rng: &mut Xoshiro256PlusPlus,
+        scratch: &mut Scratch,
+    ) -> Vec<f32> {
+        let Scratch {
+            rays,
+            dx,
+            dy,
+            best,
+            draws,
+        } = scratch;
+        let noise = &spec.noise;
+        if noise.is_off() {
+            fill_beams(sensor_pose, inverted, spec, rays, dx, dy, |_| ());
+        } else {
+            // The whole scan's noise words, drawn in beam order (as measuring beam after beam
+            // would) inside the rotation loop; the generator works on a local copy so its
+            // state stays in registers there.
+            draws.clear();
+            draws.resize(spec.beams, Draw::default());
+            let mut local = rng.clone();
+            fill_beams(sensor_pose, inverted, spec, rays, dx, dy, |i| {
+                draws[i] = Draw::next(&mut local);
+            });
+            *rng = local;
+        }
+        let beams = Beams::new(rays, sensor_pose, inverted, spec);
+        // The whole-scan edge sweep ([`super::sweep`]); the per-beam grid walk only when the
+        // sweep cannot serve the pose (sensor inside a static solid).
+        if static_hits_into(&self.static_grid, &beams, dx, dy, best) {
+            movable_hits(movables, &beams, best);
+        } else {
+            let mut mailbox = Mailbox::new(&self.static_grid);
+            best.clear();
+            best.extend(rays.iter().map(|ray| {
+                self.first_hit(movables, &mut mailbox, ray, spec.range_max as f32)
+                    .map_or(spec.range_max, |t| t as f64)
+            }));
+        }
+        // A return at or beyond range_max is "no return" (LaserScan: valid is < range_max).
+        let truth = |t: f64| Some(t).filter(|&r| r < spec.range_max);
+        if noise.is_off() {
+            best.iter()
+                .map(|&t| truth(t).map_or(f32::INFINITY, |r| r as f32))
+                .collect()
+        } else {
+            best.iter()
+                .zip(draws.iter())
+                .map(|(&t, &d)| measure_drawn(truth(t), noise, spec.range_min, spec.range_max, d))
+                .collect()
+        }
+    }
 }
 
 /// Ray casts against one instant of a [`World`] (see [`World::ray_caster`]).
 pub struct RayCaster<'w> {
     world: &'w World,
-    movables: Movables,
+    movables: Movables<'w>,
     mailbox: Mailbox,
 }
 

@@ -3,7 +3,9 @@
 
 mod cast;
 mod noise;
+mod round;
 mod scan;
+mod scratch;
 mod spec;
 mod static_grid;
 mod sweep;

@@ -30,9 +30,32 @@ fn box_muller(u1: f64, u2: f64) -> f64 {
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
+/// The three words one beam's noise draws (see the module doc), in the order [`measure`]
+/// draws them: `u` for the mixture, then the normal's two words. Drawing them apart from
+/// their use lets `World::scan` draw a whole scan's words inside the loop that rotates the
+/// beam directions, so the generator's dependency chain overlaps the rotation's instead of
+/// following it (the stream is consumed in exactly the same order).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Draw {
+    u: f64,
+    first: u64,
+    seed: u64,
+}
+
+impl Draw {
+    /// The next beam's three words of `rng`.
+    #[inline]
+    pub(crate) fn next(rng: &mut Xoshiro256PlusPlus) -> Self {
+        let u: f64 = rng.random::<f64>();
+        let (first, seed) = (rng.next_u64(), rng.next_u64());
+        Draw { u, first, seed }
+    }
+}
+
 /// The measured range for a beam whose true first hit is `truth` (`None` = nothing within
 /// `range_max`). A noisy hit pushed to or beyond `range_max` reads as no return (`+inf`), one
 /// pushed below zero reads 0.
+#[cfg(test)]
 pub(crate) fn measure(
     truth: Option<f64>,
     noise: &LidarNoise,
@@ -43,10 +66,21 @@ pub(crate) fn measure(
     if noise.is_off() {
         return truth.map_or(f32::INFINITY, |r| r as f32);
     }
-    let u: f64 = rng.random::<f64>();
+    measure_drawn(truth, noise, range_min, range_max, Draw::next(rng))
+}
+
+/// [`measure`] given the beam's words `draw` (`noise` not off).
+#[inline]
+pub(crate) fn measure_drawn(
+    truth: Option<f64>,
+    noise: &LidarNoise,
+    range_min: f64,
+    range_max: f64,
+    draw: Draw,
+) -> f32 {
+    let Draw { u, first, seed } = draw;
     // The normal's two words are drawn on every beam (the stream never depends on the
     // branch), but the ziggurat only runs for a beam that reports its hit.
-    let (first, seed) = (rng.next_u64(), rng.next_u64());
     if u < noise.p_max {
         return f32::INFINITY;
     }

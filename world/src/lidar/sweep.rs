@@ -13,10 +13,17 @@
 //! to 1e-5 m (pinned by `sweep_scan_matches_rapier_query` over seeded poses), no longer bit
 //! for bit. The bearing intervals are only a filter, widened by one beam (plus the f32
 //! rounding of the direction) on each side, and every candidate gets the exact test.
+//!
+//! Cost: a scan's directions come with their f64 copies (structure of arrays, for the edge
+//! loop) from one pass, and the edge-against-beams loop is branch-free over contiguous beams
+//! (a select instead of a branch on the division's result), so the compiler runs it two
+//! beams per SSE2 instruction. The ranges stay bit for bit what the scalar loop gave: the
+//! same divisions and comparisons per beam, and a minimum does not depend on its order.
 
 use rapier2d::prelude::*;
 
 use super::cast::Movables;
+use super::round::{ceil, floor, rem_euclid};
 use super::spec::LidarSpec;
 use super::static_grid::StaticGrid;
 use crate::geometry::Pose2;
@@ -26,18 +33,56 @@ use crate::geometry::Pose2;
 /// (the angle-addition formula), instead of a libm sin/cos per beam: each rotation adds a
 /// rounding of ~1e-16, so after 10^4 beams the direction is off by ~1e-12 rad, four orders
 /// below the f32 rounding (6e-8) the ray direction gets anyway.
+#[cfg(test)]
 pub(super) fn beam_rays(sensor_pose: Pose2, inverted: bool, spec: &LidarSpec) -> Vec<Ray> {
+    let mut rays = Vec::new();
+    fill_beams(
+        sensor_pose,
+        inverted,
+        spec,
+        &mut rays,
+        &mut Vec::new(),
+        &mut Vec::new(),
+        |_| (),
+    );
+    rays
+}
+
+/// Fills `rays` with the rays of a scan (as [`beam_rays`] lists them) and `dx`, `dy` with
+/// their directions widened to f64, calling `per_beam(i)` for every beam `i` in order.
+/// The rotation is one serial chain of multiplies and adds per beam, so `World::scan` puts
+/// the noise draws in `per_beam`: the two latency-bound chains then run side by side.
+pub(super) fn fill_beams(
+    sensor_pose: Pose2,
+    inverted: bool,
+    spec: &LidarSpec,
+    rays: &mut Vec<Ray>,
+    dx: &mut Vec<f64>,
+    dy: &mut Vec<f64>,
+    mut per_beam: impl FnMut(usize),
+) {
     let origin = Vector::new(sensor_pose.x as f32, sensor_pose.y as f32);
     let sign = if inverted { -1.0 } else { 1.0 };
     let (mut s, mut c) = (sensor_pose.yaw + sign * spec.angle_min).sin_cos();
     let (step_s, step_c) = (sign * spec.angle_increment()).sin_cos();
-    (0..spec.beams)
-        .map(|_| {
-            let ray = Ray::new(origin, Vector::new(c as f32, s as f32));
-            (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
-            ray
-        })
-        .collect()
+    let n = spec.beams;
+    rays.clear();
+    rays.resize(n, Ray::new(origin, Vector::ZERO));
+    dx.clear();
+    dx.resize(n, 0.0);
+    dy.clear();
+    dy.resize(n, 0.0);
+    for (i, (ray, (x, y))) in rays
+        .iter_mut()
+        .zip(dx.iter_mut().zip(dy.iter_mut()))
+        .enumerate()
+    {
+        let (fx, fy) = (c as f32, s as f32);
+        ray.dir = Vector::new(fx, fy);
+        (*x, *y) = (fx as f64, fy as f64);
+        per_beam(i);
+        (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
+    }
 }
 
 /// One scan's beams, as the sweep needs them.
@@ -50,36 +95,42 @@ pub(super) struct Beams<'a> {
     pub step: f64,
     /// Maximum range, metres: only hits nearer than this count.
     pub range_max: f64,
+    /// One turn in beam units.
+    period: f64,
+    /// Widening of every bearing interval, beam units: the direction rounding (f32, ~6e-8
+    /// rad) and the bearing approximation's error, plus one whole beam.
+    pad: f64,
 }
 
 impl<'a> Beams<'a> {
-    /// The beams `rays` (from [`beam_rays`]) of a scan from `sensor_pose`.
+    /// The beams `rays` (from [`fill_beams`]) of a scan from `sensor_pose`.
     pub fn new(rays: &'a [Ray], sensor_pose: Pose2, inverted: bool, spec: &LidarSpec) -> Self {
         let sign = if inverted { -1.0 } else { 1.0 };
+        let step = sign * spec.angle_increment();
         Beams {
             rays,
             heading0: sensor_pose.yaw + sign * spec.angle_min,
-            step: sign * spec.angle_increment(),
+            step,
             range_max: spec.range_max,
+            period: std::f64::consts::TAU / step.abs(),
+            pad: 1.0 + (1e-6 + FAST_ATAN2_ERROR) / step.abs(),
         }
     }
 
-    /// Calls `f(i)` for every beam `i` whose bearing may lie within `[lo, hi]` (world headings
-    /// in beam units, `lo <= hi`, `hi - lo` below one turn), every turn's copy included.
-    fn each_in(&self, lo: f64, hi: f64, mut f: impl FnMut(usize)) {
+    /// Calls `f(a, b)` for every run `a..=b` of beams whose bearing may lie within `[lo, hi]`
+    /// (world headings in beam units, `lo <= hi`, `hi - lo` below one turn), every turn's
+    /// copy included.
+    fn each_in(&self, lo: f64, hi: f64, mut f: impl FnMut(usize, usize)) {
         let n = self.rays.len();
-        let period = std::f64::consts::TAU / self.step.abs();
-        // Direction rounding (f32, ~6e-8 rad) and the bearing approximation's error, in beam
-        // units, plus one whole beam.
-        let pad = 1.0 + (1e-6 + FAST_ATAN2_ERROR) / self.step.abs();
-        let base = lo.rem_euclid(period) - lo;
-        let (lo, hi) = (lo + base - pad, hi + base + pad);
+        let period = self.period;
+        let base = rem_euclid(lo, period) - lo;
+        let (lo, hi) = (lo + base - self.pad, hi + base + self.pad);
         let mut m = -1.0;
         while lo + m * period <= n as f64 {
-            let a = (lo + m * period).ceil().max(0.0);
-            let b = (hi + m * period).floor().min(n as f64 - 1.0);
+            let a = ceil(lo + m * period).max(0.0);
+            let b = floor(hi + m * period).min(n as f64 - 1.0);
             if a <= b {
-                (a as usize..=b as usize).for_each(&mut f);
+                f(a as usize, b as usize);
             }
             m += 1.0;
         }
@@ -116,22 +167,35 @@ fn fast_atan2(y: f64, x: f64) -> f64 {
 }
 
 /// The nearest static hit per beam, `range_max` where there is none; `None` when the sweep
-/// cannot serve this scan (the sensor inside or on a static solid, or a non-cuboid static
-/// shape) and the per-beam grid walk must.
+/// cannot serve this scan (see [`static_hits_into`]).
+#[cfg(test)]
 pub(super) fn static_hits(grid: &StaticGrid, beams: &Beams) -> Option<Vec<f64>> {
+    let dx: Vec<f64> = beams.rays.iter().map(|r| r.dir.x as f64).collect();
+    let dy: Vec<f64> = beams.rays.iter().map(|r| r.dir.y as f64).collect();
+    let mut best = Vec::new();
+    static_hits_into(grid, beams, &dx, &dy, &mut best).then_some(best)
+}
+
+/// Fills `best` with the nearest static hit per beam, `range_max` where there is none, given
+/// the beams' directions `dx`, `dy` in f64 (from [`fill_beams`]); false when the sweep cannot
+/// serve this scan (the sensor inside or on a static solid, or a non-cuboid static shape) and
+/// the per-beam grid walk must.
+pub(super) fn static_hits_into(
+    grid: &StaticGrid,
+    beams: &Beams,
+    dx: &[f64],
+    dy: &[f64],
+    best: &mut Vec<f64>,
+) -> bool {
     if grid.has_others() {
-        return None;
+        return false;
     }
+    best.clear();
+    best.resize(beams.rays.len(), beams.range_max);
     let Some(first) = beams.rays.first() else {
-        return Some(Vec::new());
+        return true;
     };
     let o = (first.origin.x as f64, first.origin.y as f64);
-    let dirs: Vec<(f64, f64)> = beams
-        .rays
-        .iter()
-        .map(|r| (r.dir.x as f64, r.dir.y as f64))
-        .collect();
-    let mut best = vec![beams.range_max; dirs.len()];
     for poly in grid.corners() {
         // Distance from the sensor to the solid's bounding box: beyond range_max, no beam
         // reaches it.
@@ -144,6 +208,10 @@ pub(super) fn static_hits(grid: &StaticGrid, beams: &Beams) -> Option<Vec<f64>> 
         if gx * gx + gy * gy >= beams.range_max * beams.range_max {
             continue;
         }
+        // Bearings of the corners, each computed once though two facing edges share one.
+        let mut bearing = [None; 4];
+        let mut bearing_of =
+            |k: usize| *bearing[k].get_or_insert_with(|| beams.beam_of(o, poly[k].0, poly[k].1));
         let mut facing_any = false;
         for k in 0..4 {
             let (p, q) = (poly[k], poly[(k + 1) % 4]);
@@ -154,37 +222,50 @@ pub(super) fn static_hits(grid: &StaticGrid, beams: &Beams) -> Option<Vec<f64>> 
                 continue; // back face, or the sensor on its line
             }
             facing_any = true;
-            let bp = beams.beam_of(o, p.0, p.1);
-            let bq = beams.beam_of(o, q.0, q.1);
-            let period = std::f64::consts::TAU / beams.step.abs();
+            let bp = bearing_of(k);
+            let bq = bearing_of((k + 1) % 4);
+            let period = beams.period;
             // A facing edge spans less than half a turn: take the short way from p to q.
-            let span = (bq - bp + 0.5 * period).rem_euclid(period) - 0.5 * period;
+            let span = rem_euclid(bq - bp + 0.5 * period, period) - 0.5 * period;
             let (lo, hi) = if span < 0.0 {
                 (bp + span, bp)
             } else {
                 (bp, bp + span)
             };
-            // t = c / denom and s = s_num / denom; on a facing edge c < 0, so a hit ahead
-            // (t >= 0) needs denom < 0, and then s in [0, 1] is s_num in [denom, 0]: the
-            // candidate is rejected without a division, and a hit costs one.
             let c = wx * ey - wy * ex;
-            beams.each_in(lo, hi, |i| {
-                let (dx, dy) = dirs[i];
-                let denom = dx * ey - dy * ex;
-                let s_num = wx * dy - wy * dx;
-                if denom < 0.0 && s_num <= 0.0 && s_num >= denom {
-                    let t = c / denom;
-                    if t < best[i] {
-                        best[i] = t;
-                    }
-                }
+            beams.each_in(lo, hi, |a, b| {
+                edge_hits(
+                    (&dx[a..=b], &dy[a..=b]),
+                    &mut best[a..=b],
+                    (ex, ey),
+                    (wx, wy),
+                    c,
+                );
             });
         }
         if !facing_any {
-            return None; // inside or on the boundary of this solid
+            return false; // inside or on the boundary of this solid
         }
     }
-    Some(best)
+    true
+}
+
+/// Lowers `best` (per beam, metres) to the hit of each beam (directions `d`) on the facing
+/// edge from `p` along `e`, where `w = p - sensor` and `c = w x e` (< 0 on a facing edge).
+/// With `t = c / denom` and `s = s_num / denom`, a hit ahead (t >= 0) needs denom < 0, and
+/// then s in [0, 1] is s_num in [denom, 0]. Branch-free: the division runs for every beam
+/// and a select keeps it only where it is a hit nearer than `best`, exactly the beams the
+/// test-then-divide loop lowered, to the same value.
+#[inline]
+fn edge_hits(d: (&[f64], &[f64]), best: &mut [f64], e: (f64, f64), w: (f64, f64), c: f64) {
+    let ((ex, ey), (wx, wy)) = (e, w);
+    for ((b, &dx), &dy) in best.iter_mut().zip(d.0).zip(d.1) {
+        let denom = dx * ey - dy * ex;
+        let s_num = wx * dy - wy * dx;
+        let t = c / denom;
+        let hit = (denom < 0.0) & (s_num <= 0.0) & (s_num >= denom) & (t < *b);
+        *b = if hit { t } else { *b };
+    }
 }
 
 /// Lowers `best` (per beam, metres) to the nearest hit on any moving shape, each tested only
@@ -196,21 +277,26 @@ pub(super) fn movable_hits(movables: &Movables, beams: &Beams, best: &mut [f64])
     let o = (first.origin.x as f64, first.origin.y as f64);
     for m in &movables.shapes {
         let (cx, cy, r) = m.circle;
-        let d = (cx - o.0).hypot(cy - o.1);
+        // Squares and sqrt rather than libm `hypot`: `d` only culls and bounds the bearing
+        // interval, both with margins far above its rounding.
+        let (px, py) = (cx - o.0, cy - o.1);
+        let d = (px * px + py * py).sqrt();
         if d - r >= beams.range_max {
             continue;
         }
-        let n = best.len();
-        let mut test = |i: usize| {
-            let limit = best[i] as f32;
-            if let Some(t) = m.shape.cast_ray(&m.pose, &beams.rays[i], limit, true)
-                && (t as f64) < best[i]
-            {
-                best[i] = t as f64;
+        let last = best.len() - 1; // not empty: there is a first ray
+        let mut test = |a: usize, b: usize| {
+            for (i, ray) in beams.rays.iter().enumerate().take(b + 1).skip(a) {
+                let limit = best[i] as f32;
+                if let Some(t) = m.shape.cast_ray(&m.pose, ray, limit, true)
+                    && (t as f64) < best[i]
+                {
+                    best[i] = t as f64;
+                }
             }
         };
         if d <= r {
-            (0..n).for_each(&mut test);
+            test(0, last);
             continue;
         }
         let mid = beams.beam_of(o, cx, cy);

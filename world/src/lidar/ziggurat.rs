@@ -62,6 +62,7 @@ impl SplitMix64 {
 
 /// One attempt of the ziggurat on the word `bits`: `Ok(x)` when the fast rectangle test
 /// accepts, else `Err((layer, x))` for the slow test.
+#[inline]
 fn attempt(t: &Tables, bits: u64) -> Result<f64, (usize, f64)> {
     let i = (bits & (LAYERS as u64 - 1)) as usize;
     // Signed uniform in (-1, 1) from the 53 high bits (disjoint from the layer bits).
@@ -75,16 +76,23 @@ fn attempt(t: &Tables, bits: u64) -> Result<f64, (usize, f64)> {
 }
 
 /// A standard normal sample from two words of the caller's stream (see the module doc).
+/// The ~99% first-attempt case is inlined into the caller's loop; the rest is out of line.
+#[inline]
 pub(crate) fn normal(first: u64, seed: u64) -> f64 {
     let t = tables();
-    let mut bits = first;
-    let mut slow: Option<SplitMix64> = None;
+    match attempt(t, first) {
+        Ok(x) => x,
+        Err((i, x)) => slow(t, i, x, seed),
+    }
+}
+
+/// The rest of [`normal`] after a rejected first attempt in layer `i` at `x`: the tail or
+/// wedge test, and any retry, on the SplitMix64 stream seeded by `seed`.
+#[cold]
+#[inline(never)]
+fn slow(t: &Tables, mut i: usize, mut x: f64, seed: u64) -> f64 {
+    let mut rng = SplitMix64(seed);
     loop {
-        let (i, x) = match attempt(t, bits) {
-            Ok(x) => return x,
-            Err(e) => e,
-        };
-        let rng = slow.get_or_insert(SplitMix64(seed));
         if i == 0 {
             // The tail beyond R (Marsaglia 1964): exact, by rejection.
             loop {
@@ -99,7 +107,10 @@ pub(crate) fn normal(first: u64, seed: u64) -> f64 {
         if t.f[i] + (t.f[i + 1] - t.f[i]) * rng.open01() < (-0.5 * x * x).exp() {
             return x;
         }
-        bits = rng.next_u64();
+        (i, x) = match attempt(t, rng.next_u64()) {
+            Ok(x) => return x,
+            Err(e) => e,
+        };
     }
 }
 
