@@ -185,6 +185,42 @@ fn follows_a_planned_route_from_the_living_room_into_room_b() {
 }
 
 #[test]
+fn out_and_back_routes_turn_at_their_hairpins() {
+    // Into room B and back out, then along the corridor and back: two 180-degree turns (the
+    // suite's tracking route has the first). Before the hairpin hand-over the robot stopped
+    // 0.2 m short of (6, 7), turning to and fro for the rest of the run.
+    let mut world = World::apartment();
+    let start = Pose2::new(4.0, 4.75, 0.0);
+    let path = vec![
+        (6.0, 4.75),
+        (6.0, 7.0),
+        (6.0, 4.75),
+        (9.0, 4.75),
+        (5.0, 4.75),
+    ];
+    let mut robot = Robot::spawn(
+        &mut world,
+        &RobotModel::rusty(),
+        start,
+        &DriveConfig::default(),
+    )
+    .unwrap();
+    let mut driver = Driver::new(path, FollowerConfig::default(), 20.0).unwrap();
+    let state = drive(&mut world, &mut robot, &mut driver, 60.0);
+    let p = robot.true_pose(&world).unwrap();
+    println!("finished at {p:?} after {:.1} s", world.time());
+    assert_eq!(
+        state,
+        FollowerState::Finished,
+        "at {p:?} after {:.1} s",
+        world.time()
+    );
+    assert!((p.x - 5.0).hypot(p.y - 4.75) < 0.15, "{p:?}");
+    // 2 + 2.25 + 2.25 + 3 + 4 = 13.5 m at 0.5 m/s is 27 s, plus two turns on the spot.
+    assert!(world.time() < 40.0, "took {:.1} s", world.time());
+}
+
+#[test]
 fn stops_for_a_closed_door_waits_a_bounded_time_backs_off_and_retries() {
     // The route into room B was planned with the door open; the door shuts: the robot must stop
     // short of it (stop distance 0.25 m from its footprint), wait max_blocked_wait (5 s), back

@@ -16,7 +16,11 @@
 //! again. The wait is bounded so a
 //! robot face to face with a person who wants to pass, or pushed against by one, does not
 //! stand there for the rest of the run; the follower has no map, so it does not replan around
-//! a permanent obstruction (it keeps retrying, and reports how often it backed off).
+//! a permanent obstruction (it keeps retrying, and reports how often it backed off: the
+//! scenario runner, which has the map, re-plans around a closed door after a back-off). At a
+//! hairpin (the path turning back by more than 90 degrees) the next segment takes over within
+//! half a lookahead of the apex, where the folded-back lookahead point would otherwise sit on
+//! the robot.
 
 use serde::{Deserialize, Serialize};
 use world::Pose2;
@@ -269,8 +273,12 @@ impl RouteFollower {
             }
         }
         let (_, mut s, mut t) = best;
-        // A segment fully passed hands over to the next.
-        while t >= 1.0 && s + 2 < self.path.len() {
+        // A segment fully passed hands over to the next; so does a hairpin's (a next segment
+        // turning back by more than 90 degrees) once the robot is within half a lookahead of
+        // its apex. Otherwise the robot deadlocks there: the lookahead point, folded back along
+        // the return leg, comes to lie on the robot itself, which stands still short of the apex
+        // (t < 1) turning to and fro (seen in the suite's out-and-back routes into room B).
+        while s + 2 < self.path.len() && (t >= 1.0 || self.hairpin_reached(s, (pose.x, pose.y))) {
             s += 1;
             t = 0.0;
         }
@@ -291,6 +299,14 @@ impl RouteFollower {
             k += 1;
         }
         (along, *self.path.last().expect("non-empty"))
+    }
+
+    /// True when the path turns back by more than 90 degrees at the end of segment `s` and
+    /// `p` is within half a lookahead of that apex.
+    fn hairpin_reached(&self, s: usize, p: (f64, f64)) -> bool {
+        let (a, b, c) = (self.path[s], self.path[s + 1], self.path[s + 2]);
+        let turns_back = (b.0 - a.0) * (c.0 - b.0) + (b.1 - a.1) * (c.1 - b.1) < 0.0;
+        turns_back && dist(p, b) < 0.5 * self.config.lookahead
     }
 
     fn length_to(&self, s: usize) -> f64 {
