@@ -1,6 +1,7 @@
 //! The runner: simulate each (scenario, seed) once, replay the log into every localizer,
 //! score, and report through events.
 
+pub mod detour;
 pub mod evaluate;
 pub mod events;
 pub mod execute;

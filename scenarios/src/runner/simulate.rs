@@ -17,6 +17,7 @@ use robots::Robot;
 use world::people::{Behaviour, CrowdSpec as WorldCrowd, NavGrid, PersonId, PersonSpec};
 use world::{Pose2, World, WorldConfig};
 
+use super::detour::{BLOCKED_HORIZON_M, DETOUR_AFTER_BACK_OFFS, detour_route, path_blocked_ahead};
 use super::rejoin::rejoin_route;
 use super::seeding::{mirrored_pairs, translated_pairs};
 use crate::log::{LogEvent, SensorLog, StartBelief, Tick};
@@ -191,6 +192,8 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
     };
     let route = path.clone();
     let mut driver = robots::Driver::new(path, follower_cfg.clone(), CONTROL_HZ)?;
+    // The driver's back-off count when the map was last consulted (see `detour`).
+    let mut detour_mark = 0;
 
     // The initial belief.
     let task = &s.task;
@@ -301,6 +304,7 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
                 rejoin_route(&nav_now, &route, (from.x, from.y), (to.x, to.y), reach)
             {
                 driver = robots::Driver::new(rest, follower_cfg.clone(), CONTROL_HZ)?;
+                detour_mark = 0;
             }
             kidnap_t = Some(t);
             pending.push(LogEvent::Kidnap {
@@ -332,6 +336,21 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
             });
         }
         driver.update(&world, &mut robot)?;
+        // Backed off again and again: if the map with today's doors blocks the path ahead (a
+        // closed door, not a person), go another way, as a robot's own planner would.
+        let backs = driver.follower().back_offs();
+        if backs >= detour_mark + DETOUR_AFTER_BACK_OFFS {
+            detour_mark = backs;
+            let at = robot.true_pose(&world)?;
+            let nav_now = world.nav_grid();
+            let path = driver.follower().path();
+            if path_blocked_ahead(&nav_now, path, (at.x, at.y), reach, BLOCKED_HORIZON_M)
+                && let Some(rest) = detour_route(&nav_now, path, (at.x, at.y), reach)
+            {
+                driver = robots::Driver::new(rest, follower_cfg.clone(), CONTROL_HZ)?;
+                detour_mark = 0;
+            }
+        }
         robot.pre_step(&mut world)?;
         world.step();
         robot.post_step(&world)?;
