@@ -14,7 +14,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use rapier2d::parry::shape::Shape;
 use rapier2d::prelude::*;
 
-use super::noise::{Draw, measure_drawn};
+use super::noise::{Draw, measure_scan};
 use super::scan::LaserScan;
 use super::scratch::{Scratch, with_scratch};
 use super::spec::LidarSpec;
@@ -224,6 +224,8 @@ impl World {
             dy,
             best,
             draws,
+            runs,
+            pending,
         } = scratch;
         let noise = &spec.noise;
         if noise.is_off() {
@@ -243,7 +245,7 @@ impl World {
         let beams = Beams::new(rays, sensor_pose, inverted, spec);
         // The whole-scan edge sweep ([`super::sweep`]); the per-beam grid walk only when the
         // sweep cannot serve the pose (sensor inside a static solid).
-        if static_hits_into(&self.static_grid, &beams, dx, dy, best) {
+        if static_hits_into(&self.static_grid, &beams, (dx, dy), best, runs) {
             movable_hits(movables, &beams, best);
         } else {
             let mut mailbox = Mailbox::new(&self.static_grid);
@@ -254,17 +256,20 @@ impl World {
             }));
         }
         // A return at or beyond range_max is "no return" (LaserScan: valid is < range_max).
-        let truth = |t: f64| Some(t).filter(|&r| r < spec.range_max);
+        let mut ranges = Vec::with_capacity(best.len());
         if noise.is_off() {
-            best.iter()
-                .map(|&t| truth(t).map_or(f32::INFINITY, |r| r as f32))
-                .collect()
+            ranges.extend(best.iter().map(|&t| {
+                if t < spec.range_max {
+                    t as f32
+                } else {
+                    f32::INFINITY
+                }
+            }));
         } else {
-            best.iter()
-                .zip(draws.iter())
-                .map(|(&t, &d)| measure_drawn(truth(t), noise, spec.range_min, spec.range_max, d))
-                .collect()
+            let limits = (spec.range_min, spec.range_max);
+            measure_scan(best, draws, noise, limits, &mut ranges, pending);
         }
+        ranges
     }
 }
 

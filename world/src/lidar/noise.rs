@@ -8,7 +8,7 @@ use rand::{Rng, RngExt};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::spec::LidarNoise;
-use super::ziggurat::normal;
+use super::ziggurat::{first_attempts, normal};
 
 /// A standard normal sample by the Box-Muller transform (portable: no platform-dependent
 /// library; two uniforms in, one normal out).
@@ -102,13 +102,99 @@ pub(crate) fn measure_drawn(
     }
 }
 
+/// The measured ranges of a whole scan: [`measure_drawn`] of beam `i`'s true hit `truths[i]`
+/// (`>= range_max` = none) with its words `draws[i]`, bit for bit, into `out` (`noise` not
+/// off). Two passes: the first gives every beam the common case's value straight-line (no
+/// dropout, no random reading, the ziggurat's first attempt accepted: ~97% of beams) and
+/// lists the others in `pending`, branch-free; the second redoes only those by
+/// [`measure_drawn`]. So the loop over all beams has no call and no unpredictable branch.
+pub(crate) fn measure_scan(
+    truths: &[f64],
+    draws: &[Draw],
+    noise: &LidarNoise,
+    (range_min, range_max): (f64, f64),
+    out: &mut Vec<f32>,
+    pending: &mut Vec<usize>,
+) {
+    let first_attempt = first_attempts();
+    let mixture = noise.p_max + noise.p_rand;
+    let n = truths.len().min(draws.len());
+    pending.clear();
+    pending.resize(n, 0);
+    out.clear();
+    out.resize(n, 0.0);
+    // Plain slices and a local count, so the loop keeps everything in registers.
+    let (list, ranges) = (&mut pending[..], &mut out[..]);
+    let mut count = 0;
+    for (i, ((range, &r), d)) in ranges.iter_mut().zip(truths).zip(draws).enumerate() {
+        let (accepted, z) = first_attempt(d.first);
+        // Neither mixture branch (`u` at or above both thresholds: p_rand >= 0), and the
+        // normal is `z`: what `measure_drawn` computes for a hit, and `+inf` for none.
+        let common = accepted & (d.u >= mixture);
+        list[count] = i;
+        count += usize::from(!common);
+        let m = (r + noise.sigma_hit * z).max(0.0);
+        let valid = (r < range_max) & (m < range_max);
+        *range = if valid { m as f32 } else { f32::INFINITY };
+    }
+    for &i in &pending[..count] {
+        let truth = Some(truths[i]).filter(|&r| r < range_max);
+        out[i] = measure_drawn(truth, noise, range_min, range_max, draws[i]);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use rand::{Rng, SeedableRng};
     use rand_xoshiro::Xoshiro256PlusPlus;
 
-    use super::measure;
+    use super::{Draw, measure, measure_scan};
     use crate::lidar::LidarNoise;
+
+    /// `measure_scan` over whole scans equals `measure` beam after beam, bit for bit and
+    /// word for word: 200 seeded scans of 360 beams (a fifth with no hit, a few hits beyond
+    /// range_max or near 0) under the typical noise and a heavy one (sigma 0.3 m, so the
+    /// ziggurat's slow path, negative and over-range readings all occur; p_rand 0.2, p_max
+    /// 0.1).
+    #[test]
+    fn measure_scan_equals_measure_beam_by_beam() {
+        let heavy = LidarNoise {
+            sigma_hit: 0.3,
+            p_rand: 0.2,
+            p_max: 0.1,
+        };
+        let mut world = Xoshiro256PlusPlus::seed_from_u64(11);
+        let (mut rng, mut twin) = (world.clone(), world.clone());
+        let (mut out, mut pending) = (Vec::new(), Vec::new());
+        for k in 0..200 {
+            let noise = if k % 2 == 0 {
+                LidarNoise::typical()
+            } else {
+                heavy.clone()
+            };
+            let truths: Vec<f64> = (0..360)
+                .map(|_| match world.next_u64() % 5 {
+                    0 => 12.0,
+                    1 => (world.next_u64() % 1000) as f64 * 1e-4,
+                    _ => (world.next_u64() % 12_500) as f64 * 1e-3,
+                })
+                .collect();
+            let draws: Vec<Draw> = truths.iter().map(|_| Draw::next(&mut rng)).collect();
+            measure_scan(
+                &truths,
+                &draws,
+                &noise,
+                (0.12, 12.0),
+                &mut out,
+                &mut pending,
+            );
+            for (i, &t) in truths.iter().enumerate() {
+                let want = measure(Some(t).filter(|&r| r < 12.0), &noise, 0.12, 12.0, &mut twin);
+                assert_eq!(out[i].to_bits(), want.to_bits(), "scan {k} beam {i}");
+            }
+        }
+        assert_eq!(rng.next_u64(), twin.next_u64());
+    }
 
     /// Whichever branch a beam takes (dropout, random reading, hit, no hit), it consumes
     /// exactly three words of the stream: 3 000 beams leave the RNG where 9 000 draws do.

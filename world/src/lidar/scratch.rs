@@ -1,13 +1,15 @@
 //! Per-thread buffers a scan fills and drops nothing of: the rays, their f64 directions, the
-//! nearest hit per beam and the noise draws. Kept in a thread-local (as the A* search keeps
-//! its `Scratch`) because `World::scan` takes `&self`; they grow to the largest scan a thread
-//! has taken and are reused from then on, so a scan allocates only the ranges it returns.
+//! nearest hit per beam, the noise draws, the sweep's edge list and the beams whose noise
+//! takes an uncommon branch. Kept in a thread-local (as the A* search keeps its `Scratch`)
+//! because `World::scan` takes `&self`; they grow to the largest scan a thread has taken and
+//! are reused from then on, so a scan allocates only the ranges it returns.
 
 use std::cell::RefCell;
 
 use rapier2d::prelude::*;
 
 use super::noise::Draw;
+use super::sweep::EdgeRun;
 
 /// One scan's working buffers (see the module doc).
 #[derive(Default)]
@@ -22,6 +24,10 @@ pub(super) struct Scratch {
     pub best: Vec<f64>,
     /// The noise's three words per beam, drawn in beam order.
     pub draws: Vec<Draw>,
+    /// The sweep's facing-edge runs.
+    pub runs: Vec<EdgeRun>,
+    /// Beams whose noise takes an uncommon branch (see `noise::measure_scan`).
+    pub pending: Vec<usize>,
 }
 
 thread_local! {

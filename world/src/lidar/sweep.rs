@@ -173,25 +173,40 @@ pub(super) fn static_hits(grid: &StaticGrid, beams: &Beams) -> Option<Vec<f64>> 
     let dx: Vec<f64> = beams.rays.iter().map(|r| r.dir.x as f64).collect();
     let dy: Vec<f64> = beams.rays.iter().map(|r| r.dir.y as f64).collect();
     let mut best = Vec::new();
-    static_hits_into(grid, beams, &dx, &dy, &mut best).then_some(best)
+    static_hits_into(grid, beams, (&dx, &dy), &mut best, &mut Vec::new()).then_some(best)
+}
+
+/// One facing edge against one run of beams `a..=b` (see [`edge_hits`] for `e`, `w`, `c`).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct EdgeRun {
+    a: usize,
+    b: usize,
+    e: (f64, f64),
+    w: (f64, f64),
+    c: f64,
 }
 
 /// Fills `best` with the nearest static hit per beam, `range_max` where there is none, given
-/// the beams' directions `dx`, `dy` in f64 (from [`fill_beams`]); false when the sweep cannot
-/// serve this scan (the sensor inside or on a static solid, or a non-cuboid static shape) and
-/// the per-beam grid walk must.
+/// the beams' directions `d = (dx, dy)` in f64 (from [`fill_beams`]); false when the sweep
+/// cannot serve this scan (the sensor inside or on a static solid, or a non-cuboid static
+/// shape) and the per-beam grid walk must. Two passes: the first lists every facing edge's
+/// beam runs in `runs` (bearings, divisions, interval arithmetic: a long dependency chain
+/// per edge, but independent from edge to edge, so they overlap), the second runs the
+/// edge-against-beams loop over the list (its inputs all ready, nothing to wait for after
+/// each loop's exit).
 pub(super) fn static_hits_into(
     grid: &StaticGrid,
     beams: &Beams,
-    dx: &[f64],
-    dy: &[f64],
+    d: (&[f64], &[f64]),
     best: &mut Vec<f64>,
+    runs: &mut Vec<EdgeRun>,
 ) -> bool {
     if grid.has_others() {
         return false;
     }
     best.clear();
     best.resize(beams.rays.len(), beams.range_max);
+    runs.clear();
     let Some(first) = beams.rays.first() else {
         return true;
     };
@@ -234,18 +249,22 @@ pub(super) fn static_hits_into(
             };
             let c = wx * ey - wy * ex;
             beams.each_in(lo, hi, |a, b| {
-                edge_hits(
-                    (&dx[a..=b], &dy[a..=b]),
-                    &mut best[a..=b],
-                    (ex, ey),
-                    (wx, wy),
+                runs.push(EdgeRun {
+                    a,
+                    b,
+                    e: (ex, ey),
+                    w: (wx, wy),
                     c,
-                );
+                });
             });
         }
         if !facing_any {
             return false; // inside or on the boundary of this solid
         }
+    }
+    // A minimum does not depend on the order it is taken in: any run order gives these bits.
+    for &EdgeRun { a, b, e, w, c } in runs.iter() {
+        edge_hits((&d.0[a..=b], &d.1[a..=b]), &mut best[a..=b], e, w, c);
     }
     true
 }
@@ -287,6 +306,15 @@ pub(super) fn movable_hits(movables: &Movables, beams: &Beams, best: &mut [f64])
         let last = best.len() - 1; // not empty: there is a first ray
         let mut test = |a: usize, b: usize| {
             for (i, ray) in beams.rays.iter().enumerate().take(b + 1).skip(a) {
+                // As `World::first_hit`: the circle (radius with its margin) off the beam's
+                // line, behind it, or beyond the nearest hit so far cannot give a nearer hit,
+                // so parry's cast is skipped (an f64 dot and cross product against ~10 ns).
+                let (dx, dy) = (ray.dir.x as f64, ray.dir.y as f64);
+                let along = px * dx + py * dy;
+                let across = px * dy - py * dx;
+                if across.abs() > r || along < -r || along - r > best[i] {
+                    continue;
+                }
                 let limit = best[i] as f32;
                 if let Some(t) = m.shape.cast_ray(&m.pose, ray, limit, true)
                     && (t as f64) < best[i]

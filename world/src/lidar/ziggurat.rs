@@ -75,6 +75,18 @@ fn attempt(t: &Tables, bits: u64) -> Result<f64, (usize, f64)> {
     }
 }
 
+/// The first attempt of [`normal`] alone, for a caller looping over many samples: returns a
+/// function of the first word giving `(true, x)` when the rectangle test accepts it (then
+/// `normal(first, any seed)` is exactly `x`), `(false, _)` when [`normal`] must finish.
+/// The tables are fetched once, not per sample.
+pub(crate) fn first_attempts() -> impl Fn(u64) -> (bool, f64) {
+    let t = tables();
+    move |first| match attempt(t, first) {
+        Ok(x) => (true, x),
+        Err(_) => (false, 0.0),
+    }
+}
+
 /// A standard normal sample from two words of the caller's stream (see the module doc).
 /// The ~99% first-attempt case is inlined into the caller's loop; the rest is out of line.
 #[inline]
