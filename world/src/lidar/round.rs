@@ -1,9 +1,9 @@
-//! Exact, inlined `floor`, `ceil` and `rem_euclid` for the sweep's bearing arithmetic. The
-//! x86-64 baseline has no rounding instruction (SSE4.1's `roundsd`), so `f64::floor` and
-//! `f64::ceil` are library calls, and `%` on f64 is a software `fmod`: a few of each per
-//! facing edge were a tenth of a scan. These give the very same f64 (bit for bit, zero signs
-//! aside where noted) for the arguments a scan produces, and fall back to the library
-//! otherwise.
+//! Exact, inlined `floor`, `ceil`, `rem_euclid`, `min` and `max` for the sweep's bearing
+//! arithmetic. The x86-64 baseline has no rounding instruction (SSE4.1's `roundsd`), so
+//! `f64::floor` and `f64::ceil` are library calls, and `%` on f64 is a software `fmod`: a
+//! few of each per facing edge were a tenth of a scan. These give the very same f64 (bit for
+//! bit, zero signs aside where noted) for the arguments a scan produces, and fall back to the
+//! library otherwise.
 
 /// Below this magnitude every f64 has a fractional part that `as i64` truncation drops
 /// exactly (2^52: from there on every f64 is an integer).
@@ -53,6 +53,21 @@ pub(super) fn rem_euclid(x: f64, p: f64) -> f64 {
         return x.rem_euclid(p);
     };
     if r < 0.0 { r + p } else { r }
+}
+
+/// The larger of `a` and `b`, for operands that are never NaN: one `maxsd`, where
+/// `f64::max`'s NaN rule costs a compare and a blend besides. Same value as `f64::max`
+/// (of two equal zeros it may keep the other sign; the callers only compare the result or
+/// square it).
+#[inline]
+pub(super) fn max(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
+}
+
+/// The smaller of `a` and `b`, for operands that are never NaN (as [`max`]).
+#[inline]
+pub(super) fn min(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
 }
 
 #[cfg(test)]

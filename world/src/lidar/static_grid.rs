@@ -26,6 +26,8 @@ pub(crate) struct StaticGrid {
     /// LiDAR's edge sweep, [`super::sweep`]); f64 of the f32 pose and half extents, so an
     /// axis-aligned box's corners are exactly the box parry casts against.
     corners: Vec<[(f64, f64); 4]>,
+    /// The bounding box `[x0, y0, x1, y1]` of each `corners` entry (the sweep's range cull).
+    corner_bounds: Vec<[f64; 4]>,
     /// Solids that are not cuboids (none in maps the world builds): always tested.
     others: Vec<(SharedShape, Pose)>,
     min: (f64, f64),
@@ -125,9 +127,20 @@ impl StaticGrid {
                 }
             }
         }
+        let corner_bounds = corners
+            .iter()
+            .map(|poly| {
+                let (mut x0, mut y0, mut x1, mut y1) = (poly[0].0, poly[0].1, poly[0].0, poly[0].1);
+                for &(x, y) in &poly[1..] {
+                    (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+                }
+                [x0, y0, x1, y1]
+            })
+            .collect();
         StaticGrid {
             solids,
             corners,
+            corner_bounds,
             others,
             min: (x0, y0),
             cell,
@@ -141,6 +154,11 @@ impl StaticGrid {
     /// The counter-clockwise world-frame corners of every static cuboid.
     pub(crate) fn corners(&self) -> &[[(f64, f64); 4]] {
         &self.corners
+    }
+
+    /// The bounding box `[x0, y0, x1, y1]` of each entry of [`StaticGrid::corners`].
+    pub(crate) fn corner_bounds(&self) -> &[[f64; 4]] {
+        &self.corner_bounds
     }
 
     /// True when some static solid is not a cuboid (then only the grid walk handles it).

@@ -23,7 +23,7 @@
 use rapier2d::prelude::*;
 
 use super::cast::Movables;
-use super::round::{ceil, floor, rem_euclid};
+use super::round::{ceil, floor, max, min, rem_euclid};
 use super::spec::LidarSpec;
 use super::static_grid::StaticGrid;
 use crate::geometry::Pose2;
@@ -127,8 +127,8 @@ impl<'a> Beams<'a> {
         let (lo, hi) = (lo + base - self.pad, hi + base + self.pad);
         let mut m = -1.0;
         while lo + m * period <= n as f64 {
-            let a = ceil(lo + m * period).max(0.0);
-            let b = floor(hi + m * period).min(n as f64 - 1.0);
+            let a = max(ceil(lo + m * period), 0.0);
+            let b = min(floor(hi + m * period), n as f64 - 1.0);
             if a <= b {
                 f(a as usize, b as usize);
             }
@@ -211,15 +211,11 @@ pub(super) fn static_hits_into(
         return true;
     };
     let o = (first.origin.x as f64, first.origin.y as f64);
-    for poly in grid.corners() {
+    for (poly, &[x0, y0, x1, y1]) in grid.corners().iter().zip(grid.corner_bounds()) {
         // Distance from the sensor to the solid's bounding box: beyond range_max, no beam
         // reaches it.
-        let (mut x0, mut y0, mut x1, mut y1) = (poly[0].0, poly[0].1, poly[0].0, poly[0].1);
-        for &(x, y) in &poly[1..] {
-            (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
-        }
-        let gx = (x0 - o.0).max(o.0 - x1).max(0.0);
-        let gy = (y0 - o.1).max(o.1 - y1).max(0.0);
+        let gx = max(max(x0 - o.0, o.0 - x1), 0.0);
+        let gy = max(max(y0 - o.1, o.1 - y1), 0.0);
         if gx * gx + gy * gy >= beams.range_max * beams.range_max {
             continue;
         }
