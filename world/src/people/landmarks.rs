@@ -8,9 +8,12 @@
 use super::navgrid::NavGrid;
 use crate::grid::dijkstra::distance_field;
 
-/// How many landmarks: the bound is a max over them, and 8 f64 distances per cell fill one
-/// 64-byte cache line, so a heuristic evaluation is one memory access.
-pub const LANDMARKS: usize = 8;
+/// How many landmarks: the bound is a max over them, a cell's distances sit side by side
+/// (32 bytes, one memory access per heuristic evaluation), and the tables cost one Dijkstra
+/// per landmark plus one. Measured on the Apartment (`cargo bench -p world --bench
+/// planning`): 8 landmarks plan in 36.3 us and build in 3.14 ms, 4 in 36.8 us and 1.70 ms;
+/// the tables are rebuilt for every world and door state, so 4.
+pub const LANDMARKS: usize = 4;
 
 /// Landmark distance tables for one grid and one disc radius.
 #[derive(Debug, Clone)]
