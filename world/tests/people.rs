@@ -183,6 +183,49 @@ fn people_are_deterministic_given_the_seed() {
 }
 
 #[test]
+fn the_broad_phase_optimization_pass_does_not_change_the_walk() {
+    // `WorldConfig::broad_phase_optimization` only reshapes rapier's BVH for query speed: 12
+    // walkers for 60 s (three seeds, pushing each other in doorways) end bit for bit where they
+    // end without it, while they did move.
+    let run = |seed, optimize| {
+        let mut w = World::new(
+            &MapSpec::apartment(),
+            WorldConfig {
+                seed,
+                broad_phase_optimization: optimize,
+                ..WorldConfig::default()
+            },
+        )
+        .unwrap();
+        w.add_crowd(&CrowdSpec {
+            count: 12,
+            radius: 0.22,
+            speed: 1.2,
+            pause: [0.0, 0.5],
+            keep_clear: vec![],
+        })
+        .unwrap();
+        let start = w.people();
+        for _ in 0..(60.0 / w.dt()).round() as usize {
+            w.step();
+        }
+        let end = w.people();
+        let moved = start
+            .iter()
+            .zip(&end)
+            .filter(|(a, b)| (a.x - b.x).hypot(a.y - b.y) > 1.0)
+            .count();
+        let bits: Vec<_> = end.iter().map(|p| (p.x.to_bits(), p.y.to_bits())).collect();
+        (bits, moved)
+    };
+    for seed in [1, 2, 3] {
+        let (plain, moved) = run(seed, false);
+        assert!(moved >= 6, "seed {seed}: only {moved} walkers moved");
+        assert_eq!(plain, run(seed, true).0, "seed {seed}");
+    }
+}
+
+#[test]
 fn people_avoid_a_closed_door() {
     let mut w = world(9);
     w.set_door("room_b", false).unwrap();

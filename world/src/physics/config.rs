@@ -43,6 +43,17 @@ pub struct WorldConfig {
     /// bodies.
     #[serde(default = "default_prediction_distance")]
     pub prediction_distance: f64,
+    /// Run rapier's incremental broad-phase BVH optimization every step (default false).
+    /// The pass only rebuilds subtrees for query speed; the contact pairs, hence the
+    /// trajectories, are the same without it (`route_profile` with 10, 20 and 40 people: the
+    /// same final pose and back-offs bit for bit). In these worlds, a few dozen static solids
+    /// and up to a few dozen moving discs re-inserted as they move, it cost 12% of a step and
+    /// bought nothing: without it 1501x -> 1715x real time per core (10 people, 1200 s), and
+    /// no slow-down over an hour simulated (1709x at 3600 s). Rapier recommends it for scenes
+    /// whose many moving bodies drift far from where they were inserted; turn it on for such
+    /// a world.
+    #[serde(default)]
+    pub broad_phase_optimization: bool,
     /// Seed for everything random the world does itself (people's routes and pauses).
     #[serde(default)]
     pub seed: u64,
@@ -66,6 +77,7 @@ impl Default for WorldConfig {
             dt: default_dt(),
             seed: 0,
             prediction_distance: default_prediction_distance(),
+            broad_phase_optimization: false,
             solver_iterations: default_solver_iterations(),
             people_rate_hz: default_people_rate_hz(),
         }

@@ -1,6 +1,7 @@
 //! `World`: the map's static solids and doors in a rapier2d `PhysicsWorld` (no gravity: the
 //! simulation is top-down), stepped at a fixed dt, plus the people who walk in it.
 
+use rapier2d::geometry::{BroadPhaseBvh, BvhOptimizationStrategy};
 use rapier2d::prelude::*;
 
 use super::colliders::{ColliderKind, obstacle_collider};
@@ -73,6 +74,10 @@ impl World {
         physics
             .integration_parameters
             .normalized_prediction_distance = config.prediction_distance as f32;
+        if !config.broad_phase_optimization {
+            physics.broad_phase =
+                BroadPhaseBvh::with_optimization_strategy(BvhOptimizationStrategy::None);
+        }
 
         let static_colliders: Vec<ColliderHandle> = spec
             .static_obstacles()
