@@ -1,12 +1,14 @@
 //! Simulated seconds per wall second: Rusty driving a random tour through the Apartment with
 //! 10 people walking and a 360-beam scan at 10 Hz (issue 3's target: >= 1000x real time on
-//! one core). One iteration simulates SIM_SECONDS; the speed-up is printed after the run.
+//! one core). One iteration simulates the first SIM_SECONDS from a fresh scene (setup
+//! excluded, but the crowd's planning tables, built on first use, included); the steady-state
+//! speed-up over a minute is printed after the run.
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use robots::navigation::{Driver, TourScene, TourSceneSpec};
+use robots::navigation::{Driver, FollowerState, TourScene, TourSceneSpec};
 use robots::{DriveConfig, Robot, RobotModel};
 use world::{LidarNoise, LidarSpec, Pose2, World, Xoshiro256PlusPlus};
 
@@ -19,9 +21,12 @@ struct Setup {
     rng: Xoshiro256PlusPlus,
 }
 
-fn setup(seed: u64) -> Setup {
+/// The scene with a `goals`-goal tour: enough for the robot to be still driving when the
+/// measured span ends (standing at the last goal is cheaper and would flatter the figure).
+fn setup(seed: u64, goals: usize) -> Setup {
     let scene = TourScene::apartment(&TourSceneSpec {
         seed,
+        goals,
         ..TourSceneSpec::default()
     })
     .unwrap();
@@ -64,22 +69,36 @@ fn drive_route(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("simulate_10_s", |b| {
         b.iter_batched(
-            || setup(7),
+            || setup(7, 6),
             |mut s| black_box(simulate(&mut s, SIM_SECONDS, &lidar)),
             BatchSize::LargeInput,
         )
     });
     group.finish();
-    // The figure the issue asks for, measured directly over 60 simulated seconds.
-    let mut s = setup(11);
-    let t0 = Instant::now();
-    simulate(&mut s, 60.0, &lidar);
-    let wall = t0.elapsed().as_secs_f64();
+    // The figure the issue asks for, measured directly over 60 simulated seconds: the median
+    // of 5 runs (one run is at the mercy of whatever else this shared machine is doing).
+    let mut walls = Vec::new();
+    let mut state = FollowerState::Following;
+    for _ in 0..5 {
+        let mut s = setup(11, 12);
+        let t0 = Instant::now();
+        simulate(&mut s, 60.0, &lidar);
+        walls.push(t0.elapsed().as_secs_f64());
+        state = s.driver.follower().state();
+        assert_ne!(
+            state,
+            FollowerState::Finished,
+            "the tour ended inside the measured minute"
+        );
+    }
+    walls.sort_by(f64::total_cmp);
+    let wall = walls[2];
     eprintln!(
-        "robot_route_10_people_scan_10hz: {:.0} simulated s per wall s (60 s simulated in {:.3} s; driver {:?})",
+        "robot_route_10_people_scan_10hz: {:.0} simulated s per wall s (60 s simulated in {:.3} s, median of 5: {:.3?}; driver {:?})",
         60.0 / wall,
         wall,
-        s.driver.follower().state()
+        walls,
+        state
     );
 }
 

@@ -3,11 +3,13 @@
 //! seconds with each part timed separately. `cargo run --release -p robots --example
 //! route_profile -- 120` (also a convenient `perf record` target). Environment knobs for
 //! experiments: `LB_DT` (physics step, s), `LB_PEOPLE` (crowd size, default 10), `LB_CCD=0`
-//! (the chassis without CCD).
+//! (the chassis without CCD), `LB_GOALS` (tour goals; by default one per 10 simulated seconds,
+//! at least 6, so that the robot is still driving when the run ends: a robot standing at its
+//! last goal is cheaper to simulate and would flatter the figure).
 
 use std::time::{Duration, Instant};
 
-use robots::navigation::{TourScene, TourSceneSpec};
+use robots::navigation::{FollowerState, TourScene, TourSceneSpec};
 use world::{LidarNoise, LidarSpec, WorldConfig};
 
 fn main() {
@@ -28,6 +30,7 @@ fn main() {
             ..WorldConfig::default()
         },
         people: env_or("LB_PEOPLE", 10.0) as usize,
+        goals: env_or("LB_GOALS", (seconds / 10.0).ceil().max(6.0)) as usize,
         ..TourSceneSpec::default()
     })
     .unwrap();
@@ -84,6 +87,11 @@ fn main() {
         driver.follower().back_offs(),
         robot.true_pose(&world).unwrap()
     );
+    if driver.follower().state() == FollowerState::Finished {
+        println!(
+            "  warning: the tour finished before the run did; the figure includes time standing still (raise LB_GOALS)"
+        );
+    }
     let at = robot.true_pose(&world).unwrap();
     if std::env::var("LB_DEBUG").is_ok() {
         let free = robots::navigation::obstacle_ahead(&world, &robot, 2.0, 5).unwrap();
