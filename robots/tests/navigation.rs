@@ -146,6 +146,13 @@ fn random_tour_on_a_ros_map() {
     }
 }
 
+/// Rusty spawned at `start` with a 20 Hz driver for `path` (default follower settings).
+fn rusty_following(world: &mut World, start: Pose2, path: Vec<(f64, f64)>) -> (Robot, Driver) {
+    let robot = Robot::spawn(world, &RobotModel::rusty(), start, &DriveConfig::default()).unwrap();
+    let driver = Driver::new(path, FollowerConfig::default(), 20.0).unwrap();
+    (robot, driver)
+}
+
 fn drive(world: &mut World, robot: &mut Robot, driver: &mut Driver, seconds: f64) -> FollowerState {
     let mut state = FollowerState::Following;
     for _ in 0..(seconds / world.dt()) as usize {
@@ -169,14 +176,7 @@ fn follows_a_planned_route_from_the_living_room_into_room_b() {
     let path = plan_path(&grid, (start.x, start.y), goal, 0.3)
         .unwrap()
         .expect("reachable");
-    let mut robot = Robot::spawn(
-        &mut world,
-        &RobotModel::rusty(),
-        start,
-        &DriveConfig::default(),
-    )
-    .unwrap();
-    let mut driver = Driver::new(path, FollowerConfig::default(), 20.0).unwrap();
+    let (mut robot, mut driver) = rusty_following(&mut world, start, path);
     let state = drive(&mut world, &mut robot, &mut driver, 60.0);
     let p = robot.true_pose(&world).unwrap();
     println!("finished at {p:?} after {:.1} s", world.time());
@@ -198,14 +198,7 @@ fn out_and_back_routes_turn_at_their_hairpins() {
         (9.0, 4.75),
         (5.0, 4.75),
     ];
-    let mut robot = Robot::spawn(
-        &mut world,
-        &RobotModel::rusty(),
-        start,
-        &DriveConfig::default(),
-    )
-    .unwrap();
-    let mut driver = Driver::new(path, FollowerConfig::default(), 20.0).unwrap();
+    let (mut robot, mut driver) = rusty_following(&mut world, start, path);
     let state = drive(&mut world, &mut robot, &mut driver, 60.0);
     let p = robot.true_pose(&world).unwrap();
     println!("finished at {p:?} after {:.1} s", world.time());

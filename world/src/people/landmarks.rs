@@ -122,6 +122,30 @@ mod tests {
         NavGrid::build(&spec.static_obstacles(), &spec.extent(), 0.1)
     }
 
+    /// A seeded xorshift64 stream (the tests need no more than that, and no dependency).
+    fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        }
+    }
+
+    /// The octile length of a cell path, in cells.
+    fn path_len(g: &NavGrid, p: &[usize]) -> f64 {
+        p.windows(2)
+            .map(|w| {
+                octile(
+                    w[0] % g.width,
+                    w[0] / g.width,
+                    w[1] % g.width,
+                    w[1] / g.width,
+                )
+            })
+            .sum()
+    }
+
     #[test]
     fn landmarks_are_spread_and_reach_their_own_cells() {
         let g = apartment_grid();
@@ -151,13 +175,7 @@ mod tests {
         let r = 0.25;
         let lm = Landmarks::build(&g, r);
         let cells = g.passable_cells(r);
-        let mut state = 0x1234_5678_9abc_def1u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut next = xorshift(0x1234_5678_9abc_def1);
         let (mut tighter, mut found) = (0, 0);
         for _ in 0..400 {
             let a = cells[(next() % cells.len() as u64) as usize];
@@ -167,17 +185,7 @@ mod tests {
                 continue;
             };
             found += 1;
-            let len: f64 = path
-                .windows(2)
-                .map(|w| {
-                    octile(
-                        w[0] % g.width,
-                        w[0] / g.width,
-                        w[1] % g.width,
-                        w[1] / g.width,
-                    )
-                })
-                .sum();
+            let len = path_len(&g, &path);
             let bound = lm.bound(s, t);
             assert!(bound <= len + 1e-9, "bound {bound} > path {len}");
             if bound > octile(a.0, a.1, b.0, b.1) + 1.0 {
@@ -202,25 +210,8 @@ mod tests {
         let r = 0.25;
         let lm = Landmarks::build(&g, r);
         let cells = g.passable_cells(r);
-        let mut state = 0x0bad_cafe_f00d_1234u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
-        let len = |p: &[usize]| -> f64 {
-            p.windows(2)
-                .map(|w| {
-                    octile(
-                        w[0] % g.width,
-                        w[0] / g.width,
-                        w[1] % g.width,
-                        w[1] / g.width,
-                    )
-                })
-                .sum()
-        };
+        let mut next = xorshift(0x0bad_cafe_f00d_1234);
+        let len = |p: &[usize]| path_len(&g, p);
         let (mut found, mut refused, mut told) = (0, 0, 0);
         for _ in 0..300 {
             let a = cells[(next() % cells.len() as u64) as usize];
