@@ -188,29 +188,44 @@ fn follows_a_planned_route_from_the_living_room_into_room_b() {
 fn out_and_back_routes_turn_at_their_hairpins() {
     // Into room B and back out, then along the corridor and back: two 180-degree turns (the
     // suite's tracking route has the first). Before the hairpin hand-over the robot stopped
-    // 0.2 m short of (6, 7), turning to and fro for the rest of the run.
-    let mut world = World::apartment();
-    let start = Pose2::new(4.0, 4.75, 0.0);
-    let path = vec![
+    // 0.2 m short of (6, 7), turning to and fro for the rest of the run. The second route has
+    // each apex twice, as a looped route has its first waypoint again at every lap: before
+    // repeated points were merged, the zero-length segment hid the hairpin and the robot
+    // stood at the first apex for good.
+    let once = vec![
         (6.0, 4.75),
         (6.0, 7.0),
         (6.0, 4.75),
         (9.0, 4.75),
         (5.0, 4.75),
     ];
-    let (mut robot, mut driver) = rusty_following(&mut world, start, path);
-    let state = drive(&mut world, &mut robot, &mut driver, 60.0);
-    let p = robot.true_pose(&world).unwrap();
-    println!("finished at {p:?} after {:.1} s", world.time());
-    assert_eq!(
-        state,
-        FollowerState::Finished,
-        "at {p:?} after {:.1} s",
-        world.time()
-    );
-    assert!((p.x - 5.0).hypot(p.y - 4.75) < 0.15, "{p:?}");
-    // 2 + 2.25 + 2.25 + 3 + 4 = 13.5 m at 0.5 m/s is 27 s, plus two turns on the spot.
-    assert!(world.time() < 40.0, "took {:.1} s", world.time());
+    let twice = vec![
+        (6.0, 4.75),
+        (6.0, 7.0),
+        (6.0, 7.0),
+        (6.0, 4.75),
+        (9.0, 4.75),
+        (9.0, 4.75),
+        (5.0, 4.75),
+    ];
+    for path in [once, twice] {
+        let mut world = World::apartment();
+        let start = Pose2::new(4.0, 4.75, 0.0);
+        let n = path.len();
+        let (mut robot, mut driver) = rusty_following(&mut world, start, path);
+        let state = drive(&mut world, &mut robot, &mut driver, 60.0);
+        let p = robot.true_pose(&world).unwrap();
+        println!("{n} points: finished at {p:?} after {:.1} s", world.time());
+        assert_eq!(
+            state,
+            FollowerState::Finished,
+            "{n} points: at {p:?} after {:.1} s",
+            world.time()
+        );
+        assert!((p.x - 5.0).hypot(p.y - 4.75) < 0.15, "{p:?}");
+        // 2 + 2.25 + 2.25 + 3 + 4 = 13.5 m at 0.5 m/s is 27 s, plus two turns on the spot.
+        assert!(world.time() < 40.0, "took {:.1} s", world.time());
+    }
 }
 
 #[test]

@@ -1,5 +1,5 @@
 //! A door that closes across the route: the robot must not stand at it for the rest of the
-//! run. The route loops through room B's doorway; the door closes at 3 s, before the robot gets
+//! run, lap after lap. The route loops through room B's doorway; the door closes at 3 s, before the robot gets
 //! there. The runner's detour (after a back-off, when the map with the doors as they are says
 //! the path ahead is blocked) takes it on along the corridor instead.
 
@@ -10,7 +10,7 @@ const SCENARIO: &str = r#"
 name: door_detour
 description: room B's door closes across the route
 trials: 1
-duration_s: 45
+duration_s: 100
 lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
 route:
   waypoints: [[3.0, 4.75], [6.0, 4.75], [6.0, 7.0], [6.0, 4.75], [10.5, 4.75], [3.0, 4.75]]
@@ -37,12 +37,24 @@ fn the_robot_goes_on_past_a_door_closed_across_its_route() {
             .sum();
         let max_x = after.iter().map(|t| t.true_pose.x).fold(f64::MIN, f64::max);
         let max_y = after.iter().map(|t| t.true_pose.y).fold(f64::MIN, f64::max);
+        // Laps: visits to the corridor's east end (x > 9.5) separated by a return west of x 4.
+        let (mut laps, mut east) = (0, false);
+        for t in &after {
+            if !east && t.true_pose.x > 9.5 {
+                laps += 1;
+                east = true;
+            } else if east && t.true_pose.x < 4.0 {
+                east = false;
+            }
+        }
         println!(
-            "trial {trial}: {metres:.1} m after the door closed, max x {max_x:.2}, max y {max_y:.2}"
+            "trial {trial}: {metres:.1} m after the door closed, max x {max_x:.2}, max y {max_y:.2}, {laps} laps"
         );
         // Without the detour the robot reaches the door by ~8 s and then only waits and backs
-        // off 0.3 m at a time for the remaining 37 s (measured: 3.7 m driven after 3 s, never
-        // past x 5.98). With it: 13.8 m, down the corridor to x 10.37 and back.
+        // off 0.3 m at a time (measured over 45 s: 3.7 m driven after 3 s, never past x
+        // 5.98). With it, over 100 s: 31.6 m, down the corridor to x 10.37 and back, twice.
+        // Twice matters: a looped route repeats its first waypoint at each lap, and before the
+        // follower merged repeated points the robot stood at the end of lap one for good.
         assert!(
             max_y < 5.5,
             "trial {trial}: entered room B through a closed door"
@@ -51,6 +63,7 @@ fn the_robot_goes_on_past_a_door_closed_across_its_route() {
             max_x > 9.5,
             "trial {trial}: never got past the door (max x {max_x:.2})"
         );
-        assert!(metres > 10.0, "trial {trial}: only {metres:.1} m");
+        assert!(laps >= 2, "trial {trial}: {laps} lap(s)");
+        assert!(metres > 25.0, "trial {trial}: only {metres:.1} m");
     }
 }

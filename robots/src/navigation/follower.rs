@@ -133,7 +133,15 @@ impl RouteFollower {
         self.back_offs
     }
 
-    /// The path being followed (with the robot's starting point first once started).
+    /// Index of the segment `path()[i] -> path()[i + 1]` the robot was last projected on (0
+    /// before the first command). Unlike a nearest-segment search this knows which lap of a
+    /// looped route, or which leg of an out-and-back one, the robot is on.
+    pub fn segment(&self) -> usize {
+        self.segment
+    }
+
+    /// The path being followed (with the robot's starting point first once started, and
+    /// repeated consecutive points merged then).
     pub fn path(&self) -> &[(f64, f64)] {
         &self.path
     }
@@ -186,6 +194,10 @@ impl RouteFollower {
         }
         if !self.started {
             self.path.insert(0, (pose.x, pose.y));
+            // Repeated points (a looped route's first waypoint again at each lap, a start on
+            // the first waypoint) would make zero-length segments, on which the hairpin test
+            // cannot see the path turn back.
+            self.path.dedup();
             self.started = true;
         }
         let end = *self.path.last().expect("the start is in the path");

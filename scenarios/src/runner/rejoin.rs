@@ -10,15 +10,8 @@ use world::people::{NavGrid, plan_path};
 /// a looped route repeated lap after lap resolves to its first lap).
 pub fn nearest_segment(route: &[(f64, f64)], p: (f64, f64)) -> Option<usize> {
     let d2 = |a: (f64, f64), b: (f64, f64)| {
-        let (vx, vy) = (b.0 - a.0, b.1 - a.1);
-        let len2 = vx * vx + vy * vy;
-        let u = if len2 > 0.0 {
-            (((p.0 - a.0) * vx + (p.1 - a.1) * vy) / len2).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        let (qx, qy) = (a.0 + u * vx - p.0, a.1 + u * vy - p.1);
-        qx * qx + qy * qy
+        let (qx, qy) = project_on_segment(a, b, p);
+        (qx - p.0).powi(2) + (qy - p.1).powi(2)
     };
     let mut best: Option<(usize, f64)> = None;
     for (i, w) in route.windows(2).enumerate() {
@@ -28,6 +21,18 @@ pub fn nearest_segment(route: &[(f64, f64)], p: (f64, f64)) -> Option<usize> {
         }
     }
     best.map(|(i, _)| i)
+}
+
+/// The point of segment `a -> b` nearest to `p` (`a` for a zero-length segment).
+pub fn project_on_segment(a: (f64, f64), b: (f64, f64), p: (f64, f64)) -> (f64, f64) {
+    let (vx, vy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = vx * vx + vy * vy;
+    let u = if len2 > 0.0 {
+        (((p.0 - a.0) * vx + (p.1 - a.1) * vy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a.0 + u * vx, a.1 + u * vy)
 }
 
 /// The route to follow after a teleport from `from` to `to`: an A* path (for a disc of radius

@@ -87,6 +87,7 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
         &p.map,
         WorldConfig {
             seed: seed("world"),
+            dt: s.physics.dt_s.value,
             ..WorldConfig::default()
         },
     )?;
@@ -343,9 +344,9 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
             detour_mark = backs;
             let at = robot.true_pose(&world)?;
             let nav_now = world.nav_grid();
-            let path = driver.follower().path();
-            if path_blocked_ahead(&nav_now, path, (at.x, at.y), reach, BLOCKED_HORIZON_M)
-                && let Some(rest) = detour_route(&nav_now, path, (at.x, at.y), reach)
+            let (path, seg) = (driver.follower().path(), driver.follower().segment());
+            if path_blocked_ahead(&nav_now, path, seg, (at.x, at.y), reach, BLOCKED_HORIZON_M)
+                && let Some(rest) = detour_route(&nav_now, path, seg, (at.x, at.y), reach)
             {
                 driver = robots::Driver::new(rest, follower_cfg.clone(), CONTROL_HZ)?;
                 detour_mark = 0;
