@@ -9,7 +9,7 @@ use super::navgrid::NavGrid;
 use crate::grid::dijkstra::distance_field;
 
 /// How many landmarks: the bound is a max over them, a cell's distances sit side by side
-/// (32 bytes, one memory access per heuristic evaluation), and the tables cost one Dijkstra
+/// (32 bytes, at most two cache lines per heuristic evaluation), and the tables cost one Dijkstra
 /// per landmark plus one. Measured on the Apartment (`cargo bench -p world --bench
 /// planning`): 8 landmarks plan in 36.3 us and build in 3.14 ms, 4 in 36.8 us and 1.70 ms;
 /// the tables are rebuilt for every world and door state, so 4.
@@ -20,6 +20,8 @@ pub const LANDMARKS: usize = 4;
 pub struct Landmarks {
     /// The disc radius the distances were computed for, metres.
     radius: f64,
+    /// `NavGrid::fingerprint` of the grid they were computed on.
+    grid: u64,
     /// The landmark cells (row-major indices), farthest-point order.
     cells: Vec<usize>,
     /// `dist[cell * LANDMARKS + k]`: path length in cells from landmark k to `cell`
@@ -41,6 +43,7 @@ impl Landmarks {
         let Some((sx, sy)) = g.nth_passable(r, 0) else {
             return Landmarks {
                 radius: r,
+                grid: g.fingerprint(),
                 cells,
                 dist,
             };
@@ -67,9 +70,17 @@ impl Landmarks {
         }
         Landmarks {
             radius: r,
+            grid: g.fingerprint(),
             cells,
             dist,
         }
+    }
+
+    /// True when these tables were built on `g` (by fingerprint: the same geometry, door
+    /// state and resolution) for discs of radius `r`. Tables of another grid give no bound
+    /// there: a door closed in one and open in the other breaks admissibility.
+    pub fn fits(&self, g: &NavGrid, r: f64) -> bool {
+        self.radius == r && self.grid == g.fingerprint()
     }
 
     /// The disc radius these tables are for, metres.
@@ -84,20 +95,24 @@ impl Landmarks {
 
     /// True when some landmark reaches exactly one of the two cells: they are then in
     /// different connected regions (a closed door between them), and no path joins them.
-    /// False says nothing (both may lie in regions no landmark reaches).
+    /// False says nothing (both may lie in regions no landmark reaches; a cell outside the
+    /// grid).
     pub fn separated(&self, a: usize, b: usize) -> bool {
-        let da = &self.dist[a * LANDMARKS..(a + 1) * LANDMARKS];
-        let db = &self.dist[b * LANDMARKS..(b + 1) * LANDMARKS];
+        let (Some(da), Some(db)) = (self.of(a), self.of(b)) else {
+            return false;
+        };
         da.iter()
             .zip(db)
             .any(|(x, y)| x.is_finite() != y.is_finite())
     }
 
     /// A lower bound on the path length in cells from `cell` to `goal`: the max over the
-    /// landmarks that reach both of |d_L(goal) - d_L(cell)| (0 when none does).
+    /// landmarks that reach both of |d_L(goal) - d_L(cell)| (0 when none does, or a cell is
+    /// outside the grid).
     pub fn bound(&self, cell: usize, goal: usize) -> f64 {
-        let a = &self.dist[cell * LANDMARKS..(cell + 1) * LANDMARKS];
-        let b = &self.dist[goal * LANDMARKS..(goal + 1) * LANDMARKS];
+        let (Some(a), Some(b)) = (self.of(cell), self.of(goal)) else {
+            return 0.0;
+        };
         let mut best = 0.0f64;
         for k in 0..LANDMARKS {
             let d = (b[k] - a[k]).abs();
@@ -108,6 +123,12 @@ impl Landmarks {
             }
         }
         best
+    }
+
+    /// A cell's distances from the landmarks; `None` for a cell outside the grid.
+    fn of(&self, cell: usize) -> Option<&[f64]> {
+        self.dist
+            .get(cell.checked_mul(LANDMARKS)?..cell.checked_add(1)?.checked_mul(LANDMARKS)?)
     }
 }
 
@@ -243,6 +264,42 @@ mod tests {
         // `separated` is sound (never claimed for a reachable pair, asserted above) and here
         // tells apart most unreachable ones (those where a landmark is on one side).
         assert!(told * 2 > refused, "told apart {told} of {refused}");
+    }
+
+    /// Tables are used only on the grid they were built on: the closed-door tables, trusted
+    /// on the open-door grid, would call the living room and room B separated.
+    #[test]
+    fn tables_of_another_door_state_or_radius_are_not_used() {
+        use crate::people::{plan_path, plan_path_with};
+        let spec = MapSpec::apartment();
+        let grid = |open| {
+            NavGrid::build(
+                &spec.obstacles_with_doors(|_| Some(open)),
+                &spec.extent(),
+                0.1,
+            )
+        };
+        let (open, closed) = (grid(true), grid(false));
+        assert_eq!(open.fingerprint(), grid(true).fingerprint());
+        assert_ne!(open.fingerprint(), closed.fingerprint());
+        let r = 0.25;
+        let of_closed = Landmarks::build(&closed, r);
+        assert!(of_closed.fits(&closed, r));
+        assert!(!of_closed.fits(&open, r));
+        assert!(!of_closed.fits(&closed, 0.3));
+        let (a, b) = ((3.5, 3.0), (6.0, 7.0)); // living room -> room B, no line of sight
+        let index = |p: (f64, f64)| {
+            let (x, y) = open.cell(p.0, p.1).unwrap();
+            y * open.width + x
+        };
+        assert!(of_closed.separated(index(a), index(b)));
+        let through = plan_path_with(&open, Some(&of_closed), a, b, r).expect("the door is open");
+        assert_eq!(Some(through), plan_path(&open, a, b, r));
+        assert!(plan_path_with(&closed, Some(&of_closed), a, b, r).is_none());
+        // Cells outside the grid: no bound, not separated, no panic.
+        let n = open.width * open.height;
+        assert_eq!(of_closed.bound(n, 0), 0.0);
+        assert!(!of_closed.separated(0, usize::MAX));
     }
 
     #[test]

@@ -19,6 +19,9 @@ pub struct NavGrid {
     pub y0: f64,
     /// Lower bound on the distance from each cell centre to the nearest solid, metres.
     clearance: Vec<f32>,
+    /// A hash of the geometry and the clearances, taken at build: tables derived from one
+    /// grid (`Landmarks`) recognise it, and refuse to guide searches on another.
+    fingerprint: u64,
 }
 
 impl NavGrid {
@@ -77,7 +80,7 @@ impl NavGrid {
         let r = resolution as f32;
         // Cell-centre distance to an occupied cell's centre, minus half a cell diagonal: a
         // lower bound on the distance to the solid inside that cell.
-        let clearance = d
+        let clearance: Vec<f32> = d
             .iter()
             .map(|&c| {
                 if c == 0.0 {
@@ -87,6 +90,21 @@ impl NavGrid {
                 }
             })
             .collect();
+        // FNV-1a over the geometry and every clearance's bits: once per build, O(cells).
+        let mut fingerprint = 0xcbf2_9ce4_8422_2325u64;
+        let geometry = [
+            w as u64,
+            h as u64,
+            resolution.to_bits(),
+            extent.x0.to_bits(),
+            extent.y0.to_bits(),
+        ];
+        let words = geometry
+            .into_iter()
+            .chain(clearance.iter().map(|c| u64::from(c.to_bits())));
+        for word in words {
+            fingerprint = (fingerprint ^ word).wrapping_mul(0x0000_0100_0000_01b3);
+        }
         NavGrid {
             width: w,
             height: h,
@@ -94,7 +112,14 @@ impl NavGrid {
             x0: extent.x0,
             y0: extent.y0,
             clearance,
+            fingerprint,
         }
+    }
+
+    /// The build-time hash of this grid's geometry and clearances (equal for grids built from
+    /// the same obstacles, extent and resolution).
+    pub fn fingerprint(&self) -> u64 {
+        self.fingerprint
     }
 
     /// The cell containing `(x, y)`, `None` outside.

@@ -35,8 +35,8 @@ pub fn plan(g: &NavGrid, start: (f64, f64), goal: (f64, f64), r: f64) -> Option<
 }
 
 /// [`plan`] guided by landmark distances (`Landmarks` built on `g` for radius `r`; ignored
-/// when built for another radius): paths as short as [`plan`]'s, found expanding far fewer
-/// cells.
+/// when built on another grid or door state or for another radius, see `Landmarks::fits`):
+/// paths as short as [`plan`]'s, found expanding far fewer cells.
 pub fn plan_with(
     g: &NavGrid,
     landmarks: Option<&Landmarks>,
@@ -54,7 +54,7 @@ pub fn plan_with(
     let t = nearest_passable(g, goal.0, goal.1, r, 2)?;
     let w = g.width;
     let goal_cell = t.1 * w + t.0;
-    let lm = landmarks.filter(|l| l.radius() == r);
+    let lm = landmarks.filter(|l| l.fits(g, r));
     if lm.is_some_and(|l| l.separated(s.1 * w + s.0, goal_cell)) {
         return None; // a door is closed between them: skip flooding the start's region
     }
