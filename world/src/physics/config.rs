@@ -23,15 +23,18 @@ fn default_people_rate_hz() -> f64 {
 #[serde(deny_unknown_fields)]
 pub struct WorldConfig {
     /// Fixed physics step, seconds (default 0.02 s = 50 Hz, Webots' order of step; its default
-    /// is 32 ms). Small enough for everything the suite simulates: the tyre solve works in
-    /// impulses and is exact at any step (no stiffness to resolve); contacts are caught
-    /// before impact by the speculative margin [`WorldConfig::prediction_distance`], sized
-    /// for this step, and the robot's chassis has CCD besides. Every robots and world test
-    /// (slip on the wet tiles, spin in place, calibration error, the seeded 2 m/s
-    /// wall-ramming test that allows 5 mm of contact softness, door and person contacts)
-    /// holds at this step. Rapier's step costs about the same whatever its length, so a
-    /// simulated second costs 0.75x what it did at 0.01 s (`route_profile`: 946 M -> 723 M
-    /// instructions per 120 simulated s).
+    /// is 32 ms). The tyre solve works in impulses, so it is stable at any step (no stiffness
+    /// to resolve), but how much a wheel spins on a slippery floor depends on the step: the
+    /// wet-tiles run of robots' `drive_odometry` test measures a slip ratio of 0.0114 at
+    /// 0.005 s, 0.0123 at 0.01 s and 0.0180 at 0.02 s. Set 0.01 s or less where slip
+    /// magnitudes matter more than speed (0.01 s costs 1.3x the instructions per simulated
+    /// second). Contacts are caught before impact by the speculative margin
+    /// [`WorldConfig::prediction_distance`], sized for this step, and the robot's chassis has
+    /// CCD besides. Every robots and world test (slip on the wet tiles, spin in place,
+    /// calibration error, the seeded 2 m/s wall-ramming test that allows 5 mm of contact
+    /// softness, door and person contacts) holds at this step. Rapier's step costs about the
+    /// same whatever its length, so a simulated second costs 0.75x what it did at 0.01 s
+    /// (`route_profile`: 946 M -> 723 M instructions per 120 simulated s).
     #[serde(default = "default_dt")]
     pub dt: f64,
     /// Rapier's speculative-contact distance, metres (`normalized_prediction_distance` at
@@ -44,9 +47,9 @@ pub struct WorldConfig {
     #[serde(default = "default_prediction_distance")]
     pub prediction_distance: f64,
     /// Run rapier's incremental broad-phase BVH optimization every step (default false).
-    /// The pass only rebuilds subtrees for query speed; the contact pairs, hence the
-    /// trajectories, are the same without it (`route_profile` with 10, 20 and 40 people: the
-    /// same final pose and back-offs bit for bit). In these worlds, a few dozen static solids
+    /// The pass only rebuilds subtrees for query speed; the trajectories were the same without
+    /// it wherever compared (`route_profile` with 10, 20 and 40 people: the same final pose
+    /// and back-offs; pinned by a test for 12 walkers over 60 s, 3 seeds, bit for bit). In these worlds, a few dozen static solids
     /// and up to a few dozen moving discs re-inserted as they move, it cost 12% of a step and
     /// bought nothing: without it 1501x -> 1715x real time per core (10 people, 1200 s), and
     /// no slow-down over an hour simulated (1709x at 3600 s). Rapier recommends it for scenes

@@ -35,19 +35,22 @@ impl World {
     pub fn new(spec: &MapSpec, config: WorldConfig) -> Result<World, WorldError> {
         let source = format!("<map {}>", spec.name);
         spec.validate(&source)?;
-        if !(config.dt.is_finite() && config.dt > 0.0) {
+        // Both reach rapier as f32: a value that is positive as f64 but 0 or inf as f32
+        // (1e-50, 1e39) is as wrong as a negative one.
+        let in_range = |v: f64, max: f64| (v as f32) > 0.0 && v <= max;
+        if !in_range(config.dt, 1.0) {
             return Err(WorldError::invalid(
                 "<world config>",
                 "dt",
-                "a step > 0 seconds",
+                "a step in (0, 1] seconds",
                 config.dt.to_string(),
             ));
         }
-        if !(config.prediction_distance.is_finite() && config.prediction_distance > 0.0) {
+        if !in_range(config.prediction_distance, 1.0) {
             return Err(WorldError::invalid(
                 "<world config>",
                 "prediction_distance",
-                "a distance > 0 metres",
+                "a distance in (0, 1] metres",
                 config.prediction_distance.to_string(),
             ));
         }
@@ -277,6 +280,9 @@ mod tests {
                 ..WorldConfig::default()
             };
             assert!(World::new(&MapSpec::apartment(), cfg).is_err(), "{bad}");
+        }
+        // dt and prediction_distance also refuse what f32 turns into 0 or inf.
+        for bad in [0.0, -5.0, f64::NAN, f64::INFINITY, 1e-50, 1e39, 2.0] {
             let cfg = WorldConfig {
                 prediction_distance: bad,
                 ..WorldConfig::default()
@@ -285,6 +291,18 @@ mod tests {
                 .err()
                 .expect("refused");
             assert!(err.to_string().contains("prediction_distance"), "{err}");
+            let cfg = WorldConfig {
+                dt: bad,
+                ..WorldConfig::default()
+            };
+            let err = World::new(&MapSpec::apartment(), cfg)
+                .err()
+                .expect("refused");
+            assert!(
+                err.to_string()
+                    .contains("dt: expected a step in (0, 1] seconds"),
+                "{err}"
+            );
         }
     }
 
