@@ -12,7 +12,7 @@ use super::error::SpecError;
 use super::localizer_spec::take_buffered_detail;
 use super::types::{
     CrowdSpec, DoorState, EventSpec, FrictionZoneSpec, LocalizerEntry, LocalizerMapSpec, MapSource,
-    OdometrySpec, PoseSpec, RegionSpec, RobotSpec, RouteSpec, TaskSpec,
+    OdometrySpec, PhysicsSpec, PoseSpec, RegionSpec, RobotSpec, RouteSpec, TaskSpec,
 };
 use crate::scoring::LocalizedCriterion;
 
@@ -48,6 +48,9 @@ pub struct ScenarioSpec {
     /// Odometry calibration error.
     #[serde(default)]
     pub odometry: OdometrySpec,
+    /// The physics step (`{dt_s: 0.01}`; default 0.02 s).
+    #[serde(default)]
+    pub physics: PhysicsSpec,
     /// The LiDAR (the world crate's spec: beams, angle_min/max in rad, range_min/max in m,
     /// rate_hz, noise {sigma_hit, p_rand, p_max}).
     #[serde(default)]

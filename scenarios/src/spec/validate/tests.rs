@@ -51,6 +51,25 @@ fn negative_duration_is_refused_with_its_line() {
 }
 
 #[test]
+fn the_physics_step_is_refused_outside_its_range_with_its_line() {
+    assert_eq!(spec("", "  type: tracking").physics.dt_s.value, 0.02);
+    check(&spec("physics: {dt_s: 0.01}", "  type: tracking")).unwrap();
+    for bad in ["0", "-0.01", "0.05", ".nan", "0.0001"] {
+        let s = spec(&format!("physics: {{dt_s: {bad}}}"), "  type: tracking");
+        let e = check(&s).unwrap_err();
+        assert_eq!(e.field(), Some("physics.dt_s"), "{bad}: {e}");
+        assert_eq!(e.line(), Some(7), "{bad}: {e}");
+        assert!(e.to_string().contains("[0.001, 0.02] seconds"), "{e}");
+    }
+    let e = ScenarioSpec::from_yaml_str(
+        "name: v\nduration_s: 30\nroute: {waypoints: [[1, 1], [4, 1]]}\ntask: {type: tracking}\nphysics: {dt: 0.01}\n",
+        "v.yaml",
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("unknown field `dt`"), "{e}");
+}
+
+#[test]
 fn kidnap_after_the_end_is_refused() {
     let s = spec("", "  type: kidnapped\n  kidnap_at_s: 45");
     let e = check(&s).unwrap_err();

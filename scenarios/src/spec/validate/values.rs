@@ -28,6 +28,19 @@ pub fn validate_values(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
     validate_route(s, file)?;
     validate_task(s, file)?;
     validate_events(s, file)?;
+    // Above 0.02 s the fastest approach per step (robot 2 m/s head-on to a person at 1.3 m/s)
+    // outruns the world's 8 cm speculative-contact margin; the 1 ms floor keeps a typo from
+    // making every run 20x slower.
+    let dt = s.physics.dt_s.value;
+    if !(dt.is_finite() && (0.001..=0.02).contains(&dt)) {
+        return Err(invalid(
+            file,
+            at(&s.physics.dt_s),
+            "physics.dt_s",
+            "a physics step in [0.001, 0.02] seconds",
+            dt.to_string(),
+        ));
+    }
     if let Err(e) = s.lidar.validate(file) {
         return Err(invalid(file, none, "lidar", "a valid LiDAR", e.to_string()));
     }
