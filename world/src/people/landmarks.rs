@@ -6,6 +6,7 @@
 //! it starts in when the goal is through a doorway.
 
 use super::navgrid::NavGrid;
+use crate::grid::astar::neighbours;
 use crate::grid::dijkstra::distance_field;
 
 /// How many landmarks: the bound is a max over them, a cell's distances sit side by side
@@ -32,15 +33,16 @@ pub struct Landmarks {
 impl Landmarks {
     /// Picks up to [`LANDMARKS`] landmarks for discs of radius `r` on `g` by farthest-point
     /// selection (each new one the passable cell farthest, by path length, from those chosen:
-    /// landmarks at the map's extremities give the tightest bounds) and stores their distance
-    /// fields. Costs one Dijkstra per landmark plus one to start.
+    /// landmarks at the map's extremities give the tightest bounds), all in the grid's largest
+    /// connected region, and stores their distance fields. Costs a flood of the grid, one
+    /// Dijkstra per landmark and one to start.
     pub fn build(g: &NavGrid, r: f64) -> Landmarks {
         let (w, h) = (g.width, g.height);
         let pass = |x: usize, y: usize| g.passable(x, y, r);
         let n = w * h;
         let mut dist = vec![f64::INFINITY; n * LANDMARKS];
         let mut cells = Vec::with_capacity(LANDMARKS);
-        let Some((sx, sy)) = g.nth_passable(r, 0) else {
+        let Some(seed) = largest_region_seed(g, r) else {
             return Landmarks {
                 radius: r,
                 grid: g.fingerprint(),
@@ -49,7 +51,7 @@ impl Landmarks {
             };
         };
         // Distance from the nearest chosen landmark (first: from an arbitrary passable cell).
-        let mut nearest = distance_field(w, h, pass, sy * w + sx);
+        let mut nearest = distance_field(w, h, pass, seed);
         for k in 0..LANDMARKS {
             let far = nearest
                 .iter()
@@ -132,181 +134,41 @@ impl Landmarks {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::grid::astar::{astar, octile};
-    use crate::map::MapSpec;
-
-    fn apartment_grid() -> NavGrid {
-        let spec = MapSpec::apartment();
-        NavGrid::build(&spec.static_obstacles(), &spec.extent(), 0.1)
-    }
-
-    /// A seeded xorshift64 stream (the tests need no more than that, and no dependency).
-    fn xorshift(mut state: u64) -> impl FnMut() -> u64 {
-        move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
+/// The first cell (row-major) of the largest 8-connected region where a disc of radius `r`
+/// fits, moving as A* does. Farthest-point selection never leaves the region it starts in, so
+/// starting at the first passable cell would spend every landmark on whatever pocket comes
+/// first (a closet, a speck of free space outside a scanned map's walls) and leave the main
+/// space with the octile bound.
+fn largest_region_seed(g: &NavGrid, r: f64) -> Option<usize> {
+    let (w, h) = (g.width, g.height);
+    let pass = |x: usize, y: usize| g.passable(x, y, r);
+    let mut seen = vec![false; w * h];
+    let mut stack = Vec::new();
+    let mut best: Option<(usize, usize)> = None; // (cells, seed)
+    for (cx, cy) in g.passable_cells(r) {
+        let seed = cy * w + cx;
+        if seen[seed] {
+            continue;
         }
-    }
-
-    /// The octile length of a cell path, in cells.
-    fn path_len(g: &NavGrid, p: &[usize]) -> f64 {
-        p.windows(2)
-            .map(|w| {
-                octile(
-                    w[0] % g.width,
-                    w[0] / g.width,
-                    w[1] % g.width,
-                    w[1] / g.width,
-                )
-            })
-            .sum()
-    }
-
-    #[test]
-    fn landmarks_are_spread_and_reach_their_own_cells() {
-        let g = apartment_grid();
-        let lm = Landmarks::build(&g, 0.25);
-        assert_eq!(lm.cells().len(), LANDMARKS);
-        for (k, &c) in lm.cells().iter().enumerate() {
-            assert_eq!(lm.dist[c * LANDMARKS + k], 0.0);
-            assert!(g.passable(c % g.width, c / g.width, 0.25));
-        }
-        // Farthest-point selection: any two landmarks are at least 2 m of path apart.
-        for (i, &a) in lm.cells().iter().enumerate() {
-            for k in 0..i {
-                let d = lm.dist[a * LANDMARKS + k];
-                assert!(
-                    d * g.resolution > 2.0,
-                    "landmarks {k} and {i} {d} cells apart"
-                );
-            }
-        }
-    }
-
-    /// 400 seeded start/goal pairs on the Apartment grid: the bound never exceeds the true
-    /// shortest path (admissible), and through doorways it beats the octile distance.
-    #[test]
-    fn bound_is_admissible_and_tighter_than_octile() {
-        let g = apartment_grid();
-        let r = 0.25;
-        let lm = Landmarks::build(&g, r);
-        let cells = g.passable_cells(r);
-        let mut next = xorshift(0x1234_5678_9abc_def1);
-        let (mut tighter, mut found) = (0, 0);
-        for _ in 0..400 {
-            let a = cells[(next() % cells.len() as u64) as usize];
-            let b = cells[(next() % cells.len() as u64) as usize];
-            let (s, t) = (a.1 * g.width + a.0, b.1 * g.width + b.0);
-            let Some(path) = astar(g.width, g.height, |x, y| g.passable(x, y, r), s, t) else {
-                continue;
-            };
-            found += 1;
-            let len = path_len(&g, &path);
-            let bound = lm.bound(s, t);
-            assert!(bound <= len + 1e-9, "bound {bound} > path {len}");
-            if bound > octile(a.0, a.1, b.0, b.1) + 1.0 {
-                tighter += 1;
-            }
-        }
-        assert!(found > 350, "{found}");
-        assert!(
-            tighter > found / 4,
-            "tighter than octile in {tighter}/{found}"
-        );
-    }
-
-    /// 300 seeded pairs with room B's door closed: A* guided by the landmarks finds paths
-    /// exactly as long as plain octile A* (the bound is consistent, so optimality holds), both
-    /// refuse the same unreachable goals, and `separated` never refuses a reachable one.
-    #[test]
-    fn guided_search_keeps_shortest_lengths() {
-        let spec = MapSpec::apartment();
-        let closed = spec.obstacles_with_doors(|_| Some(false));
-        let g = NavGrid::build(&closed, &spec.extent(), 0.1);
-        let r = 0.25;
-        let lm = Landmarks::build(&g, r);
-        let cells = g.passable_cells(r);
-        let mut next = xorshift(0x0bad_cafe_f00d_1234);
-        let len = |p: &[usize]| path_len(&g, p);
-        let (mut found, mut refused, mut told) = (0, 0, 0);
-        for _ in 0..300 {
-            let a = cells[(next() % cells.len() as u64) as usize];
-            let b = cells[(next() % cells.len() as u64) as usize];
-            let (s, t) = (a.1 * g.width + a.0, b.1 * g.width + b.0);
-            let pass = |x: usize, y: usize| g.passable(x, y, r);
-            let plain = astar(g.width, g.height, pass, s, t);
-            let guided =
-                crate::grid::astar::astar_with_heuristic(g.width, g.height, pass, s, t, |x, y| {
-                    lm.bound(y * g.width + x, t)
-                });
-            match (&plain, &guided) {
-                (Some(p), Some(q)) => {
-                    found += 1;
-                    assert!(!lm.separated(s, t));
-                    assert!((len(p) - len(q)).abs() < 1e-9, "{} vs {}", len(p), len(q));
+        seen[seed] = true;
+        stack.push(seed);
+        let mut cells = 0;
+        while let Some(c) = stack.pop() {
+            cells += 1;
+            for (m, _) in neighbours(w, h, pass, c) {
+                if !seen[m] {
+                    seen[m] = true;
+                    stack.push(m);
                 }
-                (None, None) => {
-                    refused += 1;
-                    told += usize::from(lm.separated(s, t));
-                }
-                _ => panic!("plain {plain:?} vs guided {guided:?}"),
             }
         }
-        assert!(
-            found > 150 && refused > 5,
-            "found {found}, refused {refused}"
-        );
-        // `separated` is sound (never claimed for a reachable pair, asserted above) and here
-        // tells apart most unreachable ones (those where a landmark is on one side).
-        assert!(told * 2 > refused, "told apart {told} of {refused}");
+        if best.is_none_or(|(most, _)| cells > most) {
+            best = Some((cells, seed));
+        }
     }
-
-    /// Tables are used only on the grid they were built on: the closed-door tables, trusted
-    /// on the open-door grid, would call the living room and room B separated.
-    #[test]
-    fn tables_of_another_door_state_or_radius_are_not_used() {
-        use crate::people::{plan_path, plan_path_with};
-        let spec = MapSpec::apartment();
-        let grid = |open| {
-            NavGrid::build(
-                &spec.obstacles_with_doors(|_| Some(open)),
-                &spec.extent(),
-                0.1,
-            )
-        };
-        let (open, closed) = (grid(true), grid(false));
-        assert_eq!(open.fingerprint(), grid(true).fingerprint());
-        assert_ne!(open.fingerprint(), closed.fingerprint());
-        let r = 0.25;
-        let of_closed = Landmarks::build(&closed, r);
-        assert!(of_closed.fits(&closed, r));
-        assert!(!of_closed.fits(&open, r));
-        assert!(!of_closed.fits(&closed, 0.3));
-        let (a, b) = ((3.5, 3.0), (6.0, 7.0)); // living room -> room B, no line of sight
-        let index = |p: (f64, f64)| {
-            let (x, y) = open.cell(p.0, p.1).unwrap();
-            y * open.width + x
-        };
-        assert!(of_closed.separated(index(a), index(b)));
-        let through = plan_path_with(&open, Some(&of_closed), a, b, r).expect("the door is open");
-        assert_eq!(Some(through), plan_path(&open, a, b, r));
-        assert!(plan_path_with(&closed, Some(&of_closed), a, b, r).is_none());
-        // Cells outside the grid: no bound, not separated, no panic.
-        let n = open.width * open.height;
-        assert_eq!(of_closed.bound(n, 0), 0.0);
-        assert!(!of_closed.separated(0, usize::MAX));
-    }
-
-    #[test]
-    fn a_grid_with_no_room_for_the_disc_has_no_landmarks() {
-        let g = apartment_grid();
-        let lm = Landmarks::build(&g, 50.0);
-        assert!(lm.cells().is_empty());
-        assert_eq!(lm.bound(0, 1), 0.0);
-    }
+    best.map(|(_, seed)| seed)
 }
+
+#[cfg(test)]
+#[path = "landmarks_tests.rs"]
+mod tests;
