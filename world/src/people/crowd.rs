@@ -110,9 +110,11 @@ impl Crowd {
         let states = self.states(physics);
         let params = self.params;
         let (_, nav, tables) = self.nav.as_mut().expect("built above");
-        for p in &self.people {
-            tables_for(tables, nav, p.spec.radius);
-        }
+        let table_of: Vec<usize> = self
+            .people
+            .iter()
+            .map(|p| tables_for(tables, nav, p.spec.radius))
+            .collect();
         let (nav, tables) = (&*nav, &*tables);
         let movers = movers(physics);
         let closed_doors = fixed_extras(physics, statics, doors);
@@ -121,12 +123,9 @@ impl Crowd {
         let mut neighbours: Vec<Neighbour> = Vec::new();
         let mut near_movers: Points = Vec::new();
         let mut velocities = Vec::with_capacity(self.people.len());
-        for (person, me) in self.people.iter_mut().zip(&states) {
+        for ((person, me), &t) in self.people.iter_mut().zip(&states).zip(&table_of) {
             let pos = (me.x, me.y);
-            let mine = tables
-                .iter()
-                .find(|t| t.radius == person.spec.radius)
-                .expect("tables built above for every radius");
+            let mine = &tables[t];
             let desired = person.desired_velocity(nav, mine, pos, dt);
             // Buffers reused person after person (same contents, no allocation per person).
             neighbours.clear();

@@ -49,17 +49,13 @@ impl WalkerTables {
     }
 }
 
-/// The tables for `radius` in `tables`, built and added if missing.
-pub(crate) fn tables_for<'a>(
-    tables: &'a mut Vec<WalkerTables>,
-    g: &NavGrid,
-    radius: f64,
-) -> &'a WalkerTables {
+/// The index in `tables` of the tables for `radius`, built and added if missing.
+pub(crate) fn tables_for(tables: &mut Vec<WalkerTables>, g: &NavGrid, radius: f64) -> usize {
     match tables.iter().position(|t| t.radius == radius) {
-        Some(i) => &tables[i],
+        Some(i) => i,
         None => {
             tables.push(WalkerTables::build(g, radius));
-            tables.last().expect("just pushed")
+            tables.len() - 1
         }
     }
 }
@@ -90,9 +86,10 @@ mod tests {
             assert_eq!(t.landmarks.radius(), radius);
         }
         let mut cache = Vec::new();
-        tables_for(&mut cache, &g, 0.25);
-        tables_for(&mut cache, &g, 0.3);
-        tables_for(&mut cache, &g, 0.25);
+        assert_eq!(tables_for(&mut cache, &g, 0.25), 0);
+        assert_eq!(tables_for(&mut cache, &g, 0.3), 1);
+        assert_eq!(tables_for(&mut cache, &g, 0.25), 0);
         assert_eq!(cache.len(), 2, "one table per distinct radius");
+        assert_eq!(cache[1].radius, 0.3);
     }
 }
