@@ -170,6 +170,13 @@ pub(crate) struct RunArgs {
     /// Only scenarios whose name starts with one of these.
     #[arg(long)]
     pub only: Vec<String>,
+    /// Add an external localizer process to every scenario, e.g. `"python3 my_loc.py --flag"`
+    /// (split like a shell; it speaks the protocol in docs/EXTERNAL_PROTOCOL.md).
+    #[arg(long)]
+    pub localizer_cmd: Option<String>,
+    /// The label of the `--localizer-cmd` localizer in results.
+    #[arg(long, default_value = "external", requires = "localizer_cmd")]
+    pub localizer_name: String,
     /// No progress bar and no scorecard (CI).
     #[arg(long, short = 'q')]
     pub quiet: bool,

@@ -3,9 +3,11 @@
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
+use scenarios::external::ExternalSpec;
 use scenarios::report::{Summary, scorecard};
 use scenarios::runner::{Partition, ProgressReporter, Reporter, RunOptions, Silent, prepare, run};
-use scenarios::spec::{LoadedScenario, apply_set, parse_set};
+use scenarios::spec::{LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set};
+use scenarios::suite::add_localizers;
 
 use crate::cli::RunArgs;
 
@@ -21,6 +23,29 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
     for s in &a.sets {
         let set = parse_set(s).map_err(anyhow::Error::msg)?;
         scenarios = apply_set(scenarios, &set).map_err(anyhow::Error::msg)?;
+    }
+    if let Some(line) = &a.localizer_cmd {
+        let spec = ExternalSpec::new(
+            ExternalSpec::split_command_line(line)
+                .map_err(|e| anyhow::anyhow!("--localizer-cmd: {e}"))?,
+        );
+        spec.resolve_program()
+            .map_err(|e| anyhow::anyhow!("--localizer-cmd: cannot start {e}"))?;
+        let entry = LocalizerEntry {
+            name: a.localizer_name.clone(),
+            spec: None,
+            external: Some(spec),
+            custom: None,
+        };
+        if !is_valid_label(&entry.name) {
+            bail!(
+                "--localizer-name {:?}: expected a label of letters, digits, `_`, `-`, `.`",
+                entry.name
+            );
+        }
+        for s in &mut scenarios {
+            add_localizers(s, std::slice::from_ref(&entry), false)?;
+        }
     }
     if let Some(n) = a.trials {
         if n == 0 {

@@ -252,8 +252,9 @@ pub fn cost_table(s: &Summary) -> String {
             ]
         })
         .collect();
-    let mut out =
-        String::from("COST (per localizer over all runs; ms per correcting update, wall clock)\n");
+    let mut out = String::from(
+        "COST (per localizer over all runs; ms per correcting update: wall clock, or an external process's CPU time)\n",
+    );
     out.push_str(&table(
         &[
             "localizer",

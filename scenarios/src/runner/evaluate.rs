@@ -20,6 +20,8 @@ pub struct Replay {
     pub failure: Option<String>,
     /// The largest memory estimate the localizer gave after any update, bytes.
     pub memory_bytes: Option<u64>,
+    /// The last stderr lines of an external localizer process that failed (else empty).
+    pub stderr_tail: Vec<String>,
 }
 
 /// Mass of `particles` inside each region (normalized by the total weight).
@@ -64,7 +66,7 @@ pub fn replay(log: &SensorLog, spec: &LocalizerSpec, seed: u64, regions: &[Regio
     }
 }
 
-fn failed_from_start(log: &SensorLog, why: String) -> Replay {
+pub(crate) fn failed_from_start(log: &SensorLog, why: String) -> Replay {
     Replay {
         steps: log
             .ticks
@@ -73,39 +75,41 @@ fn failed_from_start(log: &SensorLog, why: String) -> Replay {
             .collect(),
         failure: Some(why),
         memory_bytes: None,
+        stderr_tail: Vec::new(),
     }
 }
 
 /// Replays `log` into an already built localizer (any `Localizer`, e.g. a test double).
 pub fn replay_with(
     log: &SensorLog,
-    localizer: Box<dyn Localizer>,
+    mut localizer: Box<dyn Localizer>,
     regions: &[RegionSpec],
 ) -> Replay {
+    replay_into(log, localizer.as_mut(), regions)
+}
+
+/// Replays `log` into `l`: initializes it from the log's start belief, then feeds it every
+/// tick; from the first error, panic or non-finite estimate on it is no longer called and the
+/// remaining steps have no estimate.
+pub fn replay_into(log: &SensorLog, l: &mut dyn Localizer, regions: &[RegionSpec]) -> Replay {
     let mut steps = Vec::with_capacity(log.ticks.len());
     let mut failure = None;
     let mut memory_bytes = None;
-    let mut loc: Option<Box<dyn Localizer>> = Some(localizer);
-    if let Some(l) = loc.as_mut() {
-        let r = catch_unwind(AssertUnwindSafe(|| match &log.start {
-            StartBelief::Init(i) => l.initialize(i),
-            StartBelief::Particles(p) => l.initialize_particles(p),
-        }));
-        match r {
-            Ok(Ok(())) => {}
-            Ok(Err(e)) => failure = Some(format!("could not initialize: {e}")),
-            Err(p) => failure = Some(format!("panicked while initializing: {}", panic_text(&*p))),
-        }
-        if failure.is_some() {
-            loc = None;
-        }
+    let r = catch_unwind(AssertUnwindSafe(|| match &log.start {
+        StartBelief::Init(i) => l.initialize(i),
+        StartBelief::Particles(p) => l.initialize_particles(p),
+    }));
+    match r {
+        Ok(Ok(())) => {}
+        Ok(Err(e)) => failure = Some(format!("could not initialize: {e}")),
+        Err(p) => failure = Some(format!("panicked while initializing: {}", panic_text(&*p))),
     }
     let want_particles = !regions.is_empty();
     for tick in &log.ticks {
-        let Some(l) = loc.as_mut() else {
+        if failure.is_some() {
             steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
             continue;
-        };
+        }
         let started = Instant::now();
         let r = catch_unwind(AssertUnwindSafe(|| {
             let d = l.update(&tick.odom_pose, &tick.scan, want_particles)?;
@@ -116,7 +120,6 @@ pub fn replay_with(
             Ok(Ok(v)) => v,
             Ok(Err(e)) => {
                 failure = Some(format!("diverged at t = {:.2} s: {e}", tick.t));
-                loc = None;
                 steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
                 continue;
             }
@@ -126,7 +129,6 @@ pub fn replay_with(
                     tick.t,
                     panic_text(&*p)
                 ));
-                loc = None;
                 steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
                 continue;
             }
@@ -138,7 +140,6 @@ pub fn replay_with(
                 "non-finite estimate at t = {:.2} s: {:?}",
                 tick.t, e.pose
             ));
-            loc = None;
             steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
             continue;
         }
@@ -166,6 +167,7 @@ pub fn replay_with(
         steps,
         failure,
         memory_bytes,
+        stderr_tail: Vec::new(),
     }
 }
 

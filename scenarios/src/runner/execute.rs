@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use super::evaluate::replay;
+use super::dispatch::replay_entry;
 use super::events::{Reporter, RunnerEvent};
 use super::partition::Partition;
 use super::prepare::Prepared;
@@ -277,22 +277,29 @@ fn run_simulation(
                 localizer: e.name.clone(),
             };
             let digest = config_digest(p, e, opts.master_seed);
-            let (steps, failure, mem, kidnap_t) = match &sim {
+            let (steps, failure, mem, kidnap_t, stderr_tail) = match &sim {
                 Ok(log) => {
-                    let r = replay(log, &e.spec, seed, &s.regions);
-                    (r.steps, r.failure, r.memory_bytes, log.kidnap_t)
+                    let r = replay_entry(log, e, &key, seed, &s.regions);
+                    (
+                        r.steps,
+                        r.failure,
+                        r.memory_bytes,
+                        log.kidnap_t,
+                        r.stderr_tail,
+                    )
                 }
                 Err(err) => (
                     Vec::new(),
                     Some(format!("simulation failed: {err}")),
                     None,
                     None,
+                    Vec::new(),
                 ),
             };
-            let r = RunResult::score(
+            let mut r = RunResult::score(
                 key,
                 s.task.kind,
-                e.spec.kind(),
+                e.kind(),
                 digest,
                 &steps,
                 failure,
@@ -300,6 +307,7 @@ fn run_simulation(
                 kidnap_t,
                 &s.criterion,
             );
+            r.stderr_tail = stderr_tail;
             if let Some(out) = &opts.out_dir {
                 write_run(out, &r, &steps, &events, p, opts.write_series)?;
             }

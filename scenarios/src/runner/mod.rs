@@ -2,6 +2,7 @@
 //! score, and report through events.
 
 pub mod detour;
+pub mod dispatch;
 pub mod evaluate;
 pub mod events;
 pub mod execute;
@@ -12,7 +13,8 @@ pub mod result;
 pub mod seeding;
 pub mod simulate;
 
-pub use evaluate::{Replay, region_masses, replay, replay_with};
+pub use dispatch::replay_entry;
+pub use evaluate::{Replay, region_masses, replay, replay_into, replay_with};
 pub use events::{ProgressReporter, Reporter, RunnerEvent, Silent};
 pub use execute::{Meta, RunError, RunOptions, config_digest, run, run_dir};
 pub use partition::Partition;

@@ -137,3 +137,30 @@ pub fn to_localizer_grid(g: &world::OccupancyGrid) -> Result<OccupancyGrid, SimE
     )
     .map_err(|e| SimError::Setup(format!("localizer map: {e}")))
 }
+
+/// Writes the localizers' grid as ROS `map_server` files `dir/name.yaml` + `dir/name.pgm`
+/// (the inverse of [`to_localizer_grid`]: free 254, occupied 0, unknown 205), for localizers
+/// that read ROS maps (external processes).
+pub fn write_localizer_map(
+    g: &OccupancyGrid,
+    dir: &std::path::Path,
+    name: &str,
+) -> Result<(std::path::PathBuf, std::path::PathBuf), world::WorldError> {
+    let data = g
+        .cells()
+        .iter()
+        .map(|c| match c {
+            CellState::Free => world::grid::FREE,
+            CellState::Occupied => world::grid::OCCUPIED,
+            CellState::Unknown => world::grid::UNKNOWN,
+        })
+        .collect();
+    let wg = world::OccupancyGrid {
+        width: g.width(),
+        height: g.height(),
+        resolution: g.resolution(),
+        origin: world::Pose2::new(g.origin().x, g.origin().y, 0.0),
+        data,
+    };
+    world::ros_map::export(&wg, dir, name)
+}

@@ -60,6 +60,9 @@ pub struct RunResult {
     pub kidnap: Option<KidnapScore>,
     /// Cost.
     pub cost: CostScore,
+    /// The last stderr lines of an external localizer process whose run failed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub stderr_tail: Vec<String>,
 }
 
 impl RunResult {
@@ -91,6 +94,7 @@ impl RunResult {
                 _ => None,
             },
             cost: score_cost(steps, memory_bytes),
+            stderr_tail: Vec::new(),
         }
     }
 

@@ -86,6 +86,26 @@ pub fn finish(
         spec.localizers = Some(default_localizers());
     }
     validate_values(&spec, source)?;
+    for (i, l) in spec.localizers.iter_mut().flatten().enumerate() {
+        if let Some(x) = &mut l.external {
+            // A process runs in the scenario file's directory unless told otherwise, so a
+            // command like `[python3, my_loc.py]` finds the script beside the scenario.
+            x.cwd = match (&x.cwd, base) {
+                (Some(d), _) => Some(resolve(base, d)),
+                (None, Some(b)) if !b.as_os_str().is_empty() => Some(b.to_path_buf()),
+                (None, _) => None,
+            };
+            if let Err(why) = x.resolve_program() {
+                return Err(invalid(
+                    source,
+                    At::default(),
+                    &format!("localizers[{i}].external.command"),
+                    "a program that exists",
+                    why,
+                ));
+            }
+        }
+    }
     Ok(LoadedScenario {
         source: source.to_string(),
         seed_name: spec.name.clone(),

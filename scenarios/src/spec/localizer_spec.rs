@@ -68,7 +68,14 @@ fn record(inner_path: String, at: Location) {
     DETAIL.with(|d| *d.borrow_mut() = Some(BufferedDetail { inner_path, at }));
 }
 
-/// `deserialize_with` for `LocalizerEntry::spec`.
+/// `deserialize_with` for `LocalizerEntry::spec` (an optional field: present means `Some`).
+pub fn deserialize_some<'de, D: de::Deserializer<'de>>(
+    d: D,
+) -> Result<Option<LocalizerSpec>, D::Error> {
+    deserialize(d).map(Some)
+}
+
+/// Reads one localizer spec mapping, tag first.
 pub fn deserialize<'de, D: de::Deserializer<'de>>(d: D) -> Result<LocalizerSpec, D::Error> {
     d.deserialize_map(SpecVisitor)
 }

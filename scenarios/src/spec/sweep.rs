@@ -85,7 +85,13 @@ fn append_label(name: &str, tag: &str) -> String {
 }
 
 fn sweep_localizer(e: &LocalizerEntry, key: &str, v: &Value) -> Result<LocalizerEntry, String> {
-    let mut j = serde_json::to_value(&e.spec).map_err(|x| x.to_string())?;
+    let Some(spec) = &e.spec else {
+        return Err(format!(
+            "localizer `{}`: cannot set `{key}`: only a built-in localizer's `spec` can be swept",
+            e.name
+        ));
+    };
+    let mut j = serde_json::to_value(spec).map_err(|x| x.to_string())?;
     let path: Vec<&str> = key.split('.').collect();
     set_path(&mut j, &path, v.clone())?;
     let spec = serde_json::from_value(j).map_err(|x| {
@@ -95,10 +101,10 @@ fn sweep_localizer(e: &LocalizerEntry, key: &str, v: &Value) -> Result<Localizer
             show(v)
         )
     })?;
-    Ok(LocalizerEntry {
-        name: append_label(&e.name, &format!("{key}={}", show(v))),
+    Ok(LocalizerEntry::builtin(
+        &append_label(&e.name, &format!("{key}={}", show(v))),
         spec,
-    })
+    ))
 }
 
 /// Applies one sweep to a set of scenarios.

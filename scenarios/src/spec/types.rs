@@ -352,7 +352,10 @@ impl RegionSpec {
     }
 }
 
-/// One localizer of a scenario: a label for reports and its configuration.
+/// One localizer of a scenario: a label for reports and where it comes from. Exactly one of
+/// `spec` (a built-in localizer), `external` (a process speaking the external-localizer
+/// protocol) or, from Rust only, `custom` (a factory registered through [`crate::Suite`]) is
+/// set; [`LocalizerEntry::source`] says which.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LocalizerEntry {
@@ -360,6 +363,60 @@ pub struct LocalizerEntry {
     pub name: String,
     /// The localizers crate's configuration, tagged by `type` (read by
     /// [`super::localizer_spec`] so that bad values keep their line and field).
-    #[serde(deserialize_with = "super::localizer_spec::deserialize")]
-    pub spec: localizers::LocalizerSpec,
+    #[serde(
+        default,
+        deserialize_with = "super::localizer_spec::deserialize_some",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub spec: Option<localizers::LocalizerSpec>,
+    /// A localizer process in any language (see `docs/EXTERNAL_PROTOCOL.md`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub external: Option<crate::external::ExternalSpec>,
+    /// A localizer built by Rust code (never read from a file).
+    #[serde(default, skip_deserializing, skip_serializing_if = "Option::is_none")]
+    pub custom: Option<crate::suite::CustomLocalizer>,
+}
+
+/// Where a localizer entry's localizer comes from.
+#[derive(Debug, Clone, Copy)]
+pub enum LocalizerSource<'a> {
+    /// One of the localizers crate's kinds.
+    Builtin(&'a localizers::LocalizerSpec),
+    /// A process speaking the external-localizer protocol.
+    External(&'a crate::external::ExternalSpec),
+    /// A factory registered from Rust.
+    Custom(&'a crate::suite::CustomLocalizer),
+}
+
+impl LocalizerEntry {
+    /// A built-in localizer entry.
+    pub fn builtin(name: &str, spec: localizers::LocalizerSpec) -> Self {
+        Self {
+            name: name.to_string(),
+            spec: Some(spec),
+            external: None,
+            custom: None,
+        }
+    }
+
+    /// Where the localizer comes from, or `None` when not exactly one source is given (the
+    /// scenario validation refuses such an entry before anything runs).
+    pub fn source(&self) -> Option<LocalizerSource<'_>> {
+        match (&self.spec, &self.external, &self.custom) {
+            (Some(s), None, None) => Some(LocalizerSource::Builtin(s)),
+            (None, Some(e), None) => Some(LocalizerSource::External(e)),
+            (None, None, Some(c)) => Some(LocalizerSource::Custom(c)),
+            _ => None,
+        }
+    }
+
+    /// The kind recorded in results: the built-in `type` tag, `external` or `custom`.
+    pub fn kind(&self) -> &'static str {
+        match self.source() {
+            Some(LocalizerSource::Builtin(s)) => s.kind(),
+            Some(LocalizerSource::External(_)) => "external",
+            Some(LocalizerSource::Custom(_)) => "custom",
+            None => "invalid",
+        }
+    }
 }

@@ -1,0 +1,43 @@
+//! One run of one localizer entry on a log, whatever the localizer's source: a built-in spec,
+//! an external process or a factory registered from Rust. Every path ends in the same replay
+//! loop and the same scoring, so the scores of all three mean the same thing.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use super::evaluate::{Replay, failed_from_start, replay, replay_with};
+use super::result::RunKey;
+use crate::external::replay_external;
+use crate::log::SensorLog;
+use crate::spec::{LocalizerEntry, LocalizerSource, RegionSpec};
+use crate::suite::LocalizerContext;
+
+/// Replays `log` into the localizer `entry` describes, for the run `key`, seeded by `seed`.
+pub fn replay_entry(
+    log: &SensorLog,
+    entry: &LocalizerEntry,
+    key: &RunKey,
+    seed: u64,
+    regions: &[RegionSpec],
+) -> Replay {
+    match entry.source() {
+        Some(LocalizerSource::Builtin(spec)) => replay(log, spec, seed, regions),
+        Some(LocalizerSource::External(spec)) => replay_external(log, spec, key, seed, regions),
+        Some(LocalizerSource::Custom(custom)) => {
+            let ctx = LocalizerContext {
+                map: log.map.clone(),
+                mount: log.mount,
+                seed,
+                run: key.clone(),
+            };
+            match catch_unwind(AssertUnwindSafe(|| custom.build(&ctx))) {
+                Ok(Ok(l)) => replay_with(log, l, regions),
+                Ok(Err(e)) => failed_from_start(log, format!("could not build: {e}")),
+                Err(_) => failed_from_start(log, "panicked while building".into()),
+            }
+        }
+        None => failed_from_start(
+            log,
+            "the entry names no single localizer (exactly one of spec, external, custom)".into(),
+        ),
+    }
+}
