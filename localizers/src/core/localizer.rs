@@ -74,6 +74,14 @@ pub struct Diagnostics {
 ///
 /// The harness calls [`Localizer::initialize`] once, then [`Localizer::update`] at the scan
 /// rate with the latest odometry pose (odom frame) and the scan taken at that instant.
+///
+/// **The estimate contract.** After `update`, [`Localizer::estimate`] is the robot's pose in
+/// the map frame *at that update's odometry pose*. A localizer that corrects only now and then
+/// (Nav2's `update_min_d` / `update_min_a`) reports its last correction composed with the
+/// odometry since, `estimate_at_correction ⊕ (odom_at_correction⁻¹ ⊕ odom_now)` (see
+/// [`Pose2::carried_by_odometry`]): what a ROS user gets from map->odom and odom->base_link.
+/// It is scored at every scan, so a localizer that returned the stale correction would be
+/// scored on its lag, not on its filter.
 pub trait Localizer: Send {
     /// A short name for reports, e.g. `amcl`.
     fn name(&self) -> &str;

@@ -59,6 +59,13 @@ impl Pose2 {
         normalize_angle(self.theta - other.theta).abs()
     }
 
+    /// This map-frame pose (an estimate made at odometry pose `odom_then`) carried forward by
+    /// the odometry since: `self ⊕ (odom_then⁻¹ ⊕ odom_now)`, what map->odom composed with
+    /// odom->base_link gives a ROS user between two corrections.
+    pub fn carried_by_odometry(&self, odom_then: &Pose2, odom_now: &Pose2) -> Pose2 {
+        self.compose(&odom_then.inverse().compose(odom_now))
+    }
+
     /// True when every component is finite.
     pub fn is_finite(&self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.theta.is_finite()

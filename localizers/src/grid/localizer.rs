@@ -297,7 +297,7 @@ impl Localizer for GridLocalizer {
     fn estimate(&self) -> Option<Estimate> {
         let mut e = self.estimate?;
         if let (Some(at), Some(now)) = (self.last_odom, self.latest_odom) {
-            e.pose = e.pose.compose(&at.inverse().compose(&now));
+            e.pose = e.pose.carried_by_odometry(&at, &now);
         }
         Some(e)
     }

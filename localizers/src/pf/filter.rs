@@ -55,6 +55,8 @@ pub struct ParticleFilter<S: SensorModel, R: Recovery> {
     rng: FilterRng,
     pub(crate) initialized: bool,
     pub(crate) last_odom: Option<Pose2>,
+    /// Odometry pose of the latest update, gated or not (the estimate is carried to it).
+    pub(crate) latest_odom: Option<Pose2>,
     estimate: OnceCell<Option<Estimate>>,
 }
 
@@ -104,6 +106,7 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
             rng: filter_rng(seed),
             initialized: false,
             last_odom: None,
+            latest_odom: None,
             estimate: OnceCell::new(),
         })
     }
@@ -141,6 +144,7 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         self.estimate_from_posterior = false;
         self.initialized = true;
         self.last_odom = None;
+        self.latest_odom = None;
         self.recovery.reset();
     }
 

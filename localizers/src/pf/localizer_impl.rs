@@ -1,6 +1,7 @@
 //! The filter as a [`Localizer`]: it forms its own odometry controls from consecutive
 //! odometry poses and, like Nav2, corrects only after the robot moved `update_min_d` or
 //! turned `update_min_a` since the last correction (the first update always corrects).
+//! Between corrections its estimate is the last correction carried by the odometry since.
 
 use crate::core::error::LocalizerError;
 use crate::core::localizer::{Diagnostics, Estimate, Initialization, Localizer};
@@ -44,6 +45,7 @@ impl<S: SensorModel + 'static, R: Recovery + 'static> Localizer for ParticleFilt
                 got: format!("{odom_pose:?}"),
             });
         }
+        self.latest_odom = Some(*odom_pose);
         let u = match self.last_odom {
             None => OdometryControl::default(),
             Some(prev) => {
@@ -77,8 +79,14 @@ impl<S: SensorModel + 'static, R: Recovery + 'static> Localizer for ParticleFilt
         self.step(&u, scan, want_particles)
     }
 
+    /// The dominant cluster at the last correction, carried to the latest update's odometry
+    /// pose by the odometry since (the trait's estimate contract).
     fn estimate(&self) -> Option<Estimate> {
-        ParticleFilter::estimate(self)
+        let mut e = ParticleFilter::estimate(self)?;
+        if let (Some(at), Some(now)) = (self.last_odom, self.latest_odom) {
+            e.pose = e.pose.carried_by_odometry(&at, &now);
+        }
+        Some(e)
     }
 
     fn initialize_particles(&mut self, poses: &[Pose2]) -> Result<(), LocalizerError> {
