@@ -57,6 +57,11 @@ fn whole_run(p: &[Prepared]) -> usize {
     run(p, &options(), &Silent).unwrap().runs.len()
 }
 
+/// The built-in spec of a localizer entry (the bench's scenario has only built-in ones).
+fn builtin_spec(e: &scenarios::spec::LocalizerEntry) -> &localizers::LocalizerSpec {
+    e.spec.as_ref().expect("a built-in localizer")
+}
+
 fn bench_runner(c: &mut Criterion) {
     let sc = scenario(1);
     let prepared = prepare(&sc).unwrap();
@@ -68,7 +73,7 @@ fn bench_runner(c: &mut Criterion) {
     });
     for e in sc.localizers() {
         group.bench_function(format!("replay_{}", e.name), |b| {
-            b.iter(|| black_box(replay(&log, &e.spec, 7, &[]).steps.len()))
+            b.iter(|| black_box(replay(&log, builtin_spec(e), 7, &[]).steps.len()))
         });
     }
     let many = [prepare(&scenario(TRIALS)).unwrap()];
@@ -91,7 +96,7 @@ fn bench_runner(c: &mut Criterion) {
     );
     for e in sc.localizers() {
         let t0 = Instant::now();
-        let r = replay(&log, &e.spec, 7, &[]);
+        let r = replay(&log, builtin_spec(e), 7, &[]);
         let wall = t0.elapsed().as_secs_f64();
         eprintln!(
             "replay {:<17} {:>7.0} simulated s per wall s ({:.1} ms per run of {SIM_SECONDS} s{})",

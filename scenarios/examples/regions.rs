@@ -10,7 +10,12 @@ fn main() {
     let p = scenarios::runner::prepare(&sc).expect("prepare");
     let log = scenarios::runner::simulate(&p, 1, 0).expect("simulate");
     let e = &sc.localizers()[0];
-    let r = scenarios::runner::replay(&log, &e.spec, 7, &sc.spec.regions);
+    let key = scenarios::runner::RunKey {
+        scenario: sc.spec.name.clone(),
+        trial: 0,
+        localizer: e.name.clone(),
+    };
+    let r = scenarios::runner::replay_entry(&log, e, &key, 7, &sc.spec.regions);
     for s in r.steps.iter().step_by(10) {
         println!(
             "t={:5.1} true=({:.2},{:.2}) est={:?} mass={:.2} regions={:?} n={}",

@@ -16,7 +16,12 @@ fn main() {
     );
     for e in sc.localizers() {
         let t0 = std::time::Instant::now();
-        let r = scenarios::runner::replay(&log, &e.spec, 7, &sc.spec.regions);
+        let key = scenarios::runner::RunKey {
+            scenario: sc.spec.name.clone(),
+            trial: 0,
+            localizer: e.name.clone(),
+        };
+        let r = scenarios::runner::replay_entry(&log, e, &key, 7, &sc.spec.regions);
         let score = scenarios::scoring::score_tracking(&r.steps, &sc.spec.criterion);
         println!(
             "{:>20}: {:.2?} failure={:?} rmse={:?} lost={:.1}s",
