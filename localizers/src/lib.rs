@@ -7,6 +7,7 @@ pub mod core;
 pub mod grid;
 pub mod mixture;
 pub mod models;
+pub mod nav2;
 pub mod pf;
 pub mod proposal;
 pub mod spec;
@@ -20,5 +21,6 @@ pub use core::rng::{FilterRng, filter_rng, substream_seed};
 pub use core::scan::{LaserScan, SensorMount};
 pub use grid::{GridConfig, GridLocalizer};
 pub use spec::{
-    AmclConfig, InjectorKind, LaserModelType, LocalizerSpec, MclConfig, MixtureMclConfig, build,
+    AmclConfig, InjectorKind, LaserModelType, LocalizerSpec, MclConfig, MixtureMclConfig,
+    Nav2AmclConfig, RobotModelType, build,
 };

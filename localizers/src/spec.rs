@@ -17,12 +17,13 @@ use crate::core::localizer::Localizer;
 use crate::core::scan::SensorMount;
 use crate::mixture::{KdeConfig, MixtureParams, MixtureRecovery};
 use crate::models::beam_model::{BeamModel, BeamModelParams, check_mixture_sum};
+use crate::models::beam_skip::BeamSkipParams;
 use crate::models::likelihood_field::{Aggregation, LikelihoodField, LikelihoodFieldParams};
 use crate::models::motion_odometry::OdometryMotionParams;
 use crate::models::sensor_model::SensorModel;
 use crate::pf::{
     AugmentedRecovery, ClusterParams, FilterConfig, FreeSpace, Injector, KldParams, NoRecovery,
-    ParticleFilter, RangeTestParams, Recovery, SurpriseDetector, UniformFree,
+    ParticleFilter, PfZKind, RangeTestParams, Recovery, SurpriseDetector, UniformFree,
 };
 use crate::proposal::{FromSensorConfig, FromSensorInjector};
 
@@ -50,8 +51,78 @@ pub enum InjectorKind {
     FromSensor,
 }
 
-/// Declares a config struct with the particle filter's shared fields plus `$extra`.
+/// The motion model (Nav2's `robot_model_type`; Nav2's plugin names are accepted too).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RobotModelType {
+    /// The differential odometry model (Tables 5.5/5.6; `nav2_amcl::DifferentialMotionModel`).
+    #[default]
+    #[serde(alias = "nav2_amcl::DifferentialMotionModel")]
+    Differential,
+    /// Nav2's omnidirectional model with strafe noise `alpha5` (`nav2_amcl::OmniMotionModel`).
+    #[serde(alias = "nav2_amcl::OmniMotionModel", alias = "omnidirectional")]
+    Omni,
+}
+
+/// Declares a config struct with the particle filter's shared fields plus `$extra`; with
+/// `twin`, also a second struct with the same fields (other defaults) and conversions both
+/// ways.
 macro_rules! pf_config {
+    ($(#[$meta:meta])* $name:ident, twin $(#[$tmeta:meta])* $twin:ident
+        { $($(#[$fm:meta])* $field:ident : $ty:ty,)* }) => {
+        pf_config! { $(#[$meta])* $name { $($(#[$fm])* $field: $ty,)* } }
+        pf_config! { $(#[$tmeta])* $twin { $($(#[$fm])* $field: $ty,)* } }
+        pf_config!(@convert $name, $twin, $($field)*);
+        pf_config!(@convert $twin, $name, $($field)*);
+    };
+    (@convert $from:ident, $to:ident, $($field:ident)*) => {
+        impl From<$from> for $to {
+            fn from(c: $from) -> Self {
+                Self {
+                    max_particles: c.max_particles,
+                    min_particles: c.min_particles,
+                    kld: c.kld,
+                    pf_err: c.pf_err,
+                    pf_z: c.pf_z,
+                    pf_z_kind: c.pf_z_kind,
+                    kld_bin_xy: c.kld_bin_xy,
+                    kld_bin_theta: c.kld_bin_theta,
+                    resample_ess_ratio: c.resample_ess_ratio,
+                    resample_interval: c.resample_interval,
+                    robot_model_type: c.robot_model_type,
+                    alpha1: c.alpha1,
+                    alpha2: c.alpha2,
+                    alpha3: c.alpha3,
+                    alpha4: c.alpha4,
+                    alpha5: c.alpha5,
+                    laser_model_type: c.laser_model_type,
+                    z_hit: c.z_hit,
+                    z_short: c.z_short,
+                    z_max: c.z_max,
+                    z_rand: c.z_rand,
+                    sigma_hit: c.sigma_hit,
+                    lambda_short: c.lambda_short,
+                    laser_likelihood_max_dist: c.laser_likelihood_max_dist,
+                    laser_max_range: c.laser_max_range,
+                    laser_min_range: c.laser_min_range,
+                    max_beams: c.max_beams,
+                    do_beamskip: c.do_beamskip,
+                    beam_skip_distance: c.beam_skip_distance,
+                    beam_skip_threshold: c.beam_skip_threshold,
+                    beam_skip_error_threshold: c.beam_skip_error_threshold,
+                    kappa: c.kappa,
+                    update_min_d: c.update_min_d,
+                    update_min_a: c.update_min_a,
+                    chi_rej: c.chi_rej,
+                    range_test_sample_size: c.range_test_sample_size,
+                    parallel: c.parallel,
+                    cluster_bin_xy: c.cluster_bin_xy,
+                    cluster_bin_theta: c.cluster_bin_theta,
+                    $($field: c.$field,)*
+                }
+            }
+        }
+    };
     ($(#[$meta:meta])* $name:ident { $($(#[$fm:meta])* $field:ident : $ty:ty,)* }) => {
         $(#[$meta])*
         #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -65,14 +136,21 @@ macro_rules! pf_config {
             pub kld: bool,
             /// KLD bound on the KL divergence (Nav2 `pf_err`).
             pub pf_err: f64,
-            /// KLD probability 1 - delta, turned into its normal quantile (Nav2 `pf_z`).
+            /// KLD confidence (Nav2 `pf_z`): a probability 1 - delta turned into its normal
+            /// quantile, or with `pf_z_kind: z_value` the z-value itself, as Nav2 uses it.
             pub pf_z: f64,
+            /// What `pf_z` is: `probability` or `z_value` (Nav2's meaning).
+            pub pf_z_kind: PfZKind,
             /// KLD histogram bin in x and y, metres.
             pub kld_bin_xy: f64,
             /// KLD histogram bin in heading, radians.
             pub kld_bin_theta: f64,
             /// Selective resampling: resample only when ESS < ratio * N (`null` = always).
             pub resample_ess_ratio: Option<f64>,
+            /// Resample every n-th correction (Nav2 `resample_interval`, 1 = every one).
+            pub resample_interval: usize,
+            /// Motion model (Nav2 `robot_model_type`): `differential` or `omni`.
+            pub robot_model_type: RobotModelType,
             /// Rotation noise from rotation (Nav2 `alpha1`).
             pub alpha1: f64,
             /// Rotation noise from translation (Nav2 `alpha2`).
@@ -81,6 +159,8 @@ macro_rules! pf_config {
             pub alpha3: f64,
             /// Translation noise from rotation (Nav2 `alpha4`).
             pub alpha4: f64,
+            /// Strafe noise from translation, omni model only (Nav2 `alpha5`).
+            pub alpha5: f64,
             /// Measurement model (Nav2 `laser_model_type`).
             pub laser_model_type: LaserModelType,
             /// Hit weight (Nav2 `z_hit`).
@@ -97,10 +177,26 @@ macro_rules! pf_config {
             pub lambda_short: f64,
             /// Likelihood field distance clamp, metres (Nav2 `laser_likelihood_max_dist`).
             pub laser_likelihood_max_dist: f64,
-            /// Range of the uniform random component, metres (Nav2 `laser_max_range`).
+            /// Maximum range, metres (Nav2 `laser_max_range`): `min(scan.range_max, this)`, or
+            /// the scan's own when <= 0; the uniform random component spans it.
             pub laser_max_range: f64,
+            /// Readings at or below this are unused, metres (Nav2 `laser_min_range`; <= 0:
+            /// the scan's own `range_min`).
+            pub laser_min_range: f64,
             /// Evenly spaced beams per scan (Nav2 `max_beams`).
             pub max_beams: usize,
+            /// Nav2's beam skipping (`do_beamskip`); like Nav2, only with
+            /// `laser_model_type: likelihood_field_prob`.
+            pub do_beamskip: bool,
+            /// End points closer than this to an obstacle agree with the map, metres (Nav2
+            /// `beam_skip_distance`).
+            pub beam_skip_distance: f64,
+            /// Keep a beam when more than this share of particles agree (Nav2
+            /// `beam_skip_threshold`).
+            pub beam_skip_threshold: f64,
+            /// Use all beams when at least this share would be skipped (Nav2
+            /// `beam_skip_error_threshold`).
+            pub beam_skip_error_threshold: f64,
             /// Tempering exponent kappa >= 1 (weights are p(z|x)^(1/kappa)).
             pub kappa: f64,
             /// Correct after this much translation, metres (Nav2 `update_min_d`).
@@ -133,7 +229,10 @@ pf_config! {
     /// 500..2000 particles) and recovery *on*: `recovery_alpha_slow` 0.001,
     /// `recovery_alpha_fast` 0.1 (the values ROS AMCL's documentation suggests; Nav2 ships
     /// 0.0 / 0.0, i.e. recovery off), uniform injection.
-    AmclConfig {
+    AmclConfig, twin
+    /// Augmented MCL with Nav2 AMCL's documented defaults (`type: nav2_amcl`, see
+    /// [`crate::nav2`]): the same fields as [`AmclConfig`].
+    Nav2AmclConfig {
         /// Long-term gain (Nav2 `recovery_alpha_slow`).
         recovery_alpha_slow: f64,
         /// Short-term gain (Nav2 `recovery_alpha_fast`).
@@ -169,13 +268,17 @@ macro_rules! shared_defaults {
             kld: $kld,
             pf_err: 0.05,
             pf_z: 0.99,
+            pf_z_kind: PfZKind::Probability,
             kld_bin_xy: 0.5,
             kld_bin_theta: 10f64.to_radians(),
             resample_ess_ratio: None,
+            resample_interval: 1,
+            robot_model_type: RobotModelType::Differential,
             alpha1: 0.2,
             alpha2: 0.2,
             alpha3: 0.2,
             alpha4: 0.2,
+            alpha5: 0.2,
             laser_model_type: LaserModelType::LikelihoodFieldProb,
             z_hit: 0.5,
             z_short: 0.05,
@@ -185,7 +288,12 @@ macro_rules! shared_defaults {
             lambda_short: 0.1,
             laser_likelihood_max_dist: 2.0,
             laser_max_range: 12.0,
+            laser_min_range: -1.0,
             max_beams: 60,
+            do_beamskip: false,
+            beam_skip_distance: 0.5,
+            beam_skip_threshold: 0.3,
+            beam_skip_error_threshold: 0.9,
             kappa: 1.0,
             update_min_d: 0.25,
             update_min_a: 0.2,
@@ -238,6 +346,8 @@ pub enum LocalizerSpec {
     Amcl(AmclConfig),
     /// Mixture-MCL.
     MixtureMcl(MixtureMclConfig),
+    /// Augmented MCL with Nav2 AMCL's documented defaults (also what a Nav2 params file fills).
+    Nav2Amcl(Nav2AmclConfig),
     /// Grid localization (Table 8.1); deterministic, so the seed is unused.
     Grid(crate::grid::GridConfig),
 }
@@ -249,6 +359,7 @@ impl LocalizerSpec {
             LocalizerSpec::Mcl(_) => "mcl",
             LocalizerSpec::Amcl(_) => "amcl",
             LocalizerSpec::MixtureMcl(_) => "mixture_mcl",
+            LocalizerSpec::Nav2Amcl(_) => "nav2_amcl",
             LocalizerSpec::Grid(_) => "grid",
         }
     }
@@ -275,6 +386,7 @@ macro_rules! shared_of {
                     pf_z: c.pf_z,
                     bin_xy: c.kld_bin_xy,
                     bin_theta: c.kld_bin_theta,
+                    pf_z_kind: c.pf_z_kind,
                 }),
                 resample_ess_ratio: c.resample_ess_ratio,
                 motion: OdometryMotionParams {
@@ -295,6 +407,8 @@ macro_rules! shared_of {
                     bin_xy: c.cluster_bin_xy,
                     bin_theta: c.cluster_bin_theta,
                 },
+                resample_interval: c.resample_interval,
+                omni_alpha5: (c.robot_model_type == RobotModelType::Omni).then_some(c.alpha5),
             },
             model: c.laser_model_type,
             lf: LikelihoodFieldParams {
@@ -303,7 +417,13 @@ macro_rules! shared_of {
                 sigma_hit: c.sigma_hit,
                 laser_likelihood_max_dist: c.laser_likelihood_max_dist,
                 laser_max_range: c.laser_max_range,
+                laser_min_range: c.laser_min_range,
                 max_beams: c.max_beams,
+                beam_skip: c.do_beamskip.then_some(BeamSkipParams {
+                    beam_skip_distance: c.beam_skip_distance,
+                    beam_skip_threshold: c.beam_skip_threshold,
+                    beam_skip_error_threshold: c.beam_skip_error_threshold,
+                }),
                 aggregation: if c.laser_model_type == LaserModelType::LikelihoodField {
                     Aggregation::Nav2Cubed
                 } else {
@@ -339,6 +459,15 @@ fn assemble<R: Recovery + 'static>(
     seed: u64,
 ) -> Result<Box<dyn Localizer>, LocalizerError> {
     s.filter.validate()?;
+    if s.lf.beam_skip.is_some() && s.model != LaserModelType::LikelihoodFieldProb {
+        // Nav2 has beam skipping in `likelihood_field_model_prob.cpp` only.
+        return Err(LocalizerError::InvalidParameter {
+            name: "do_beamskip".into(),
+            expected: "laser_model_type likelihood_field_prob (the only model Nav2 skips beams in)"
+                .into(),
+            got: format!("true with laser_model_type {:?}", s.model),
+        });
+    }
     // The four-way mixture must be a distribution wherever it is a likelihood: the proper
     // likelihood field, the beam model, and the range test's p(short | z).
     if s.model != LaserModelType::LikelihoodField || s.filter.range_test.is_some() {
@@ -421,7 +550,44 @@ pub fn build(
             let recovery = AugmentedRecovery::new(detector, injector);
             assemble("amcl", shared_of!(c), recovery, &map, mount, free, seed)
         }
+        LocalizerSpec::Nav2Amcl(n) => {
+            let c = &AmclConfig::from(n.clone());
+            // Nav2's recovery gains 0 / 0 (its defaults) mean no recovery at all.
+            if c.recovery_alpha_fast == 0.0 && c.recovery_alpha_slow == 0.0 {
+                return assemble(
+                    "nav2_amcl",
+                    shared_of!(c),
+                    NoRecovery,
+                    &map,
+                    mount,
+                    free,
+                    seed,
+                );
+            }
+            let detector =
+                SurpriseDetector::validated(c.recovery_alpha_fast, c.recovery_alpha_slow)?;
+            let injector = make_injector(c, &map, &free)?;
+            let recovery = AugmentedRecovery::new(detector, injector);
+            assemble(
+                "nav2_amcl",
+                shared_of!(c),
+                recovery,
+                &map,
+                mount,
+                free,
+                seed,
+            )
+        }
         LocalizerSpec::MixtureMcl(c) => {
+            if c.robot_model_type != RobotModelType::Differential {
+                return Err(LocalizerError::InvalidParameter {
+                    name: "robot_model_type".into(),
+                    expected:
+                        "differential (Mixture-MCL weights with the differential model's density)"
+                            .into(),
+                    got: format!("{:?}", c.robot_model_type),
+                });
+            }
             let params = MixtureParams {
                 phi: c.phi,
                 kidnap_prior: c.kidnap_prior,

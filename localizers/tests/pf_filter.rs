@@ -213,8 +213,9 @@ fn spec_round_trips_and_refuses_unknown_fields() {
     assert_eq!(spec.kind(), "amcl");
     let back: LocalizerSpec = serde_json::from_str(&serde_json::to_string(&spec).unwrap()).unwrap();
     assert_eq!(back, spec);
-    let err = serde_json::from_str::<LocalizerSpec>(r#"{"type": "mcl", "alpha5": 0.1}"#);
-    assert!(err.unwrap_err().to_string().contains("alpha5"));
+    // `alpha5` is Nav2's (omni model); `alpha6` is nobody's.
+    let err = serde_json::from_str::<LocalizerSpec>(r#"{"type": "mcl", "alpha6": 0.1}"#);
+    assert!(err.unwrap_err().to_string().contains("alpha6"));
     // `mcl` has no recovery gains.
     assert!(
         serde_json::from_str::<LocalizerSpec>(r#"{"type": "mcl", "recovery_alpha_fast": 0.1}"#)

@@ -34,6 +34,7 @@ fn tiny_params(aggregation: Aggregation) -> LikelihoodFieldParams {
         laser_max_range: 10.0,
         max_beams: 10,
         aggregation,
+        ..LikelihoodFieldParams::default()
     }
 }
 

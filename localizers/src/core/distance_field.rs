@@ -135,6 +135,17 @@ impl DistanceField {
         self.dist[iy as usize * self.width + ix as usize]
     }
 
+    /// Like [`DistanceField::distance_at`], but `None` for a point off the map (Nav2's beam
+    /// skipping counts only on-map end points).
+    pub fn distance_on_map(&self, x: f64, y: f64) -> Option<f32> {
+        let ix = ((x - self.origin_x) / self.resolution).floor();
+        let iy = ((y - self.origin_y) / self.resolution).floor();
+        if ix < 0.0 || iy < 0.0 || ix >= self.width as f64 || iy >= self.height as f64 {
+            return None;
+        }
+        Some(self.dist[iy as usize * self.width + ix as usize])
+    }
+
     /// The clamp distance, metres.
     pub fn max_dist(&self) -> f32 {
         self.max_dist

@@ -34,6 +34,41 @@ pub struct PreparedBeam {
     pub rejected: bool,
 }
 
+/// Nav2's `laser_min_range` / `laser_max_range` (`nav2_amcl/src/amcl_node.cpp`, where the scan
+/// is converted for the filter): a value <= 0 means "the scan's own". A positive
+/// `laser_max_range` lowers the maximum range to `min(scan.range_max, laser_max_range)`
+/// (readings at or beyond it are max-range readings, and it is the range the random component
+/// is uniform over); a positive `laser_min_range` makes readings at or below it unusable (Nav2
+/// turns them into max-range readings, which every model here ignores or scores alike).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RangeLimits {
+    /// Readings at or below this are unused, metres; <= 0: only the scan's `range_min`.
+    pub laser_min_range: f64,
+    /// Maximum range, metres; <= 0: the scan's `range_max`.
+    pub laser_max_range: f64,
+}
+
+impl Default for RangeLimits {
+    /// The scan's own limits.
+    fn default() -> Self {
+        Self {
+            laser_min_range: -1.0,
+            laser_max_range: -1.0,
+        }
+    }
+}
+
+impl RangeLimits {
+    /// The maximum range in force for a scan whose own is `scan_range_max`.
+    pub fn effective_max(&self, scan_range_max: f64) -> f64 {
+        if self.laser_max_range > 0.0 {
+            scan_range_max.min(self.laser_max_range)
+        } else {
+            scan_range_max
+        }
+    }
+}
+
 /// A scan ready for weighting many particles.
 ///
 /// The end points of the returns that are used (kind `Return`, not rejected) are kept as two
@@ -73,15 +108,30 @@ pub fn select_beams(count: usize, max_beams: usize) -> Vec<usize> {
 
 impl PreparedScan {
     /// Selects `max_beams` evenly spaced beams of `scan` and expresses them in the base frame
-    /// of a robot carrying the sensor at `mount`.
+    /// of a robot carrying the sensor at `mount`, with the scan's own range limits.
     pub fn new(scan: &LaserScan, mount: &SensorMount, max_beams: usize) -> Self {
+        Self::with_limits(scan, mount, max_beams, RangeLimits::default())
+    }
+
+    /// [`PreparedScan::new`] with Nav2's `laser_min_range` / `laser_max_range` applied (see
+    /// [`RangeLimits`]); `range_max` is then the effective maximum range.
+    pub fn with_limits(
+        scan: &LaserScan,
+        mount: &SensorMount,
+        max_beams: usize,
+        limits: RangeLimits,
+    ) -> Self {
+        let range_max = limits.effective_max(scan.range_max);
         let beams = select_beams(scan.ranges.len(), max_beams)
             .into_iter()
             .map(|index| {
                 let r = scan.ranges[index] as f64;
-                let kind = if r.is_nan() || r < scan.range_min {
+                let kind = if r.is_nan()
+                    || r < scan.range_min
+                    || (limits.laser_min_range > 0.0 && r <= limits.laser_min_range)
+                {
                     BeamKind::Invalid
-                } else if !r.is_finite() || r >= scan.range_max {
+                } else if !r.is_finite() || r >= range_max {
                     BeamKind::MaxRange
                 } else {
                     BeamKind::Return
@@ -91,7 +141,7 @@ impl PreparedScan {
                 PreparedBeam {
                     index,
                     range: if kind == BeamKind::MaxRange {
-                        scan.range_max
+                        range_max
                     } else {
                         r
                     },
@@ -107,8 +157,8 @@ impl PreparedScan {
             beams,
             sensor_x: mount.pose.x,
             sensor_y: mount.pose.y,
-            range_min: scan.range_min,
-            range_max: scan.range_max,
+            range_min: scan.range_min.max(limits.laser_min_range),
+            range_max,
             end_x: Vec::new(),
             end_y: Vec::new(),
         };
@@ -135,6 +185,18 @@ impl PreparedScan {
         }
         for (b, &m) in self.beams.iter_mut().zip(mask) {
             b.rejected = m;
+        }
+        self.rebuild_endpoints();
+    }
+
+    /// Also marks the beams of `mask` rejected, keeping those already rejected (beam skipping
+    /// after the range test). A mask of the wrong length leaves the scan unchanged.
+    pub fn add_rejected(&mut self, mask: &[bool]) {
+        if mask.len() != self.beams.len() {
+            return;
+        }
+        for (b, &m) in self.beams.iter_mut().zip(mask) {
+            b.rejected |= m;
         }
         self.rebuild_endpoints();
     }

@@ -33,6 +33,13 @@ pub trait SensorModel: Send + Sync {
     /// evidence for this model and the filter skips the correction).
     fn used_beams(&self, scan: &PreparedScan) -> usize;
 
+    /// Nav2's beam skipping: marks rejected, in `scan`, the beams this model decides to leave
+    /// out for every particle of the predicted set `poses` (`converged` is Nav2's convergence
+    /// flag of the set); returns how many it added. Models without it skip nothing.
+    fn skip_beams(&self, _scan: &mut PreparedScan, _poses: &[Pose2], _converged: bool) -> usize {
+        0
+    }
+
     /// Approximate heap bytes of the model's precomputed tables.
     fn memory_bytes(&self) -> usize {
         0

@@ -41,6 +41,12 @@ pub struct FilterConfig {
     pub parallel: bool,
     /// Bins of the estimate's clustering.
     pub cluster: ClusterParams,
+    /// Resample only every n-th correction (Nav2 `resample_interval`; 1 = every one). Between
+    /// resamplings the weights accumulate, as in Nav2's `amcl_node.cpp`.
+    pub resample_interval: usize,
+    /// `Some(alpha5)` propagates with Nav2's omnidirectional motion model
+    /// ([`crate::models::motion_omni`]); `None` with the differential odometry model.
+    pub omni_alpha5: Option<f64>,
 }
 
 impl Default for FilterConfig {
@@ -57,6 +63,8 @@ impl Default for FilterConfig {
             range_test: None,
             parallel: true,
             cluster: ClusterParams::default(),
+            resample_interval: 1,
+            omni_alpha5: None,
         }
     }
 }
@@ -118,6 +126,14 @@ impl FilterConfig {
             if rt.sample_size == 0 {
                 return Err(bad("range_test_sample_size", "at least 1 particle", 0));
             }
+        }
+        if self.resample_interval == 0 {
+            return Err(bad("resample_interval", "at least 1 correction", 0));
+        }
+        if let Some(a5) = self.omni_alpha5
+            && !(a5.is_finite() && a5 >= 0.0)
+        {
+            return Err(bad("alpha5", "a finite value >= 0", a5));
         }
         let c = &self.cluster;
         if !(c.bin_xy.is_finite() && c.bin_xy > 0.0) {

@@ -18,7 +18,9 @@ use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
 use crate::core::rng::{FilterRng, filter_rng, substream_seed};
 use crate::core::scan::LaserScan;
 use crate::models::beam_model::BeamModel;
+use crate::models::beam_skip::nav2_converged;
 use crate::models::motion_odometry::sample_with_std_devs;
+use crate::models::motion_omni::{omni_std_devs, sample_omni};
 use crate::models::normal::sample_standard_normal;
 use crate::models::sensor_model::SensorModel;
 
@@ -56,6 +58,10 @@ pub struct ParticleFilter<S: SensorModel, R: Recovery> {
     pub(crate) initialized: bool,
     pub(crate) last_odom: Option<Pose2>,
     estimate: OnceCell<Option<Estimate>>,
+    /// Nav2's convergence flag of the set, updated at every resampling (beam skipping reads it).
+    converged: bool,
+    /// Corrections since initialization, for `resample_interval`.
+    corrections: u64,
 }
 
 impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
@@ -105,6 +111,8 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
             initialized: false,
             last_odom: None,
             estimate: OnceCell::new(),
+            converged: false,
+            corrections: 0,
         })
     }
 
@@ -142,6 +150,9 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         self.initialized = true;
         self.last_odom = None;
         self.recovery.reset();
+        // As Nav2's `pf_init`: a fresh set is not converged until its first resampling.
+        self.converged = false;
+        self.corrections = 0;
     }
 
     /// Replaces the particle set (weights are normalized here); for tests and experiments.
@@ -234,11 +245,18 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
             return; // zero control: the motion model is the identity, draw nothing
         }
         let seed = self.rng.random::<u64>();
-        let sd = self.config.motion.std_devs(u);
+        let omni = self.config.omni_alpha5;
+        let sd = match omni {
+            None => self.config.motion.std_devs(u),
+            Some(alpha5) => omni_std_devs(&self.config.motion, alpha5, u),
+        };
         let f = |(k, chunk): (usize, &mut [Pose2])| {
             let mut r = filter_rng(substream_seed(seed, k as u64));
             for p in chunk {
-                *p = sample_with_std_devs(u, &sd, p, &mut r);
+                *p = match omni {
+                    None => sample_with_std_devs(u, &sd, p, &mut r),
+                    Some(_) => sample_omni(u, &sd, p, &mut r),
+                };
             }
         };
         if self.config.parallel {
@@ -289,6 +307,9 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         if let Some(rt) = &self.range_test {
             d.rejected_beams = rt.apply(&mut prepared, &self.poses, &self.weights, &mut self.rng);
         }
+        d.rejected_beams += self
+            .sensor
+            .skip_beams(&mut prepared, &self.poses, self.converged);
         if self.sensor.used_beams(&prepared) == 0 {
             // No usable beam: the scan carries no evidence; keep the prediction.
             d.lost_signal = false;
@@ -355,8 +376,14 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
             }
             None => false,
         };
-        if !skip {
+        // Nav2's `resample_interval`: resample at every n-th correction only (a recovery part
+        // that changed the set still gets its resampling).
+        self.corrections += 1;
+        let interval = self.config.resample_interval.max(1) as u64;
+        let off_interval = self.corrections % interval != 0 && !plan.force_resample;
+        if !skip && !off_interval {
             d.injected = self.resample(plan.p_inject, &prepared);
+            self.converged = nav2_converged(&self.poses);
         }
         d.particle_count = self.poses.len();
         d.corrected = true;

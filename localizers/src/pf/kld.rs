@@ -2,10 +2,11 @@
 //! the KL divergence between the sample-based and the true posterior below `pf_err` with
 //! probability `pf_z`, given the number k of histogram bins the samples occupy.
 //!
-//! `pf_z` is the *probability* 1 - delta (Nav2's default 0.99) and the bound uses its standard
-//! normal quantile z_{1-delta} = Phi^-1(pf_z) (2.326 for 0.99). Nav2 AMCL plugs the number
-//! 0.99 into the formula as if it were the quantile, which yields a smaller bound than its
-//! own documentation promises; we compute the quantile.
+//! By default `pf_z` is the *probability* 1 - delta (Nav2's default 0.99) and the bound uses its
+//! standard normal quantile z_{1-delta} = Phi^-1(pf_z) (2.326 for 0.99). Nav2 AMCL plugs the
+//! number into the formula as the quantile itself (`pop_z` in `nav2_amcl/src/pf/pf.c`,
+//! `pf_resample_limit`), which yields a smaller bound than its own documentation promises;
+//! [`PfZKind::ZValue`] reproduces that, for configurations taken from Nav2.
 
 use std::collections::HashSet;
 use std::hash::{BuildHasherDefault, Hasher};
@@ -19,6 +20,17 @@ use crate::models::normal::normal_quantile;
 
 use super::resample::AliasTable;
 
+/// What the number `pf_z` means.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PfZKind {
+    /// A probability 1 - delta in (0, 1), turned into its standard normal quantile.
+    #[default]
+    Probability,
+    /// The z-value itself, used as is in Fox's bound (Nav2's `pop_z`, `pf.c`).
+    ZValue,
+}
+
 /// KLD-sampling parameters (Nav2 names).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KldParams {
@@ -30,6 +42,8 @@ pub struct KldParams {
     pub bin_xy: f64,
     /// Histogram bin edge in heading, radians (Nav2 uses 10 degrees).
     pub bin_theta: f64,
+    /// Whether `pf_z` is a probability or Nav2's raw z-value.
+    pub pf_z_kind: PfZKind,
 }
 
 impl Default for KldParams {
@@ -39,6 +53,7 @@ impl Default for KldParams {
             pf_z: 0.99,
             bin_xy: 0.5,
             bin_theta: 10f64.to_radians(),
+            pf_z_kind: PfZKind::Probability,
         }
     }
 }
@@ -54,8 +69,14 @@ impl KldParams {
         if !(self.pf_err.is_finite() && self.pf_err > 0.0) {
             return Err(bad("pf_err", "a finite value > 0", self.pf_err));
         }
-        if !(self.pf_z > 0.0 && self.pf_z < 1.0) {
-            return Err(bad("pf_z", "a probability in (0, 1), e.g. 0.99", self.pf_z));
+        match self.pf_z_kind {
+            PfZKind::Probability if !(self.pf_z > 0.0 && self.pf_z < 1.0) => {
+                return Err(bad("pf_z", "a probability in (0, 1), e.g. 0.99", self.pf_z));
+            }
+            PfZKind::ZValue if !self.pf_z.is_finite() => {
+                return Err(bad("pf_z", "a finite z-value, e.g. 0.99 (Nav2)", self.pf_z));
+            }
+            _ => {}
         }
         if !(self.bin_xy.is_finite() && self.bin_xy > 0.0) {
             return Err(bad("kld_bin_xy", "a finite bin size > 0 m", self.bin_xy));
@@ -70,9 +91,12 @@ impl KldParams {
         Ok(())
     }
 
-    /// z_{1-delta} = Phi^-1(pf_z).
+    /// The z of Fox's bound: Phi^-1(pf_z) for a probability, `pf_z` itself for a z-value.
     pub fn z_quantile(&self) -> f64 {
-        normal_quantile(self.pf_z).unwrap_or(f64::NAN)
+        match self.pf_z_kind {
+            PfZKind::Probability => normal_quantile(self.pf_z).unwrap_or(f64::NAN),
+            PfZKind::ZValue => self.pf_z,
+        }
     }
 }
 

@@ -21,7 +21,7 @@ pub use cluster::{ClusterParams, dominant_cluster};
 pub use config::{FilterConfig, RangeTestParams};
 pub use filter::ParticleFilter;
 pub use injector::{FreeSpace, Injector, UniformFree};
-pub use kld::{KldDraw, KldParams, kld_bound};
+pub use kld::{KldDraw, KldParams, PfZKind, kld_bound};
 pub use range_test::{RangeTest, RangeVerdict, test_range_measurement};
 pub use recovery::{NoRecovery, Recovery, RecoveryPlan, WeightingContext};
 pub use resample::{AliasTable, effective_sample_size, low_variance_resample};
