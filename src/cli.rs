@@ -173,6 +173,11 @@ pub(crate) struct RunArgs {
     /// No progress bar and no scorecard (CI).
     #[arg(long, short = 'q')]
     pub quiet: bool,
+    /// Also run, in every scenario, an AMCL localizer named `nav2` configured from this Nav2
+    /// parameter file (its `amcl: ros__parameters:` section; keys without effect here are
+    /// printed as notes).
+    #[arg(long, value_name = "NAV2_PARAMS_YAML")]
+    pub nav2_params: Option<PathBuf>,
 }
 
 impl Default for RunArgs {

@@ -2,12 +2,13 @@
 //! `scenarios`, `world` or `robots`; bad input exits non-zero with the library's message.
 
 mod cli;
+mod nav2;
 mod run;
 
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use scenarios::report::{Tolerances, compare, merge};
-use scenarios::spec::{builtin_suite, expand_file_sweeps, load_file};
+use scenarios::spec::{builtin_suite, expand_file_sweeps, load_file_noted};
 
 use cli::{Cli, Command, MapCommand, RobotCommand, RunArgs};
 use run::{copy_dir, read_summary, run_scenarios};
@@ -30,10 +31,13 @@ fn real_main() -> Result<()> {
         Command::Suite(a) => run_scenarios(builtin_suite().map_err(anyhow::Error::msg)?, &a),
         Command::Run { files, args } => {
             let mut all = Vec::new();
+            let mut notes = Vec::new();
             for f in &files {
-                let sc = load_file(f)?;
+                let (sc, n) = load_file_noted(f)?;
+                notes.extend(n);
                 all.extend(expand_file_sweeps(sc).map_err(anyhow::Error::msg)?);
             }
+            nav2::print_notes(&notes);
             run_scenarios(all, &args)
         }
         Command::Compare {

@@ -12,6 +12,9 @@ use crate::cli::RunArgs;
 /// Filters, sweeps and runs `scenarios` with the command line's options, then prints the
 /// scorecard (and writes the results directory unless `--no-write`).
 pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> Result<()> {
+    if let Some(p) = &a.nav2_params {
+        crate::nav2::add_nav2_localizer(&mut scenarios, p)?;
+    }
     if !a.only.is_empty() {
         scenarios.retain(|s| a.only.iter().any(|o| s.seed_name.starts_with(o.as_str())));
         if scenarios.is_empty() {

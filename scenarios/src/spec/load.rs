@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use super::error::{At, SpecError, invalid};
+use super::localizer_spec::{take_nav2_notes, with_params_base};
 use super::scenario::ScenarioSpec;
 use super::types::{LocalizerEntry, MapSource};
 use super::validate::validate_values;
@@ -93,10 +94,22 @@ pub fn finish(
     })
 }
 
-/// Loads a scenario file.
+/// Loads a scenario file. Relative paths, a localizer's `nav2_params` among them, resolve
+/// against the file's directory.
 pub fn load_file(path: &Path) -> Result<LoadedScenario, SpecError> {
-    let spec = ScenarioSpec::from_yaml_file(path)?;
-    finish(spec, &path.display().to_string(), path.parent())
+    load_file_noted(path).map(|(s, _)| s)
+}
+
+/// [`load_file`], also returning the notes of the Nav2 parameter files its localizers read
+/// (parameters accepted without effect here, and why), for the caller to print.
+pub fn load_file_noted(path: &Path) -> Result<(LoadedScenario, Vec<String>), SpecError> {
+    let _ = take_nav2_notes();
+    let spec = with_params_base(path.parent(), || ScenarioSpec::from_yaml_file(path));
+    let notes = take_nav2_notes();
+    Ok((
+        finish(spec?, &path.display().to_string(), path.parent())?,
+        notes,
+    ))
 }
 
 /// Loads a scenario from text (`source` names it; relative paths resolve against `base`).
@@ -105,7 +118,8 @@ pub fn load_str(
     source: &str,
     base: Option<&Path>,
 ) -> Result<LoadedScenario, SpecError> {
-    let spec = ScenarioSpec::from_yaml_str(text, source)?;
+    let spec = with_params_base(base, || ScenarioSpec::from_yaml_str(text, source))?;
+    let _ = take_nav2_notes();
     finish(spec, source, base)
 }
 

@@ -13,11 +13,20 @@
 //! is buffered with each top-level value's location ([`serde_saphyr::Spanned`]); the error is
 //! then located at the offending top-level entry and the inner path recorded in a
 //! thread-local [`BufferedDetail`] that [`crate::spec::ScenarioSpec::from_yaml_str`] reads.
+//!
+//! `nav2_params: FILE` (with `type: nav2_amcl` or no `type`) reads a Nav2 parameter file
+//! ([`super::nav2_file`]) into `type: nav2_amcl`; the spec's other keys override the file's
+//! values. A relative FILE is resolved against the directory [`with_params_base`] names (the
+//! scenario file's, set by [`super::load`]); the file's notes are kept for
+//! [`take_nav2_notes`].
 
 use std::cell::RefCell;
 use std::fmt;
+use std::path::{Path, PathBuf};
 
-use localizers::{AmclConfig, GridConfig, LocalizerSpec, MclConfig, MixtureMclConfig};
+use localizers::{
+    AmclConfig, GridConfig, LocalizerSpec, MclConfig, MixtureMclConfig, Nav2AmclConfig,
+};
 use serde::Deserialize;
 use serde::de::value::MapAccessDeserializer;
 use serde::de::{self, MapAccess, Visitor};
@@ -31,6 +40,7 @@ enum Kind {
     Amcl,
     MixtureMcl,
     Grid,
+    Nav2Amcl,
 }
 
 impl Kind {
@@ -40,6 +50,7 @@ impl Kind {
             "amcl" => Kind::Amcl,
             "mixture_mcl" => Kind::MixtureMcl,
             "grid" => Kind::Grid,
+            "nav2_amcl" => Kind::Nav2Amcl,
             _ => return None,
         })
     }
@@ -57,6 +68,21 @@ pub struct BufferedDetail {
 
 thread_local! {
     static DETAIL: RefCell<Option<BufferedDetail>> = const { RefCell::new(None) };
+    static PARAMS_BASE: RefCell<Option<PathBuf>> = const { RefCell::new(None) };
+    static NAV2_NOTES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Runs `f` (a parse) with relative `nav2_params` paths resolved against `base`.
+pub fn with_params_base<T>(base: Option<&Path>, f: impl FnOnce() -> T) -> T {
+    let old = PARAMS_BASE.with(|b| b.replace(base.map(Path::to_path_buf)));
+    let out = f();
+    PARAMS_BASE.with(|b| *b.borrow_mut() = old);
+    out
+}
+
+/// Takes (and clears) the notes of the Nav2 parameter files read on this thread.
+pub fn take_nav2_notes() -> Vec<String> {
+    NAV2_NOTES.with(|n| std::mem::take(&mut *n.borrow_mut()))
 }
 
 /// Takes (and clears) the detail of the last buffered-spec error on this thread.
@@ -88,7 +114,8 @@ impl<'de> Visitor<'de> for SpecVisitor {
             None => return Err(de::Error::missing_field("type")),
             Some(k) if k == "type" => {
                 let tag: Spanned<String> = map.next_value()?;
-                if let Some(kind) = Kind::from_tag(&tag.value) {
+                // `nav2_amcl` may carry `nav2_params`, which no config has: buffer it.
+                if let Some(kind) = Kind::from_tag(&tag.value).filter(|k| *k != Kind::Nav2Amcl) {
                     // The common case: stream the rest into the concrete config.
                     return streamed(kind, map);
                 }
@@ -125,6 +152,7 @@ fn streamed<'de, M: MapAccess<'de>>(kind: Kind, map: M) -> Result<LocalizerSpec,
         Kind::Amcl => LocalizerSpec::Amcl(AmclConfig::deserialize(d)?),
         Kind::MixtureMcl => LocalizerSpec::MixtureMcl(MixtureMclConfig::deserialize(d)?),
         Kind::Grid => LocalizerSpec::Grid(GridConfig::deserialize(d)?),
+        Kind::Nav2Amcl => LocalizerSpec::Nav2Amcl(Nav2AmclConfig::deserialize(d)?),
     })
 }
 
@@ -134,9 +162,88 @@ fn typed<T: de::DeserializeOwned>(
     serde_path_to_error::deserialize(v)
 }
 
+/// `nav2_params: FILE` with the spec's other keys as overrides (see the module docs).
+fn from_nav2_params<E: de::Error>(
+    entries: &[(String, Spanned<serde_json::Value>)],
+    file: &Spanned<serde_json::Value>,
+) -> Result<LocalizerSpec, E> {
+    let file_at = file.referenced;
+    if let Some((_, tag)) = entries.iter().find(|(k, _)| k == "type")
+        && tag.value.as_str() != Some("nav2_amcl")
+    {
+        record("type".into(), tag.referenced);
+        return Err(E::custom(format!(
+            "`nav2_params` makes a `type: nav2_amcl` localizer; remove `type: {}` or make it nav2_amcl",
+            tag.value.as_str().unwrap_or("?")
+        )));
+    }
+    let Some(rel) = file.value.as_str() else {
+        record("nav2_params".into(), file_at);
+        return Err(E::custom(
+            "expected the path of a Nav2 parameter file (a string)",
+        ));
+    };
+    let path = PARAMS_BASE.with(|b| match &*b.borrow() {
+        Some(base) if Path::new(rel).is_relative() => base.join(rel),
+        _ => PathBuf::from(rel),
+    });
+    let params = super::nav2_file::read_nav2_params(&path).map_err(|e| {
+        record("nav2_params".into(), file_at);
+        E::custom(e.to_string())
+    })?;
+    // The file's configuration, then the spec's own keys on top, read as `type: nav2_amcl`.
+    let mut obj = match serde_json::to_value(&params.config) {
+        Ok(serde_json::Value::Object(o)) => o,
+        _ => {
+            return Err(E::custom(
+                "internal: a Nav2 config did not serialize to a mapping",
+            ));
+        }
+    };
+    for (k, v) in entries {
+        if k != "type" && k != "nav2_params" {
+            obj.insert(k.clone(), v.value.clone());
+        }
+    }
+    let at_of = |key: &str| {
+        entries
+            .iter()
+            .find(|(k, _)| k == key)
+            .map_or(Location::UNKNOWN, |(_, v)| v.referenced)
+    };
+    let config: Nav2AmclConfig =
+        typed(serde_json::Value::Object(obj)).map_err(|e| located::<E>(e, &at_of))?;
+    NAV2_NOTES.with(|n| n.borrow_mut().extend(params.note_lines()));
+    Ok(LocalizerSpec::Nav2Amcl(config))
+}
+
+/// Records where a typed error lies (its inner path and top-level entry) and returns it.
+fn located<E: de::Error>(
+    e: serde_path_to_error::Error<serde_json::Error>,
+    at_of: &dyn Fn(&str) -> Location,
+) -> E {
+    let path = e.path().to_string();
+    let inner = e.into_inner().to_string();
+    // An unknown key: name the key when the path stops at its mapping.
+    let path = match inner
+        .strip_prefix("unknown field `")
+        .and_then(|r| r.split('`').next())
+    {
+        Some(key) if path == "." => key.to_string(),
+        Some(key) if !path.ends_with(key) => format!("{path}.{key}"),
+        _ => path,
+    };
+    let top = path.split(['.', '[']).next().unwrap_or("");
+    record(path.clone(), at_of(top));
+    E::custom(inner)
+}
+
 fn buffered<E: de::Error>(
     entries: Vec<(String, Spanned<serde_json::Value>)>,
 ) -> Result<LocalizerSpec, E> {
+    if let Some((_, file)) = entries.iter().find(|(k, _)| k == "nav2_params") {
+        return from_nav2_params(&entries, file);
+    }
     let Some(tag) = entries.iter().find(|(k, _)| k == "type").map(|(_, v)| v) else {
         return Err(E::missing_field("type"));
     };
@@ -173,23 +280,9 @@ fn buffered<E: de::Error>(
         Kind::Amcl => typed(v).map(LocalizerSpec::Amcl),
         Kind::MixtureMcl => typed(v).map(LocalizerSpec::MixtureMcl),
         Kind::Grid => typed(v).map(LocalizerSpec::Grid),
+        Kind::Nav2Amcl => typed(v).map(LocalizerSpec::Nav2Amcl),
     };
-    r.map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner().to_string();
-        // An unknown key: name the key when the path stops at its mapping.
-        let path = match inner
-            .strip_prefix("unknown field `")
-            .and_then(|r| r.split('`').next())
-        {
-            Some(key) if path == "." => key.to_string(),
-            Some(key) if !path.ends_with(key) => format!("{path}.{key}"),
-            _ => path,
-        };
-        let top = path.split(['.', '[']).next().unwrap_or("");
-        record(path.clone(), at_of(top));
-        E::custom(inner)
-    })
+    r.map_err(|e| located(e, &at_of))
 }
 
 #[cfg(test)]
@@ -211,12 +304,14 @@ mod tests {
             LocalizerSpec::Amcl(AmclConfig::default()),
             LocalizerSpec::MixtureMcl(MixtureMclConfig::default()),
             LocalizerSpec::Grid(GridConfig::default()),
+            LocalizerSpec::Nav2Amcl(Nav2AmclConfig::default()),
         ] {
             let kind = match &spec {
                 LocalizerSpec::Mcl(_) => Kind::Mcl,
                 LocalizerSpec::Amcl(_) => Kind::Amcl,
                 LocalizerSpec::MixtureMcl(_) => Kind::MixtureMcl,
                 LocalizerSpec::Grid(_) => Kind::Grid,
+                LocalizerSpec::Nav2Amcl(_) => Kind::Nav2Amcl,
             };
             assert_eq!(Kind::from_tag(spec.kind()), Some(kind));
         }

@@ -4,14 +4,17 @@ pub mod builtin;
 pub mod error;
 pub mod load;
 pub mod localizer_spec;
+pub mod nav2_file;
 pub mod scenario;
 pub mod sweep;
 pub mod types;
 pub mod validate;
+pub mod yaml_tree;
 
 pub use builtin::{BUILTIN, builtin, builtin_suite};
 pub use error::{At, SpecError};
-pub use load::{LoadedScenario, default_localizers, load_file, load_str};
+pub use load::{LoadedScenario, default_localizers, load_file, load_file_noted, load_str};
+pub use nav2_file::{Nav2FileError, Nav2Params, parse_nav2_params, read_nav2_params};
 pub use scenario::ScenarioSpec;
 pub use sweep::{SetArg, apply_set, expand_file_sweeps, parse_set};
 pub use types::*;
