@@ -380,7 +380,7 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
         // that changed the set still gets its resampling).
         self.corrections += 1;
         let interval = self.config.resample_interval.max(1) as u64;
-        let off_interval = self.corrections % interval != 0 && !plan.force_resample;
+        let off_interval = !self.corrections.is_multiple_of(interval) && !plan.force_resample;
         if !skip && !off_interval {
             d.injected = self.resample(plan.p_inject, &prepared);
             self.converged = nav2_converged(&self.poses);
