@@ -3,9 +3,10 @@
 
 use std::path::Path;
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result};
 use localizers::LocalizerSpec;
 use scenarios::spec::{LoadedScenario, LocalizerEntry, read_nav2_params};
+use scenarios::suite::add_localizers;
 
 /// The name of the localizer `--nav2-params` adds.
 pub(crate) const NAV2_LOCALIZER: &str = "nav2";
@@ -25,18 +26,17 @@ pub(crate) fn print_notes(notes: &[String]) {
 pub(crate) fn add_nav2_localizer(scenarios: &mut [LoadedScenario], file: &Path) -> Result<()> {
     let params = read_nav2_params(file)?;
     print_notes(&params.note_lines());
+    let entry = LocalizerEntry::builtin(
+        NAV2_LOCALIZER,
+        LocalizerSpec::Nav2Amcl(params.config.clone()),
+    );
     for s in scenarios.iter_mut() {
-        let list = s.spec.localizers.get_or_insert_with(Vec::new);
-        if list.iter().any(|l| l.name == NAV2_LOCALIZER) {
-            bail!(
-                "{}: already has a localizer named `{NAV2_LOCALIZER}`; --nav2-params adds one of that name",
+        add_localizers(s, std::slice::from_ref(&entry), false).with_context(|| {
+            format!(
+                "{}: --nav2-params adds a localizer named `{NAV2_LOCALIZER}`",
                 s.source
-            );
-        }
-        list.push(LocalizerEntry {
-            name: NAV2_LOCALIZER.into(),
-            spec: LocalizerSpec::Nav2Amcl(params.config.clone()),
-        });
+            )
+        })?;
     }
     Ok(())
 }

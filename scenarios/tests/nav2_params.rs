@@ -237,12 +237,12 @@ fn a_scenario_reads_nav2_params_relative_to_itself_with_overrides() {
     );
     let (loaded, notes) = load_file_noted(&sc).unwrap();
     let l = loaded.localizers();
-    let LocalizerSpec::Nav2Amcl(a) = &l[0].spec else {
+    let Some(LocalizerSpec::Nav2Amcl(a)) = &l[0].spec else {
         panic!("{:?}", l[0])
     };
     assert_eq!((a.max_particles, a.min_particles), (1200, 400));
     assert_eq!(a.laser_model_type, LaserModelType::LikelihoodField);
-    let LocalizerSpec::Nav2Amcl(b) = &l[1].spec else {
+    let Some(LocalizerSpec::Nav2Amcl(b)) = &l[1].spec else {
         panic!("{:?}", l[1])
     };
     assert_eq!(
