@@ -1,12 +1,14 @@
-//! Reports: `summary.json`, the terminal scorecard, CSV and TUM files, compare.
+//! Reports: `summary.json`, the terminal scorecard, CSV and TUM files, compare, merge.
 
 pub mod compare;
 pub mod files;
 pub mod merge;
+pub mod parts;
 pub mod scorecard;
 pub mod summary;
 
 pub use compare::{Comparison, Tolerances, compare};
 pub use merge::merge;
+pub use parts::{MergeError, Part, check_out, find_parts, merge_parts, read_part};
 pub use scorecard::scorecard;
 pub use summary::{Aggregate, SCHEMA_VERSION, Summary, aggregate};

@@ -4,7 +4,8 @@
 //!
 //! Schema 1:
 //! - `schema_version` (1), `locbench_version`, `master_seed`, `git_revision` ("unknown" when
-//!   not in a git checkout), `partition` (e.g. `hash:1/4`, or null for a whole run);
+//!   not in a git checkout), `partition` (e.g. `hash:1/4`, or null for a whole run),
+//!   `interrupted` (only present, as `true`, when a signal stopped the run early);
 //! - `runs`: [`RunResult`]s sorted by key;
 //! - `aggregates`: [`Aggregate`]s sorted by (scenario, localizer order of first appearance).
 
@@ -91,6 +92,11 @@ pub struct Summary {
     pub git_revision: String,
     /// The partition this summary covers (`hash:M/N`), `None` for a whole or merged run.
     pub partition: Option<String>,
+    /// True when the run was stopped (SIGTERM, SIGINT) before every simulation ran: the
+    /// summary holds only the runs that finished, and `--resume` completes it. Absent (false)
+    /// in a complete summary.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub interrupted: bool,
     /// Every run, sorted by key.
     pub runs: Vec<RunResult>,
     /// Aggregates across seeds.
@@ -223,6 +229,7 @@ impl Summary {
             master_seed,
             git_revision,
             partition,
+            interrupted: false,
             runs,
             aggregates,
         }

@@ -4,12 +4,16 @@
 //! sorts runs by key.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
 
 use super::evaluate::replay;
 use super::events::{Reporter, RunnerEvent};
+use super::fingerprint::config_fingerprint;
 use super::partition::Partition;
+use super::partition_env::PartitionSource;
 use super::prepare::Prepared;
 use super::result::{RunKey, RunResult};
 use super::simulate::simulate;
@@ -26,6 +30,11 @@ pub struct RunOptions {
     pub master_seed: u64,
     /// Only this share of the simulations (`--partition hash:M/N`).
     pub partition: Option<Partition>,
+    /// Where `partition` came from (recorded in `meta.json`).
+    pub partition_source: Option<PartitionSource>,
+    /// Set (by a signal handler) to stop starting simulations: the ones in flight finish,
+    /// and the summary of what finished is marked `interrupted`.
+    pub cancel: Option<Arc<AtomicBool>>,
     /// Results directory; `None` keeps everything in memory.
     pub out_dir: Option<PathBuf>,
     /// Reuse finished runs found in `out_dir` whose configuration digest matches.
@@ -124,6 +133,16 @@ pub struct Meta {
     pub git_revision: String,
     /// Partition, if any.
     pub partition: Option<String>,
+    /// Where the partition came from: a scheduler's variables or the argument.
+    #[serde(default)]
+    pub partition_source: Option<PartitionSource>,
+    /// Hash of the effective configuration of every scenario of the whole run (not only this
+    /// part's), shared by all parts of one job; empty when written by an older locbench.
+    #[serde(default)]
+    pub config_fingerprint: String,
+    /// For a directory written by `locbench merge`: how many parts it was merged from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub merged_from_parts: Option<u32>,
 }
 
 /// Runs every trial of every prepared scenario in this partition, on the current rayon pool.
@@ -191,6 +210,9 @@ pub fn run(
             master_seed: opts.master_seed,
             git_revision: git.clone(),
             partition: opts.partition.map(|p| p.to_string()),
+            partition_source: opts.partition_source.clone(),
+            config_fingerprint: config_fingerprint(prepared, opts.master_seed),
+            merged_from_parts: None,
         };
         let path = out.join("meta.json");
         write_atomic(&path, &serde_json::to_vec_pretty(&meta).unwrap_or_default())
@@ -204,9 +226,18 @@ pub fn run(
         )
         .map_err(io(&path))?;
     }
+    let cancelled = || opts.cancel.as_ref().is_some_and(|c| c.load(Ordering::SeqCst));
+    let interrupted = AtomicBool::new(false);
     let fresh: Vec<Result<Vec<RunResult>, RunError>> = todo
         .par_iter()
-        .map(|(i, t, done)| run_simulation(&prepared[*i], *t, done, opts, reporter))
+        .map(|(i, t, done)| {
+            // Checked before each simulation: those in flight finish, no new one starts.
+            if cancelled() {
+                interrupted.store(true, Ordering::SeqCst);
+                return Ok(done.clone());
+            }
+            run_simulation(&prepared[*i], *t, done, opts, reporter)
+        })
         .collect();
     let mut runs = reused;
     for f in fresh {
@@ -217,12 +248,13 @@ pub fn run(
         runs: runs.len(),
         successes,
     });
-    let summary = Summary::from_runs(
+    let mut summary = Summary::from_runs(
         runs,
         opts.master_seed,
         git,
         opts.partition.map(|p| p.to_string()),
     );
+    summary.interrupted = interrupted.into_inner();
     if let Some(out) = &opts.out_dir {
         let path = out.join("summary.json");
         write_atomic(
