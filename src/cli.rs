@@ -41,14 +41,19 @@ pub(crate) enum Command {
         #[arg(long)]
         cost_tolerance: Option<f64>,
     },
-    /// Merge the results of partitioned runs into one.
+    /// Merge the results of partitioned runs into one, after checking that every part 1..N
+    /// of one job is there.
     Merge {
-        /// Output directory.
+        /// Output directory (not one of the parts, nor inside one).
         #[arg(long)]
         out: PathBuf,
-        /// Part results directories (or their summary.json files).
+        /// Part results directories (or their summary.json files), or one directory holding
+        /// the part directories.
         #[arg(required = true)]
         parts: Vec<PathBuf>,
+        /// Merge parts run at different git revisions (recorded as "mixed").
+        #[arg(long)]
+        allow_mixed: bool,
     },
     /// Maps: export for ROS, render to PNG.
     Map {
@@ -158,9 +163,14 @@ pub(crate) struct RunArgs {
     /// Worker threads (default: all cores).
     #[arg(long, short = 'j')]
     pub jobs: Option<usize>,
-    /// Run a stable share `hash:M/N` of the simulations.
+    /// Run a stable share `hash:M/N` of the simulations, or `env`: the share the scheduler's
+    /// array variables say (Slurm, Kubernetes Indexed Job, AWS Batch, GitLab `parallel:`).
     #[arg(long)]
     pub partition: Option<String>,
+    /// With `--partition env`: the number of parts, for schedulers that do not export it
+    /// (Kubernetes: the Job's `spec.completions`).
+    #[arg(long)]
+    pub partition_count: Option<u32>,
     /// Parameter sweep `key=v1,v2,...` (repeatable), e.g. `mcl.max_particles=256,512`.
     #[arg(long = "set")]
     pub sets: Vec<String>,

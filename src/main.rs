@@ -2,22 +2,29 @@
 //! `scenarios`, `world` or `robots`; bad input exits non-zero with the library's message.
 
 mod cli;
+mod merge;
+mod partition;
 mod run;
+mod signals;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use clap::Parser;
-use scenarios::report::{Tolerances, compare, merge};
+use scenarios::report::{Tolerances, compare};
 use scenarios::spec::{builtin_suite, expand_file_sweeps, load_file};
 
 use cli::{Cli, Command, MapCommand, RobotCommand, RunArgs};
-use run::{copy_dir, read_summary, run_scenarios};
+use run::{read_summary, run_scenarios};
 
 /// Runs the command; errors are printed as one clear message (no backtrace) and exit 2,
-/// `compare` regressions exit 1.
+/// `compare` regressions exit 1, a run stopped by SIGTERM / SIGINT 143 / 130.
 fn main() -> std::process::ExitCode {
     match real_main() {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
+            if let Some(i) = e.downcast_ref::<signals::Interrupted>() {
+                eprintln!("{i}");
+                return std::process::ExitCode::from(i.code);
+            }
             eprintln!("error: {e:#}");
             std::process::ExitCode::from(2)
         }
@@ -60,33 +67,11 @@ fn real_main() -> Result<()> {
             }
             Ok(())
         }
-        Command::Merge { out, parts } => {
-            let summaries = parts
-                .iter()
-                .map(|p| read_summary(p))
-                .collect::<Result<Vec<_>>>()?;
-            let merged = merge(&summaries).map_err(anyhow::Error::msg)?;
-            for p in &parts {
-                let runs = if p.is_dir() {
-                    p.join("runs")
-                } else {
-                    p.with_file_name("runs")
-                };
-                if runs.is_dir() {
-                    copy_dir(&runs, &out.join("runs"))?;
-                }
-            }
-            let path = out.join("summary.json");
-            scenarios::report::files::write_atomic(&path, &serde_json::to_vec_pretty(&merged)?)
-                .with_context(|| format!("{}: cannot write", path.display()))?;
-            println!(
-                "merged {} parts, {} runs into {}",
-                parts.len(),
-                merged.runs.len(),
-                path.display()
-            );
-            Ok(())
-        }
+        Command::Merge {
+            out,
+            parts,
+            allow_mixed,
+        } => merge::merge_command(&out, &parts, allow_mixed),
         Command::Map {
             command:
                 MapCommand::Export {

@@ -4,7 +4,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 use scenarios::report::{Summary, scorecard};
-use scenarios::runner::{Partition, ProgressReporter, Reporter, RunOptions, Silent, prepare, run};
+use scenarios::runner::{ProgressReporter, Reporter, RunOptions, Silent, prepare, run};
 use scenarios::spec::{LoadedScenario, apply_set, parse_set};
 
 use crate::cli::RunArgs;
@@ -30,20 +30,24 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
             s.spec.trials.value = n;
         }
     }
-    let partition = a
-        .partition
-        .as_deref()
-        .map(Partition::parse)
-        .transpose()
-        .map_err(anyhow::Error::msg)?;
+    let resolved = crate::partition::resolve(a.partition.as_deref(), a.partition_count)?;
+    if !a.quiet
+        && let Some((p, source)) = &resolved
+    {
+        eprintln!("partition {p} ({}: {:?})", source.scheme, source.variables);
+    }
+    let (partition, partition_source) = resolved.unzip();
     // Everything is checked before anything runs.
     let prepared = scenarios
         .iter()
         .map(prepare)
         .collect::<Result<Vec<_>, _>>()?;
+    let stop = crate::signals::Stop::install()?;
     let opts = RunOptions {
         master_seed: a.seed,
         partition,
+        partition_source,
+        cancel: Some(stop.cancel.clone()),
         out_dir: (!a.no_write).then(|| a.out.clone()),
         resume: a.resume,
         write_series: !a.no_series,
@@ -64,6 +68,9 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
     };
     let started = std::time::Instant::now();
     let summary = pool.install(|| run(&prepared, &opts, reporter))?;
+    if summary.interrupted {
+        return Err(stop.interrupted(summary.runs.len(), opts.out_dir.clone()).into());
+    }
     if !a.quiet {
         print!("{}", scorecard(&summary));
         println!(
