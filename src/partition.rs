@@ -27,7 +27,9 @@ pub(crate) fn resolve(
             Ok(Some(from_env(&env, count)?))
         }
         (_, Some(n)) => {
-            bail!("--partition-count {n} only goes with --partition env (hash:M/N carries its own count)")
+            bail!(
+                "--partition-count {n} only goes with --partition env (hash:M/N carries its own count)"
+            )
         }
         (Some(s), None) => {
             let p = Partition::parse(s).map_err(anyhow::Error::msg)?;

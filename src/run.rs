@@ -69,7 +69,9 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
     let started = std::time::Instant::now();
     let summary = pool.install(|| run(&prepared, &opts, reporter))?;
     if summary.interrupted {
-        return Err(stop.interrupted(summary.runs.len(), opts.out_dir.clone()).into());
+        return Err(stop
+            .interrupted(summary.runs.len(), opts.out_dir.clone())
+            .into());
     }
     if !a.quiet {
         print!("{}", scorecard(&summary));

@@ -31,9 +31,18 @@ fn tmp(name: &str) -> PathBuf {
 
 fn cmd(file: &Path, out: &Path, resume: bool) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_locbench"));
-    c.args(["run", "-q", "-j", "1", "--no-series", "--seed", "5", "--out"])
-        .arg(out)
-        .arg(file);
+    c.args([
+        "run",
+        "-q",
+        "-j",
+        "1",
+        "--no-series",
+        "--seed",
+        "5",
+        "--out",
+    ])
+    .arg(out)
+    .arg(file);
     if resume {
         c.arg("--resume");
     }
@@ -66,7 +75,10 @@ fn sigterm_stops_after_the_runs_in_flight_and_resume_finishes_them() {
             child.try_wait().unwrap().is_none(),
             "locbench ended before any result"
         );
-        assert!(started.elapsed() < Duration::from_secs(300), "no result in 300 s");
+        assert!(
+            started.elapsed() < Duration::from_secs(300),
+            "no result in 300 s"
+        );
         std::thread::sleep(Duration::from_millis(5));
     }
     // SAFETY: kill(2) on our own child's pid, which has not been reaped (no wait yet).
@@ -80,14 +92,15 @@ fn sigterm_stops_after_the_runs_in_flight_and_resume_finishes_them() {
     assert!(partial.interrupted);
     let finished = results(&out);
     // One simulation was in flight when the signal came (maybe a second had just started).
-    assert!(
-        (1..=2).contains(&finished),
-        "{finished} of 12 finished"
-    );
+    assert!((1..=2).contains(&finished), "{finished} of 12 finished");
     assert_eq!(partial.runs.len(), finished);
     // Resume runs the rest; an uninterrupted run elsewhere gives the same summary.
     let resumed = cmd(&file, &out, true).output().unwrap();
-    assert!(resumed.status.success(), "{}", String::from_utf8_lossy(&resumed.stderr));
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
     let whole_dir = dir.join("whole");
     let whole = cmd(&file, &whole_dir, false).output().unwrap();
     assert!(whole.status.success());

@@ -37,7 +37,8 @@ fn locbench(args: &[&str], vars: &[(&str, String)]) -> Output {
     for v in SCHEDULER_VARIABLES {
         cmd.env_remove(v);
     }
-    cmd.args(args).envs(vars.iter().map(|(k, v)| (*k, v.as_str())));
+    cmd.args(args)
+        .envs(vars.iter().map(|(k, v)| (*k, v.as_str())));
     cmd.output().expect("runs the binary")
 }
 
@@ -97,10 +98,7 @@ fn scheduler_vars(scheme: &str, m: u32) -> (Vec<(&'static str, String)>, Option<
         ),
         "kubernetes" => (vec![("JOB_COMPLETION_INDEX", s(m - 1))], Some(2)),
         "aws_batch" => (vec![("AWS_BATCH_JOB_ARRAY_INDEX", s(m - 1))], Some(2)),
-        _ => (
-            vec![("CI_NODE_INDEX", s(m)), ("CI_NODE_TOTAL", s(2))],
-            None,
-        ),
+        _ => (vec![("CI_NODE_INDEX", s(m)), ("CI_NODE_TOTAL", s(2))], None),
     }
 }
 
@@ -137,13 +135,19 @@ fn every_scheduler_runs_two_parts_that_merge_into_the_whole_run() {
             let out = job.join(format!("part{m}"));
             ok(&run_part(&file, &out, &vars, count));
             let mt = meta(&out);
-            assert_eq!(mt.partition.as_deref(), Some(format!("hash:{m}/2").as_str()));
+            assert_eq!(
+                mt.partition.as_deref(),
+                Some(format!("hash:{m}/2").as_str())
+            );
             let source = mt.partition_source.expect("source recorded");
             assert_eq!(source.scheme, scheme);
             for (k, v) in &vars {
                 assert_eq!(source.variables.get(*k), Some(v), "{scheme}: {k}");
             }
-            assert_eq!(mt.config_fingerprint, fingerprint, "{scheme}: one job, one fingerprint");
+            assert_eq!(
+                mt.config_fingerprint, fingerprint,
+                "{scheme}: one job, one fingerprint"
+            );
             parts.push(summary(&out));
         }
         assert!(
@@ -160,10 +164,19 @@ fn every_scheduler_runs_two_parts_that_merge_into_the_whole_run() {
         // Merged from the directory holding the parts.
         let merged = dir.join(format!("{scheme}-merged"));
         ok(&locbench(
-            &["merge", "--out", merged.to_str().unwrap(), job.to_str().unwrap()],
+            &[
+                "merge",
+                "--out",
+                merged.to_str().unwrap(),
+                job.to_str().unwrap(),
+            ],
             &[],
         ));
-        assert_eq!(summary(&merged).without_timing(), whole.without_timing(), "{scheme}");
+        assert_eq!(
+            summary(&merged).without_timing(),
+            whole.without_timing(),
+            "{scheme}"
+        );
         let mm = meta(&merged);
         assert_eq!(mm.merged_from_parts, Some(2));
         assert_eq!(mm.partition, None);
@@ -173,13 +186,16 @@ fn every_scheduler_runs_two_parts_that_merge_into_the_whole_run() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Variables and their values.
+type Vars<'a> = &'a [(&'a str, &'a str)];
+
 #[test]
 fn bad_scheduler_variables_are_refused_and_write_nothing() {
     let dir = tmp("refused");
     let file = dir.join("env_short.yaml");
     std::fs::write(&file, SCENARIO).unwrap();
     let out = dir.join("out");
-    let cases: [(&[(&str, &str)], Option<u32>, &str); 5] = [
+    let cases: [(Vars, Option<u32>, &str); 5] = [
         (
             &[("SLURM_ARRAY_TASK_ID", "1"), ("CI_NODE_INDEX", "1")],
             None,
@@ -236,14 +252,29 @@ fn merge_refuses_incomplete_or_foreign_parts_and_writes_nothing() {
         let p = format!("hash:{m}/{n}");
         ok(&locbench(
             &[
-                "run", "-q", "-j", "1", "--no-series", "--seed", seed, "--partition", &p,
-                "--out", out.to_str().unwrap(), file.to_str().unwrap(),
+                "run",
+                "-q",
+                "-j",
+                "1",
+                "--no-series",
+                "--seed",
+                seed,
+                "--partition",
+                &p,
+                "--out",
+                out.to_str().unwrap(),
+                file.to_str().unwrap(),
             ],
             &[],
         ));
         out
     };
-    let (p1, p2, p2_other_seed, p3of3) = (part(1, 2, "3"), part(2, 2, "3"), part(2, 2, "4"), part(3, 3, "3"));
+    let (p1, p2, p2_other_seed, p3of3) = (
+        part(1, 2, "3"),
+        part(2, 2, "3"),
+        part(2, 2, "4"),
+        part(3, 3, "3"),
+    );
     let merged = dir.join("merged");
     let merge = |parts: &[&PathBuf], out: &Path| {
         let mut args = vec!["merge", "--out", out.to_str().unwrap()];
@@ -255,7 +286,14 @@ fn merge_refuses_incomplete_or_foreign_parts_and_writes_nothing() {
     let e = merge(&[&p1], &merged);
     assert!(e.contains("missing part 2 of 2 (given: 1)"), "{e}");
     let e = merge(&[&p1, &p2_other_seed], &merged);
-    assert!(e.contains(&format!("{} has master seed 4, but {} has 3", p2_other_seed.display(), p1.display())), "{e}");
+    assert!(
+        e.contains(&format!(
+            "{} has master seed 4, but {} has 3",
+            p2_other_seed.display(),
+            p1.display()
+        )),
+        "{e}"
+    );
     let e = merge(&[&p1, &p2, &p3of3], &merged);
     assert!(e.contains("has the part count 3 (hash:3/3), but"), "{e}");
     assert!(!merged.exists(), "a refused merge writes nothing");

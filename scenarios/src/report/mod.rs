@@ -3,6 +3,7 @@
 pub mod compare;
 pub mod files;
 pub mod merge;
+pub mod merge_error;
 pub mod parts;
 pub mod scorecard;
 pub mod summary;

@@ -7,6 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use super::merge::merge;
+pub use super::merge_error::{MergeError, Mismatch};
 use super::summary::Summary;
 use crate::runner::{Meta, Partition};
 
@@ -19,107 +20,6 @@ pub struct Part {
     pub meta: Meta,
     /// Its `summary.json`.
     pub summary: Summary,
-}
-
-/// Why parts cannot be merged.
-#[derive(Debug, thiserror::Error)]
-pub enum MergeError {
-    /// A file could not be read.
-    #[error("{path}: cannot read: {source}")]
-    Io {
-        /// The file or directory.
-        path: PathBuf,
-        /// The error.
-        source: std::io::Error,
-    },
-    /// A `meta.json` that is not one.
-    #[error("{path}: not a locbench meta.json: {message}")]
-    BadMeta {
-        /// The file.
-        path: PathBuf,
-        /// What the parser said.
-        message: String,
-    },
-    /// A `summary.json` that is not one (the message names the file).
-    #[error("{0}")]
-    BadSummary(String),
-    /// A directory that is neither a part nor holds any.
-    #[error("{0}: no meta.json in it or in its subdirectories: not a part, nor a directory of parts")]
-    NoParts(PathBuf),
-    /// A results directory of a run that was not partitioned.
-    #[error("{0}: not a part of a partitioned run (meta.json has partition null)")]
-    NotAPart(PathBuf),
-    /// A part whose run was stopped before it finished.
-    #[error("{0}: this part was interrupted before it finished; complete it with `locbench run ... --resume` first")]
-    Interrupted(PathBuf),
-    /// `meta.json` and `summary.json` of one part disagree.
-    #[error("{dir}: meta.json says partition {meta:?}, summary.json says {summary:?}")]
-    Inconsistent {
-        /// The part.
-        dir: PathBuf,
-        /// meta.json's partition.
-        meta: Option<String>,
-        /// summary.json's partition.
-        summary: Option<String>,
-    },
-    /// Two parts of one number.
-    #[error("part {index} of {count} given twice: {first} and {second}")]
-    Duplicate {
-        /// Part number.
-        index: u32,
-        /// Part count.
-        count: u32,
-        /// The first directory.
-        first: PathBuf,
-        /// The second.
-        second: PathBuf,
-    },
-    /// Parts missing from 1..N.
-    #[error("missing part{} {} of {count} (given: {})", if missing.len() == 1 { "" } else { "s" }, list(missing), list(given))]
-    Missing {
-        /// The missing part numbers.
-        missing: Vec<u32>,
-        /// The part count.
-        count: u32,
-        /// The part numbers given.
-        given: Vec<u32>,
-    },
-    /// A part that disagrees with the first one.
-    #[error("{dir} has {field} {value}, but {first_dir} has {first_value}{hint}")]
-    Mismatch {
-        /// What differs: `the part count`, `master seed`, `config fingerprint`, ...
-        field: &'static str,
-        /// The disagreeing part.
-        dir: PathBuf,
-        /// Its value.
-        value: String,
-        /// The first part.
-        first_dir: PathBuf,
-        /// The first part's value.
-        first_value: String,
-        /// What to do about it, if anything.
-        hint: &'static str,
-    },
-    /// A part whose meta.json has no configuration fingerprint (an older locbench).
-    #[error("{0}: meta.json has no config_fingerprint (written by an older locbench): run the part again")]
-    NoFingerprint(PathBuf),
-    /// `--out` would write into a part (or over an input).
-    #[error("--out {out} is {relation} {part}: merging must not write into a part; choose another directory")]
-    OutInsidePart {
-        /// The output directory.
-        out: PathBuf,
-        /// `the part` or `inside the part`.
-        relation: &'static str,
-        /// The part or input directory.
-        part: PathBuf,
-    },
-    /// The runs themselves disagree (the message says which).
-    #[error("{0}")]
-    Runs(String),
-}
-
-fn list(v: &[u32]) -> String {
-    v.iter().map(u32::to_string).collect::<Vec<_>>().join(", ")
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> MergeError + '_ {
@@ -135,7 +35,10 @@ pub fn find_parts(paths: &[PathBuf]) -> Result<Vec<PathBuf>, MergeError> {
     let mut dirs = Vec::new();
     for p in paths {
         if p.is_file() {
-            dirs.push(p.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf));
+            dirs.push(
+                p.parent()
+                    .map_or_else(|| PathBuf::from("."), Path::to_path_buf),
+            );
         } else if p.join("meta.json").is_file() {
             dirs.push(p.clone());
         } else {
@@ -216,7 +119,11 @@ pub fn check_out(out: &Path, inputs: &[PathBuf], parts: &[PathBuf]) -> Result<()
 pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta), MergeError> {
     let mut numbered = Vec::with_capacity(parts.len());
     for p in parts {
-        let partition = p.meta.partition.as_deref().ok_or(MergeError::NotAPart(p.dir.clone()))?;
+        let partition = p
+            .meta
+            .partition
+            .as_deref()
+            .ok_or(MergeError::NotAPart(p.dir.clone()))?;
         let partition = Partition::parse(partition).map_err(|message| MergeError::BadMeta {
             path: p.dir.join("meta.json"),
             message,
@@ -244,27 +151,27 @@ pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta),
         if value == first_value {
             Ok(())
         } else {
-            Err(MergeError::Mismatch {
+            Err(MergeError::Mismatch(Box::new(Mismatch {
                 field,
                 dir: dir.to_path_buf(),
                 value,
                 first_dir: first.dir.clone(),
                 first_value,
                 hint,
-            })
+            })))
         }
     };
     let mut by_index: Vec<Option<&Path>> = vec![None; count as usize];
     for &(partition, p) in &numbered {
         if partition.count != count {
-            return Err(MergeError::Mismatch {
+            return Err(MergeError::Mismatch(Box::new(Mismatch {
                 field: "the part count",
                 dir: p.dir.clone(),
                 value: format!("{} ({partition})", partition.count),
                 first_dir: first.dir.clone(),
                 first_value: format!("{count} ({first_partition})"),
                 hint: "",
-            });
+            })));
         }
         let slot = &mut by_index[partition.index as usize - 1];
         if let Some(prev) = slot {
@@ -289,15 +196,48 @@ pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta),
             given,
         });
     }
-    let (m0, mixed_hint) = (&first.meta, " (pass --allow-mixed to merge parts of different revisions)");
+    let (m0, mixed_hint) = (
+        &first.meta,
+        " (pass --allow-mixed to merge parts of different revisions)",
+    );
     for &(_, p) in &numbered {
         let m = &p.meta;
-        same("master seed", m.master_seed.to_string(), m0.master_seed.to_string(), &p.dir, "")?;
-        same("config fingerprint", m.config_fingerprint.clone(), m0.config_fingerprint.clone(), &p.dir, " (the parts ran different scenarios or parameters)")?;
-        same("locbench version", m.locbench_version.clone(), m0.locbench_version.clone(), &p.dir, "")?;
-        same("schema version", m.schema_version.to_string(), m0.schema_version.to_string(), &p.dir, "")?;
+        same(
+            "master seed",
+            m.master_seed.to_string(),
+            m0.master_seed.to_string(),
+            &p.dir,
+            "",
+        )?;
+        same(
+            "config fingerprint",
+            m.config_fingerprint.clone(),
+            m0.config_fingerprint.clone(),
+            &p.dir,
+            " (the parts ran different scenarios or parameters)",
+        )?;
+        same(
+            "locbench version",
+            m.locbench_version.clone(),
+            m0.locbench_version.clone(),
+            &p.dir,
+            "",
+        )?;
+        same(
+            "schema version",
+            m.schema_version.to_string(),
+            m0.schema_version.to_string(),
+            &p.dir,
+            "",
+        )?;
         if !allow_mixed {
-            same("git revision", m.git_revision.clone(), m0.git_revision.clone(), &p.dir, mixed_hint)?;
+            same(
+                "git revision",
+                m.git_revision.clone(),
+                m0.git_revision.clone(),
+                &p.dir,
+                mixed_hint,
+            )?;
         }
     }
     let summaries: Vec<Summary> = parts.iter().map(|p| p.summary.clone()).collect();

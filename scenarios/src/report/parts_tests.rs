@@ -158,7 +158,10 @@ fn finds_parts_in_a_directory_and_refuses_out_inside_one() {
     assert_eq!(found, [job.join("a"), job.join("b")], "sorted, parts only");
     // A part named directly, and through its summary.json.
     let direct = find_parts(&[job.join("b"), job.join("a/summary.json")]);
-    assert!(direct.is_err(), "a/summary.json does not exist, so `a/summary.json` is no file");
+    assert!(
+        direct.is_err(),
+        "a/summary.json does not exist, so `a/summary.json` is no file"
+    );
     std::fs::write(job.join("a/summary.json"), "{}").unwrap();
     let direct = find_parts(&[job.join("b"), job.join("a/summary.json")]).unwrap();
     assert_eq!(direct, [job.join("b"), job.join("a")]);

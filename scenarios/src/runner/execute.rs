@@ -226,7 +226,11 @@ pub fn run(
         )
         .map_err(io(&path))?;
     }
-    let cancelled = || opts.cancel.as_ref().is_some_and(|c| c.load(Ordering::SeqCst));
+    let cancelled = || {
+        opts.cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::SeqCst))
+    };
     let interrupted = AtomicBool::new(false);
     let fresh: Vec<Result<Vec<RunResult>, RunError>> = todo
         .par_iter()

@@ -61,7 +61,10 @@ localizers: [{name: mcl, spec: {type: mcl, max_particles: 100}}]
         assert_eq!(config_fingerprint(&[b.clone(), a_elsewhere], 1), base);
         // Another seed, another parameter, another scenario set: another fingerprint.
         assert_ne!(config_fingerprint(&[a.clone(), b.clone()], 2), base);
-        let a200 = prep(&A.replace("max_particles: 100", "max_particles: 200"), "a.yaml");
+        let a200 = prep(
+            &A.replace("max_particles: 100", "max_particles: 200"),
+            "a.yaml",
+        );
         assert_ne!(config_fingerprint(&[a200, b.clone()], 1), base);
         assert_ne!(config_fingerprint(&[a], 1), base);
     }

@@ -8,6 +8,8 @@ pub mod execute;
 pub mod fingerprint;
 pub mod partition;
 pub mod partition_env;
+pub mod partition_env_error;
+mod partition_slurm;
 pub mod prepare;
 pub mod rejoin;
 pub mod result;

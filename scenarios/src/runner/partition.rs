@@ -17,8 +17,9 @@ pub struct Partition {
 impl Partition {
     /// Parses `hash:M/N` with 1 <= M <= N.
     pub fn parse(s: &str) -> Result<Partition, String> {
-        let bad =
-            || format!("--partition {s:?}: expected hash:M/N with 1 <= M <= N (e.g. hash:1/4), or env");
+        let bad = || {
+            format!("--partition {s:?}: expected hash:M/N with 1 <= M <= N (e.g. hash:1/4), or env")
+        };
         let rest = s.strip_prefix("hash:").ok_or_else(bad)?;
         let (m, n) = rest.split_once('/').ok_or_else(bad)?;
         let index: u32 = m.trim().parse().map_err(|_| bad())?;

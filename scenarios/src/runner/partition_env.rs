@@ -28,6 +28,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::partition::Partition;
+pub use super::partition_env_error::PartitionEnvError;
 
 /// Where a run's partition came from, recorded in `meta.json` (`partition_source`).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -47,86 +48,6 @@ impl PartitionSource {
             variables: BTreeMap::new(),
         }
     }
-}
-
-/// Why `--partition env` could not tell which part to run.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum PartitionEnvError {
-    /// None of the schedulers' index variables is set.
-    #[error(
-        "--partition env: no scheduler's array index is set (looked for SLURM_ARRAY_TASK_ID, \
-         JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX, CI_NODE_INDEX)"
-    )]
-    NoScheduler,
-    /// Index variables of two schedulers are set: which one launched us is ambiguous.
-    #[error("--partition env: both {first}={first_value} and {second}={second_value} are set; unset the one that does not belong to this job")]
-    Ambiguous {
-        /// The first variable found.
-        first: String,
-        /// Its value.
-        first_value: String,
-        /// The second variable found.
-        second: String,
-        /// Its value.
-        second_value: String,
-    },
-    /// A variable is not a non-negative integer.
-    #[error("--partition env: {variable}={value:?} is not a non-negative integer")]
-    NotAnInteger {
-        /// The variable.
-        variable: String,
-        /// Its value.
-        value: String,
-    },
-    /// A variable the scheme needs is not set.
-    #[error("--partition env: {scheme} sets {index}, but {missing} is not set{hint}")]
-    Missing {
-        /// The scheme.
-        scheme: &'static str,
-        /// The index variable that is set.
-        index: &'static str,
-        /// What is missing.
-        missing: &'static str,
-        /// How to supply it, if the user can.
-        hint: &'static str,
-    },
-    /// The index lies outside `0..count` (or `1..=count`).
-    #[error("--partition env: {variable}={value} is out of range for {count} parts ({range})")]
-    OutOfRange {
-        /// The index variable.
-        variable: String,
-        /// Its value.
-        value: u64,
-        /// The part count.
-        count: u32,
-        /// The valid range, as the scheduler numbers it.
-        range: String,
-    },
-    /// The scheduler's count and `--partition-count` disagree.
-    #[error("--partition env: {variable}={value} but --partition-count {given}")]
-    CountMismatch {
-        /// The count variable.
-        variable: String,
-        /// Its value.
-        value: u32,
-        /// `--partition-count`.
-        given: u32,
-    },
-    /// A count of zero.
-    #[error("--partition env: {variable}=0: the part count must be at least 1")]
-    ZeroCount {
-        /// The count variable (or `--partition-count`).
-        variable: String,
-    },
-    /// A Slurm array whose indices are not an evenly spaced range.
-    #[error(
-        "--partition env: the Slurm array is not an evenly spaced range ({detail}); \
-         submit it as --array=MIN-MAX or MIN-MAX:STEP"
-    )]
-    SlurmNotARange {
-        /// The variables that disagree.
-        detail: String,
-    },
 }
 
 /// The index variable of each scheme, in the order they are looked for.
@@ -180,7 +101,7 @@ pub fn from_env(
         used: BTreeMap::new(),
     };
     let partition = match scheme {
-        "slurm" => slurm(&mut reader, count)?,
+        "slurm" => super::partition_slurm::slurm(&mut reader, count)?,
         "kubernetes" => zero_based(&mut reader, index_var, None, count, scheme)?,
         "aws_batch" => zero_based(
             &mut reader,
@@ -205,13 +126,13 @@ pub fn from_env(
 }
 
 /// Reads integer variables, remembering each one it read for the record.
-struct Reader<'a> {
+pub(super) struct Reader<'a> {
     env: &'a BTreeMap<String, String>,
     used: BTreeMap<String, String>,
 }
 
 impl Reader<'_> {
-    fn get(&mut self, var: &str) -> Result<Option<u64>, PartitionEnvError> {
+    pub(super) fn get(&mut self, var: &str) -> Result<Option<u64>, PartitionEnvError> {
         let Some(raw) = self.env.get(var) else {
             return Ok(None);
         };
@@ -226,7 +147,7 @@ impl Reader<'_> {
     }
 
     /// A count variable: an integer that fits u32 and is at least 1.
-    fn count(&mut self, var: &str) -> Result<Option<u32>, PartitionEnvError> {
+    pub(super) fn count(&mut self, var: &str) -> Result<Option<u32>, PartitionEnvError> {
         match self.get(var)? {
             None => Ok(None),
             Some(0) => Err(PartitionEnvError::ZeroCount {
@@ -243,7 +164,7 @@ impl Reader<'_> {
 }
 
 /// The count from the scheduler's variable and/or `--partition-count`, which must agree.
-fn agree(
+pub(super) fn agree(
     from_env: Option<(&str, u32)>,
     given: Option<u32>,
 ) -> Result<Option<u32>, PartitionEnvError> {
@@ -264,7 +185,7 @@ fn agree(
 }
 
 /// Part `position` (0-based) of `count`, or the out-of-range error in the scheduler's terms.
-fn part(
+pub(super) fn part(
     var: &str,
     value: u64,
     position: u64,
@@ -329,72 +250,6 @@ fn gitlab(r: &mut Reader, given: Option<u32>) -> Result<Partition, PartitionEnvE
         });
     }
     part("CI_NODE_INDEX", index, index - 1, count, range)
-}
-
-fn slurm(r: &mut Reader, given: Option<u32>) -> Result<Partition, PartitionEnvError> {
-    const ID: &str = "SLURM_ARRAY_TASK_ID";
-    let id = r.get(ID)?.unwrap_or_default();
-    let min = r.get("SLURM_ARRAY_TASK_MIN")?.ok_or(PartitionEnvError::Missing {
-        scheme: "slurm",
-        index: ID,
-        missing: "SLURM_ARRAY_TASK_MIN",
-        hint: " (the array may start at 0 or 1, so the index cannot be read without it)",
-    })?;
-    let max = r.get("SLURM_ARRAY_TASK_MAX")?;
-    let step = r.count("SLURM_ARRAY_TASK_STEP")?.map_or(1, u64::from);
-    let exported = r.count("SLURM_ARRAY_TASK_COUNT")?;
-    if let Some(max) = max
-        && max < min
-    {
-        return Err(PartitionEnvError::SlurmNotARange {
-            detail: format!("SLURM_ARRAY_TASK_MAX={max} < SLURM_ARRAY_TASK_MIN={min}"),
-        });
-    }
-    // The count a MIN-MAX:STEP range implies; it must be evenly spaced.
-    let spanned = match max {
-        Some(max) if (max - min) % step != 0 => {
-            return Err(PartitionEnvError::SlurmNotARange {
-                detail: format!(
-                    "SLURM_ARRAY_TASK_MAX={max} - SLURM_ARRAY_TASK_MIN={min} is not a multiple of SLURM_ARRAY_TASK_STEP={step}"
-                ),
-            });
-        }
-        Some(max) => u32::try_from((max - min) / step + 1).ok(),
-        None => None,
-    };
-    if let (Some(c), Some(s), Some(max)) = (exported, spanned, max)
-        && c != s
-    {
-        return Err(PartitionEnvError::SlurmNotARange {
-            detail: format!(
-                "SLURM_ARRAY_TASK_COUNT={c}, but MIN={min}..MAX={max} step {step} spans {s} indices"
-            ),
-        });
-    }
-    let from_env = exported
-        .map(|c| ("SLURM_ARRAY_TASK_COUNT", c))
-        .or(spanned.map(|s| ("SLURM_ARRAY_TASK_MAX", s)));
-    let count = agree(from_env, given)?.ok_or(PartitionEnvError::Missing {
-        scheme: "slurm",
-        index: ID,
-        missing: "SLURM_ARRAY_TASK_COUNT (or SLURM_ARRAY_TASK_MAX)",
-        hint: ": pass --partition-count N",
-    })?;
-    let last = min + (u64::from(count) - 1) * step;
-    let range = if step == 1 {
-        format!("{min}..={last}")
-    } else {
-        format!("{min}..={last} step {step}")
-    };
-    if id < min || (id - min) % step != 0 {
-        return Err(PartitionEnvError::OutOfRange {
-            variable: ID.into(),
-            value: id,
-            count,
-            range,
-        });
-    }
-    part(ID, id, (id - min) / step, count, range)
 }
 
 #[cfg(test)]

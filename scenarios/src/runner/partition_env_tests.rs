@@ -128,10 +128,7 @@ fn slurm_refusals_name_the_variable_and_value() {
     assert!(e.contains("SLURM_ARRAY_TASK_COUNT=3"), "{e}");
     assert!(e.contains("spans 9"), "{e}");
     let e = err(
-        &[
-            ("SLURM_ARRAY_TASK_ID", "x1"),
-            ("SLURM_ARRAY_TASK_MIN", "1"),
-        ],
+        &[("SLURM_ARRAY_TASK_ID", "x1"), ("SLURM_ARRAY_TASK_MIN", "1")],
         None,
     );
     assert!(
