@@ -1,11 +1,14 @@
 //! The harness of locbench: scenario files, the runner that simulates each (scenario, seed)
 //! once and feeds the identical sensor log to every localizer, the scoring, and the reports.
 
+pub mod external;
 pub mod log;
 pub mod report;
+pub mod rosbag;
 pub mod runner;
 pub mod scoring;
 pub mod seed;
 pub mod spec;
+pub mod trajectory;
 
 pub use seed::{derive_seed, splitmix64, stable_hash};

@@ -36,6 +36,8 @@ pub struct RunOptions {
     pub git_revision: Option<String>,
     /// Also write each sensor log as `logs/<scenario>/<trial>.json` (with `out_dir`).
     pub write_logs: bool,
+    /// Also write each trial as a ROS 2 bag, `runs/<scenario>/<trial>/bag/` (with `out_dir`).
+    pub write_mcap: bool,
 }
 
 /// Why a run could not proceed (a localizer failing is never one of these: it is scored).
@@ -49,6 +51,9 @@ pub enum RunError {
         /// The error.
         source: std::io::Error,
     },
+    /// Writing a trial's ROS 2 bag failed.
+    #[error(transparent)]
+    Rosbag(#[from] crate::rosbag::RosbagError),
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> RunError + '_ {
@@ -250,6 +255,7 @@ fn run_simulation(
         ticks: sim.as_ref().map_or(0, |l| l.ticks.len()),
         error: sim.as_ref().err().map(|e| e.to_string()),
     });
+    super::trial_files::write_trial_files(p, trial, &sim, opts)?;
     let events = sim
         .as_ref()
         .map(|l| l.event_descriptions())

@@ -11,6 +11,7 @@ pub mod rejoin;
 pub mod result;
 pub mod seeding;
 pub mod simulate;
+pub mod trial_files;
 
 pub use evaluate::{Replay, region_masses, replay, replay_with};
 pub use events::{ProgressReporter, Reporter, RunnerEvent, Silent};
@@ -19,3 +20,4 @@ pub use partition::Partition;
 pub use prepare::{Prepared, SimError, prepare};
 pub use result::{RunKey, RunResult};
 pub use simulate::simulate;
+pub use trial_files::{BAG_DIR, trial_dir, write_trial_files};
