@@ -82,6 +82,22 @@ pub(crate) enum Command {
         #[arg(long)]
         map: Option<PathBuf>,
     },
+    /// Score a trajectory produced elsewhere (TUM, MCAP, .db3 or a rosbag2 directory)
+    /// against a trial's truth; it joins the results like any other localizer.
+    Score {
+        /// The trial directory (`results/runs/<scenario>/<trial>`), or a results directory
+        /// holding one trial.
+        run_dir: PathBuf,
+        /// The trajectory file or bag.
+        #[arg(long)]
+        estimate: PathBuf,
+        /// The bag topic (default `/amcl_pose`; `/tf` for map -> odom).
+        #[arg(long)]
+        topic: Option<String>,
+        /// The localizer label its results get.
+        #[arg(long, default_value = "external")]
+        name: String,
+    },
     /// Robots: inspect what is derived from a URDF.
     Robot {
         #[command(subcommand)]
@@ -152,6 +168,9 @@ pub(crate) struct RunArgs {
     /// Also write each simulated sensor log (JSON) under `logs/`.
     #[arg(long)]
     pub write_logs: bool,
+    /// Also write each trial as a ROS 2 bag (MCAP) under `runs/<scenario>/<trial>/bag/`.
+    #[arg(long)]
+    pub mcap: bool,
     /// Reuse finished runs found in the results directory.
     #[arg(long)]
     pub resume: bool,

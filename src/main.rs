@@ -135,6 +135,17 @@ fn real_main() -> Result<()> {
             println!("{}", s.to_json());
             Ok(())
         }
+        Command::Score {
+            run_dir,
+            estimate,
+            topic,
+            name,
+        } => {
+            let s =
+                scenarios::external::score_external(&run_dir, &estimate, topic.as_deref(), &name)?;
+            println!("{}", run::describe_scored(&s));
+            Ok(())
+        }
         Command::Robot {
             command: RobotCommand::Inspect { file, json },
         } => {

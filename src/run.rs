@@ -49,6 +49,7 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         write_series: !a.no_series,
         git_revision: None,
         write_logs: a.write_logs,
+        write_mcap: a.mcap,
     };
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(j) = a.jobs {
@@ -108,4 +109,34 @@ pub(crate) fn copy_dir(from: &Path, to: &Path) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// One line per figure of a `locbench score` result.
+pub(crate) fn describe_scored(s: &scenarios::external::Scored) -> String {
+    let r = &s.result;
+    let opt = |v: Option<f64>, unit: &str| v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"));
+    let mut out = format!(
+        "{} ({}): {} scans, position RMSE {}, heading RMSE {}, lost {:.1} s, success {}",
+        r.key.path(),
+        s.from,
+        r.steps,
+        opt(r.tracking.rmse_position_m, "m"),
+        opt(r.tracking.rmse_heading_deg, "deg"),
+        r.tracking.time_lost_s,
+        r.success()
+    );
+    if let Some(g) = r.global {
+        out += &format!(
+            "\nglobal: converged after {}",
+            opt(g.time_to_converge_s, "s")
+        );
+    }
+    if let Some(k) = r.kidnap {
+        out += &format!("\nkidnap: recovered after {}", opt(k.recovery_time_s, "s"));
+    }
+    out + &format!(
+        "\nwrote {} and {}",
+        s.run_dir.display(),
+        s.summary_path.display()
+    )
 }

@@ -26,7 +26,10 @@ fn held(poses: &[StampedPose], t: f64) -> Option<usize> {
 }
 
 /// The estimate at each tick, and whether a new estimate arrived since the previous tick.
-pub fn estimates_at_ticks(trial: &TrialRecord, source: &EstimateSource) -> Vec<(Option<Pose2>, bool)> {
+pub fn estimates_at_ticks(
+    trial: &TrialRecord,
+    source: &EstimateSource,
+) -> Vec<(Option<Pose2>, bool)> {
     let mut last: Option<usize> = None;
     trial
         .ticks
@@ -101,7 +104,10 @@ mod tests {
     }
 
     fn sp(t: f64, x: f64) -> StampedPose {
-        StampedPose { t, pose: Pose2::new(x, 0.0, 0.0) }
+        StampedPose {
+            t,
+            pose: Pose2::new(x, 0.0, 0.0),
+        }
     }
 
     #[test]
@@ -117,13 +123,22 @@ mod tests {
 
     #[test]
     fn map_to_odom_composes_with_the_runs_odometry() {
-        let m2o = StampedPose { t: 0.0, pose: Pose2::new(0.5, 1.0, 0.0) };
-        let src = EstimateSource::MapToOdom { map_to_odom: vec![m2o], odom: None };
+        let m2o = StampedPose {
+            t: 0.0,
+            pose: Pose2::new(0.5, 1.0, 0.0),
+        };
+        let src = EstimateSource::MapToOdom {
+            map_to_odom: vec![m2o],
+            odom: None,
+        };
         let s = steps(&trial(), &src);
         assert_eq!(s[2].estimate, Some(Pose2::new(3.5, 1.0, 0.0)));
         assert_eq!(s[2].mass, 1.0);
         // With the bag's own odometry instead, held at each tick.
-        let src = EstimateSource::MapToOdom { map_to_odom: vec![m2o], odom: Some(vec![sp(0.25, 10.0)]) };
+        let src = EstimateSource::MapToOdom {
+            map_to_odom: vec![m2o],
+            odom: Some(vec![sp(0.25, 10.0)]),
+        };
         let s = steps(&trial(), &src);
         assert_eq!(s[1].estimate, None);
         assert_eq!(s[2].estimate.map(|p| p.x), Some(10.5));

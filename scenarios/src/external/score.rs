@@ -72,7 +72,11 @@ pub fn find_trial(dir: &Path) -> Result<PathBuf, ScoreError> {
         return Ok(dir.to_path_buf());
     }
     let mut found = Vec::new();
-    for sc in std::fs::read_dir(dir.join("runs")).into_iter().flatten().flatten() {
+    for sc in std::fs::read_dir(dir.join("runs"))
+        .into_iter()
+        .flatten()
+        .flatten()
+    {
         for tr in std::fs::read_dir(sc.path()).into_iter().flatten().flatten() {
             if tr.path().join(TRIAL_FILE).is_file() {
                 found.push(tr.path());
@@ -82,8 +86,16 @@ pub fn find_trial(dir: &Path) -> Result<PathBuf, ScoreError> {
     found.sort();
     match found.len() {
         1 => Ok(found.remove(0)),
-        0 => Err(layout(dir, format!("expected a trial directory with {TRIAL_FILE} (results/runs/<scenario>/<trial>) or a results directory with one trial; found none (was it run by this locbench?)"))),
-        n => Err(layout(dir, format!("{n} trials here; name one, e.g. {}", found[0].display()))),
+        0 => Err(layout(
+            dir,
+            format!(
+                "expected a trial directory with {TRIAL_FILE} (results/runs/<scenario>/<trial>) or a results directory with one trial; found none (was it run by this locbench?)"
+            ),
+        )),
+        n => Err(layout(
+            dir,
+            format!("{n} trials here; name one, e.g. {}", found[0].display()),
+        )),
     }
 }
 
@@ -91,23 +103,36 @@ pub fn find_trial(dir: &Path) -> Result<PathBuf, ScoreError> {
 fn check_name(name: &str, trial_dir: &Path) -> Result<(), ScoreError> {
     let ok = !name.is_empty()
         && name != crate::runner::BAG_DIR
-        && name.chars().all(|c| c.is_ascii_alphanumeric() || "_-.[]=,".contains(c));
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "_-.[]=,".contains(c));
     if !ok {
-        return Err(layout(trial_dir, format!("--name {name:?}: expected letters, digits and `_-.[]=,` (and not `bag`)")));
+        return Err(layout(
+            trial_dir,
+            format!("--name {name:?}: expected letters, digits and `_-.[]=,` (and not `bag`)"),
+        ));
     }
     let existing = trial_dir.join(name).join("result.json");
     if let Ok(text) = std::fs::read_to_string(&existing)
         && let Ok(r) = serde_json::from_str::<RunResult>(&text)
         && r.localizer_kind != EXTERNAL_KIND
     {
-        return Err(layout(&existing, format!("a simulated localizer of this trial is named {name:?}; choose another --name")));
+        return Err(layout(
+            &existing,
+            format!("a simulated localizer of this trial is named {name:?}; choose another --name"),
+        ));
     }
     Ok(())
 }
 
 /// Scores `estimate` (TUM, MCAP, `.db3` or a rosbag2 directory; `topic` for bags) as the
 /// localizer `name` of the trial at `run_dir`.
-pub fn score_external(run_dir: &Path, estimate: &Path, topic: Option<&str>, name: &str) -> Result<Scored, ScoreError> {
+pub fn score_external(
+    run_dir: &Path,
+    estimate: &Path,
+    topic: Option<&str>,
+    name: &str,
+) -> Result<Scored, ScoreError> {
     let trial_dir = find_trial(run_dir)?;
     check_name(name, &trial_dir)?;
     let root = trial_dir
@@ -119,30 +144,71 @@ pub fn score_external(run_dir: &Path, estimate: &Path, topic: Option<&str>, name
     let trial = TrialRecord::read(&trial_dir.join(TRIAL_FILE))?;
     let read = read_trajectory(estimate, topic)?;
     let records = steps(&trial, &read.source);
-    let fresh = estimates_at_ticks(&trial, &read.source).iter().filter(|(_, f)| *f).count();
+    let fresh = estimates_at_ticks(&trial, &read.source)
+        .iter()
+        .filter(|(_, f)| *f)
+        .count();
     let key = RunKey {
         scenario: trial.scenario.clone(),
         trial: trial.trial,
         localizer: name.to_string(),
     };
-    let digest = format!("{:016x}", stable_hash(&[EXTERNAL_KIND, &estimate.display().to_string(), &read.from]));
-    let mut result = RunResult::score(key, trial.task, EXTERNAL_KIND, digest, &records, None, None, trial.kidnap_t, &trial.criterion);
+    let digest = format!(
+        "{:016x}",
+        stable_hash(&[EXTERNAL_KIND, &estimate.display().to_string(), &read.from])
+    );
+    let mut result = RunResult::score(
+        key,
+        trial.task,
+        EXTERNAL_KIND,
+        digest,
+        &records,
+        None,
+        None,
+        trial.kidnap_t,
+        &trial.criterion,
+    );
     // Update times were not measured here; the share says how often a new estimate arrived.
-    result.cost.corrected_share = if records.is_empty() { 0.0 } else { fresh as f64 / records.len() as f64 };
+    result.cost.corrected_share = if records.is_empty() {
+        0.0
+    } else {
+        fresh as f64 / records.len() as f64
+    };
     let dir = trial_dir.join(name);
-    let write = |path: PathBuf, bytes: &[u8]| write_atomic(&path, bytes).map_err(|source| ScoreError::Io { path, source });
+    let write = |path: PathBuf, bytes: &[u8]| {
+        write_atomic(&path, bytes).map_err(|source| ScoreError::Io { path, source })
+    };
     let csv = timeseries_csv(&records, &trial.criterion, &trial.event_descriptions());
     write(dir.join("timeseries.csv"), csv.as_bytes())?;
     let (truth, est) = tum(&records);
     write(dir.join("truth.tum"), truth.as_bytes())?;
     write(dir.join("estimate.tum"), est.as_bytes())?;
-    write(dir.join("result.json"), &serde_json::to_vec_pretty(&result).unwrap_or_default())?;
+    write(
+        dir.join("result.json"),
+        &serde_json::to_vec_pretty(&result).unwrap_or_default(),
+    )?;
     let summary_path = root.join("summary.json");
-    let text = std::fs::read_to_string(&summary_path).map_err(|source| ScoreError::Io { path: summary_path.clone(), source })?;
-    let old = Summary::from_json(&text, &summary_path.display().to_string()).map_err(|why| layout(&summary_path, why))?;
-    let mut runs: Vec<RunResult> = old.runs.into_iter().filter(|r| r.key != result.key).collect();
+    let text = std::fs::read_to_string(&summary_path).map_err(|source| ScoreError::Io {
+        path: summary_path.clone(),
+        source,
+    })?;
+    let old = Summary::from_json(&text, &summary_path.display().to_string())
+        .map_err(|why| layout(&summary_path, why))?;
+    let mut runs: Vec<RunResult> = old
+        .runs
+        .into_iter()
+        .filter(|r| r.key != result.key)
+        .collect();
     runs.push(result.clone());
     let new = Summary::from_runs(runs, old.master_seed, old.git_revision, old.partition);
-    write(summary_path.clone(), &serde_json::to_vec_pretty(&new).unwrap_or_default())?;
-    Ok(Scored { result, from: read.from, run_dir: dir, summary_path })
+    write(
+        summary_path.clone(),
+        &serde_json::to_vec_pretty(&new).unwrap_or_default(),
+    )?;
+    Ok(Scored {
+        result,
+        from: read.from,
+        run_dir: dir,
+        summary_path,
+    })
 }

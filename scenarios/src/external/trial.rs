@@ -104,7 +104,13 @@ impl TrialRecord {
     pub fn event_descriptions(&self) -> Vec<String> {
         self.ticks
             .iter()
-            .map(|t| t.events.iter().map(LogEvent::describe).collect::<Vec<_>>().join(";"))
+            .map(|t| {
+                t.events
+                    .iter()
+                    .map(LogEvent::describe)
+                    .collect::<Vec<_>>()
+                    .join(";")
+            })
             .collect()
     }
 
@@ -125,7 +131,10 @@ impl TrialRecord {
                 path: path.to_path_buf(),
                 line: 1,
                 column: 1,
-                what: format!("schema_version {}, this locbench reads {TRIAL_SCHEMA_VERSION}", r.schema_version),
+                what: format!(
+                    "schema_version {}, this locbench reads {TRIAL_SCHEMA_VERSION}",
+                    r.schema_version
+                ),
             });
         }
         Ok(r)

@@ -12,7 +12,13 @@ use super::track::Track;
 pub fn topic_token(name: &str) -> String {
     let mut s: String = name
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect();
     if s.starts_with(|c: char| c.is_ascii_digit()) {
         s.insert(0, '_');
@@ -21,7 +27,10 @@ pub fn topic_token(name: &str) -> String {
 }
 
 /// `(pose topic, particles topic)` per track, in track order.
-pub fn localizer_topics(dir: &Path, tracks: &[Track]) -> Result<Vec<(String, String)>, RosbagError> {
+pub fn localizer_topics(
+    dir: &Path,
+    tracks: &[Track],
+) -> Result<Vec<(String, String)>, RosbagError> {
     let mut out: Vec<(String, String)> = Vec::new();
     for (i, tr) in tracks.iter().enumerate() {
         if tr.name.is_empty() {
@@ -39,7 +48,10 @@ pub fn localizer_topics(dir: &Path, tracks: &[Track]) -> Result<Vec<(String, Str
                 why: format!("maps to /locbench/{tok} like {:?}", tracks[j].name),
             });
         }
-        out.push((format!("/locbench/{tok}/pose"), format!("/locbench/{tok}/particles")));
+        out.push((
+            format!("/locbench/{tok}/pose"),
+            format!("/locbench/{tok}/particles"),
+        ));
     }
     Ok(out)
 }
@@ -50,9 +62,15 @@ mod tests {
 
     #[test]
     fn sweep_labels_become_valid_tokens() {
-        assert_eq!(topic_token("amcl[max_particles=512]"), "amcl_max_particles_512_");
+        assert_eq!(
+            topic_token("amcl[max_particles=512]"),
+            "amcl_max_particles_512_"
+        );
         assert_eq!(topic_token("2d"), "_2d");
-        let t = |n: &str| Track { name: n.into(), steps: vec![] };
+        let t = |n: &str| Track {
+            name: n.into(),
+            steps: vec![],
+        };
         let e = localizer_topics(Path::new("b"), &[t("a-b"), t("a.b")]).unwrap_err();
         assert!(e.to_string().contains("\"a.b\""), "{e}");
         let ok = localizer_topics(Path::new("b"), &[t("mcl")]).unwrap();

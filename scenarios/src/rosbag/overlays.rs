@@ -53,9 +53,17 @@ fn marker(t: f64, id: i32, kind: i32, at: &Pose2, text: String, color: ColorRgba
         action: 0,
         pose: Pose::planar(at.x, at.y, at.theta),
         scale: if kind == ARROW {
-            Vector3 { x: 0.5, y: 0.08, z: 0.08 }
+            Vector3 {
+                x: 0.5,
+                y: 0.08,
+                z: 0.08,
+            }
         } else {
-            Vector3 { x: 0.0, y: 0.0, z: 0.3 }
+            Vector3 {
+                x: 0.0,
+                y: 0.0,
+                z: 0.3,
+            }
         },
         color,
         lifetime: Time::default(),
@@ -77,11 +85,32 @@ fn marker(t: f64, id: i32, kind: i32, at: &Pose2, text: String, color: ColorRgba
 /// markers uniquely across the bag.
 pub fn event_markers(t: f64, at: &Pose2, events: &[LogEvent], next_id: &mut i32) -> MarkerArray {
     let mut markers = Vec::new();
-    let red = ColorRgba { r: 1.0, g: 0.2, b: 0.2, a: 1.0 };
-    let white = ColorRgba { r: 1.0, g: 1.0, b: 1.0, a: 1.0 };
+    let red = ColorRgba {
+        r: 1.0,
+        g: 0.2,
+        b: 0.2,
+        a: 1.0,
+    };
+    let white = ColorRgba {
+        r: 1.0,
+        g: 1.0,
+        b: 1.0,
+        a: 1.0,
+    };
     for e in events {
-        let color = if matches!(e, LogEvent::Kidnap { .. }) { red } else { white };
-        markers.push(marker(t, *next_id, TEXT_VIEW_FACING, at, e.describe(), color));
+        let color = if matches!(e, LogEvent::Kidnap { .. }) {
+            red
+        } else {
+            white
+        };
+        markers.push(marker(
+            t,
+            *next_id,
+            TEXT_VIEW_FACING,
+            at,
+            e.describe(),
+            color,
+        ));
         *next_id += 1;
         if let LogEvent::Kidnap { to, .. } = e {
             markers.push(marker(t, *next_id, ARROW, to, String::new(), red));
@@ -123,7 +152,10 @@ mod tests {
             covariance: [[1.0, 2.0, 3.0], [2.0, 4.0, 5.0], [3.0, 5.0, 6.0]],
         };
         let c = estimate_msg(0.0, &e).pose.covariance.0;
-        assert_eq!((c[0], c[1], c[5], c[7], c[11], c[35]), (1.0, 2.0, 3.0, 4.0, 5.0, 6.0));
+        assert_eq!(
+            (c[0], c[1], c[5], c[7], c[11], c[35]),
+            (1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
+        );
         assert_eq!(c[30], 3.0);
         assert_eq!(c.iter().filter(|v| **v != 0.0).count(), 9);
     }

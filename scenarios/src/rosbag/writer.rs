@@ -17,14 +17,14 @@ use localizers::{CellState, Pose2};
 use super::encode::BagFile;
 use super::error::RosbagError;
 use super::messages::{
-    Clock, Covariance6, Header, LaserScan, MapMetaData, OccupancyGrid, Odometry, Pose,
-    PoseStamped, PoseWithCovariance, Quaternion, TfMessage, Time, Transform, TransformStamped,
-    Twist, TwistWithCovariance, Vector3,
+    Clock, Covariance6, Header, LaserScan, MapMetaData, OccupancyGrid, Odometry, Pose, PoseStamped,
+    PoseWithCovariance, Quaternion, TfMessage, Time, Transform, TransformStamped, Twist,
+    TwistWithCovariance, Vector3,
 };
 use super::metadata::{Durability, metadata_yaml};
 use super::names::localizer_topics;
-use super::track::Track;
 use super::overlays::{estimate_msg, event_markers, particle_msg};
+use super::track::Track;
 use crate::log::SensorLog;
 
 /// The frames of a locbench bag.
@@ -56,7 +56,12 @@ pub fn mount_rotation(yaw: f64, inverted: bool) -> Quaternion {
     if inverted {
         // q_yaw * q_roll(pi) = (cos(yaw/2), sin(yaw/2), 0, 0) as (x, y, z, w).
         let (s, c) = (yaw / 2.0).sin_cos();
-        Quaternion { x: c, y: s, z: 0.0, w: 0.0 }
+        Quaternion {
+            x: c,
+            y: s,
+            z: 0.0,
+            w: 0.0,
+        }
     } else {
         Quaternion::from_yaw(yaw)
     }
@@ -171,7 +176,11 @@ pub fn write_rosbag2(dir: &Path, log: &SensorLog, tracks: &[Track]) -> Result<()
     )?;
     let mut track_topics = Vec::new();
     for (pose, particles) in &names {
-        let p = bag.topic(pose, "geometry_msgs/msg/PoseWithCovarianceStamped", Volatile)?;
+        let p = bag.topic(
+            pose,
+            "geometry_msgs/msg/PoseWithCovarianceStamped",
+            Volatile,
+        )?;
         let c = bag.topic(particles, "geometry_msgs/msg/PoseArray", Volatile)?;
         track_topics.push((p, c));
     }
@@ -195,7 +204,13 @@ pub fn write_rosbag2(dir: &Path, log: &SensorLog, tracks: &[Track]) -> Result<()
         let prev = i.checked_sub(1).map(|j| &log.ticks[j]);
         let dt = prev.map_or(0.0, |p| t - p.t);
         let o = tick.odom_pose;
-        bag.write(clock, at, &Clock { clock: Time::from_secs(t) })?;
+        bag.write(
+            clock,
+            at,
+            &Clock {
+                clock: Time::from_secs(t),
+            },
+        )?;
         let odom_tf = TransformStamped {
             header: header(t, ODOM_FRAME),
             child_frame_id: BASE_FRAME.to_string(),
@@ -204,7 +219,13 @@ pub fn write_rosbag2(dir: &Path, log: &SensorLog, tracks: &[Track]) -> Result<()
                 rotation: Quaternion::from_yaw(o.theta),
             },
         };
-        bag.write(tf, at, &TfMessage { transforms: vec![odom_tf] })?;
+        bag.write(
+            tf,
+            at,
+            &TfMessage {
+                transforms: vec![odom_tf],
+            },
+        )?;
         let twist = prev.map_or(twist_between(&o, &o, 0.0), |p| {
             twist_between(&p.odom_pose, &o, dt)
         });

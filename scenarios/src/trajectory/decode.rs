@@ -10,16 +10,33 @@ use super::types::StampedPose;
 use crate::rosbag::messages::{Odometry, Pose, PoseStamped, PoseWithCovarianceStamped, TfMessage};
 use localizers::Pose2;
 
-fn decode<T: DeserializeOwned>(file: &std::path::Path, m: &RawMessage, ty: &str) -> Result<T, TrajectoryError> {
-    let at = |what: String| TrajectoryError::at(file, m.location.clone(), format!("{} ({ty}): {what}", m.topic));
+fn decode<T: DeserializeOwned>(
+    file: &std::path::Path,
+    m: &RawMessage,
+    ty: &str,
+) -> Result<T, TrajectoryError> {
+    let at = |what: String| {
+        TrajectoryError::at(
+            file,
+            m.location.clone(),
+            format!("{} ({ty}): {what}", m.topic),
+        )
+    };
     if m.data.len() < 4 {
-        return Err(at(format!("payload of {} bytes, expected a 4-byte CDR encapsulation header", m.data.len())));
+        return Err(at(format!(
+            "payload of {} bytes, expected a 4-byte CDR encapsulation header",
+            m.data.len()
+        )));
     }
     let body = &m.data[4..];
     let r = match (m.data[0], m.data[1]) {
         (0x00, 0x01) => cdr_encoding::from_bytes::<T, byteorder::LittleEndian>(body),
         (0x00, 0x00) => cdr_encoding::from_bytes::<T, byteorder::BigEndian>(body),
-        (a, b) => return Err(at(format!("CDR encapsulation {a:02x} {b:02x}, expected 00 01 (little-endian) or 00 00"))),
+        (a, b) => {
+            return Err(at(format!(
+                "CDR encapsulation {a:02x} {b:02x}, expected 00 01 (little-endian) or 00 00"
+            )));
+        }
     };
     r.map(|(v, _)| v).map_err(|e| at(format!("CDR: {e}")))
 }
@@ -34,7 +51,11 @@ fn strip(frame: &str) -> &str {
 
 /// The stamped poses on `topic` (PoseWithCovarianceStamped, PoseStamped or Odometry), in
 /// stamp order.
-pub fn pose_stream(bag: &RawBag, topic: &str, file: &std::path::Path) -> Result<Vec<StampedPose>, TrajectoryError> {
+pub fn pose_stream(
+    bag: &RawBag,
+    topic: &str,
+    file: &std::path::Path,
+) -> Result<Vec<StampedPose>, TrajectoryError> {
     let ty = bag.type_of(topic).unwrap_or_default().to_string();
     let mut out = Vec::new();
     for m in bag.messages.iter().filter(|m| m.topic == topic) {
@@ -55,18 +76,29 @@ pub fn pose_stream(bag: &RawBag, topic: &str, file: &std::path::Path) -> Result<
                 return Err(TrajectoryError::at(
                     file,
                     Location::File,
-                    format!("topic {topic} is {other}, expected geometry_msgs/msg/PoseWithCovarianceStamped, PoseStamped or nav_msgs/msg/Odometry"),
+                    format!(
+                        "topic {topic} is {other}, expected geometry_msgs/msg/PoseWithCovarianceStamped, PoseStamped or nav_msgs/msg/Odometry"
+                    ),
                 ));
             }
         };
-        out.push(StampedPose { t: stamp.secs(), pose: planar(&pose) });
+        out.push(StampedPose {
+            t: stamp.secs(),
+            pose: planar(&pose),
+        });
     }
     sort(&mut out);
     Ok(out)
 }
 
 /// The `parent` -> `child` transforms on a `tf2_msgs/TFMessage` topic, in stamp order.
-pub fn transforms(bag: &RawBag, topic: &str, parent: &str, child: &str, file: &std::path::Path) -> Result<Vec<StampedPose>, TrajectoryError> {
+pub fn transforms(
+    bag: &RawBag,
+    topic: &str,
+    parent: &str,
+    child: &str,
+    file: &std::path::Path,
+) -> Result<Vec<StampedPose>, TrajectoryError> {
     let mut out = Vec::new();
     for m in bag.messages.iter().filter(|m| m.topic == topic) {
         let v: TfMessage = decode(file, m, "tf2_msgs/msg/TFMessage")?;

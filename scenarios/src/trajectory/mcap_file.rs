@@ -20,7 +20,12 @@ struct Index {
 }
 
 impl Index {
-    fn take(&mut self, rec: mcap::records::Record<'_>, offset: u64, file: &Path) -> Result<(), TrajectoryError> {
+    fn take(
+        &mut self,
+        rec: mcap::records::Record<'_>,
+        offset: u64,
+        file: &Path,
+    ) -> Result<(), TrajectoryError> {
         use mcap::records::Record;
         match rec {
             Record::Schema { header, .. } => {
@@ -31,13 +36,17 @@ impl Index {
                     return Err(TrajectoryError::at(
                         file,
                         Location::Offset(offset),
-                        format!("channel {}: message encoding `{}`, expected `cdr`", c.topic, c.message_encoding),
+                        format!(
+                            "channel {}: message encoding `{}`, expected `cdr`",
+                            c.topic, c.message_encoding
+                        ),
                     ));
                 }
                 self.channels.insert(c.id, (c.topic, c.schema_id));
             }
             Record::Message { header, data } => {
-                self.pending.push((offset, header.channel_id, data.into_owned()));
+                self.pending
+                    .push((offset, header.channel_id, data.into_owned()));
             }
             _ => {}
         }
@@ -47,22 +56,35 @@ impl Index {
 
 /// Reads `bytes` (the contents of `file`) keeping the messages of `wanted` topics.
 pub fn parse_mcap(bytes: &[u8], file: &Path, wanted: &[&str]) -> Result<RawBag, TrajectoryError> {
-    let err = |off: usize, what: String| TrajectoryError::at(file, Location::Offset(off as u64), what);
+    let err =
+        |off: usize, what: String| TrajectoryError::at(file, Location::Offset(off as u64), what);
     if !bytes.starts_with(mcap::MAGIC) {
-        return Err(err(0, "not an MCAP file: expected the magic bytes 89 4D 43 41 50 30 0D 0A".into()));
+        return Err(err(
+            0,
+            "not an MCAP file: expected the magic bytes 89 4D 43 41 50 30 0D 0A".into(),
+        ));
     }
     let mut ix = Index::default();
     let mut pos = mcap::MAGIC.len();
     loop {
         if pos + 9 > bytes.len() {
-            return Err(err(pos, format!("truncated: expected a record header (9 bytes) or the footer, {} bytes remain", bytes.len() - pos)));
+            return Err(err(
+                pos,
+                format!(
+                    "truncated: expected a record header (9 bytes) or the footer, {} bytes remain",
+                    bytes.len() - pos
+                ),
+            ));
         }
         let op = bytes[pos];
         let len = u64::from_le_bytes(bytes[pos + 1..pos + 9].try_into().unwrap_or_default());
         let body_start = pos + 9;
         let remain = (bytes.len() - body_start) as u64;
         if len > remain {
-            return Err(err(pos, format!("record opcode 0x{op:02x} claims {len} bytes, {remain} remain")));
+            return Err(err(
+                pos,
+                format!("record opcode 0x{op:02x} claims {len} bytes, {remain} remain"),
+            ));
         }
         let body = &bytes[body_start..body_start + len as usize];
         let rec = mcap::parse_record(op, body)
@@ -83,7 +105,10 @@ pub fn parse_mcap(bytes: &[u8], file: &Path, wanted: &[&str]) -> Result<RawBag, 
         }
     }
     if !bytes[pos..].starts_with(mcap::MAGIC) {
-        return Err(err(pos, "expected the closing magic bytes after the footer".into()));
+        return Err(err(
+            pos,
+            "expected the closing magic bytes after the footer".into(),
+        ));
     }
     let mut topics: Vec<(String, String)> = Vec::new();
     let mut ids: Vec<&u16> = ix.channels.keys().collect();
@@ -98,7 +123,11 @@ pub fn parse_mcap(bytes: &[u8], file: &Path, wanted: &[&str]) -> Result<RawBag, 
     let mut messages = Vec::new();
     for (offset, channel, data) in ix.pending {
         let Some((topic, _)) = ix.channels.get(&channel) else {
-            return Err(TrajectoryError::at(file, Location::Offset(offset), format!("message on unknown channel {channel}")));
+            return Err(TrajectoryError::at(
+                file,
+                Location::Offset(offset),
+                format!("message on unknown channel {channel}"),
+            ));
         };
         if wanted.contains(&topic.as_str()) {
             messages.push(RawMessage {

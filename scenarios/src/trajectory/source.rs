@@ -35,10 +35,18 @@ struct Info {
 fn bag_files(dir: &Path) -> Result<Vec<std::path::PathBuf>, TrajectoryError> {
     let meta = dir.join("metadata.yaml");
     let text = std::fs::read_to_string(&meta).map_err(|e| {
-        TrajectoryError::at(&meta, Location::File, format!("cannot read (a rosbag2 directory has one): {e}"))
+        TrajectoryError::at(
+            &meta,
+            Location::File,
+            format!("cannot read (a rosbag2 directory has one): {e}"),
+        )
     })?;
     let m: Metadata = serde_saphyr::from_str(&text).map_err(|e| {
-        TrajectoryError::at(&meta, Location::Field("rosbag2_bagfile_information".into()), format!("expected storage_identifier and relative_file_paths: {e}"))
+        TrajectoryError::at(
+            &meta,
+            Location::Field("rosbag2_bagfile_information".into()),
+            format!("expected storage_identifier and relative_file_paths: {e}"),
+        )
     })?;
     let info = m.rosbag2_bagfile_information;
     if info.storage_identifier != "mcap" && info.storage_identifier != "sqlite3" {
@@ -49,29 +57,47 @@ fn bag_files(dir: &Path) -> Result<Vec<std::path::PathBuf>, TrajectoryError> {
         ));
     }
     if info.relative_file_paths.is_empty() {
-        return Err(TrajectoryError::at(&meta, Location::Field("rosbag2_bagfile_information.relative_file_paths".into()), "empty, expected at least one file"));
+        return Err(TrajectoryError::at(
+            &meta,
+            Location::Field("rosbag2_bagfile_information.relative_file_paths".into()),
+            "empty, expected at least one file",
+        ));
     }
-    Ok(info.relative_file_paths.iter().map(|f| dir.join(f)).collect())
+    Ok(info
+        .relative_file_paths
+        .iter()
+        .map(|f| dir.join(f))
+        .collect())
 }
 
 fn read_bag_file(file: &Path, wanted: &[&str]) -> Result<RawBag, TrajectoryError> {
     match file.extension().and_then(|e| e.to_str()) {
         Some("mcap") => read_mcap(file, wanted),
         Some("db3") => read_db3(file, wanted),
-        _ => Err(TrajectoryError::at(file, Location::File, "expected a .mcap or .db3 bag file")),
+        _ => Err(TrajectoryError::at(
+            file,
+            Location::File,
+            "expected a .mcap or .db3 bag file",
+        )),
     }
 }
 
 /// Reads the trajectory in `path`: TUM unless it is a directory, `.mcap` or `.db3`.
 /// `topic` only applies to bags (default [`DEFAULT_TOPIC`]).
-pub fn read_trajectory(path: &Path, topic: Option<&str>) -> Result<ReadTrajectory, TrajectoryError> {
+pub fn read_trajectory(
+    path: &Path,
+    topic: Option<&str>,
+) -> Result<ReadTrajectory, TrajectoryError> {
     let ext = path.extension().and_then(|e| e.to_str());
     let files = if path.is_dir() {
         bag_files(path)?
     } else if matches!(ext, Some("mcap") | Some("db3")) {
         vec![path.to_path_buf()]
     } else {
-        return Ok(ReadTrajectory { source: EstimateSource::Poses(read_tum(path)?), from: "TUM".into() });
+        return Ok(ReadTrajectory {
+            source: EstimateSource::Poses(read_tum(path)?),
+            from: "TUM".into(),
+        });
     };
     let want = topic.unwrap_or(DEFAULT_TOPIC);
     let wanted = [want, "/tf", "/odom"];
@@ -80,28 +106,52 @@ pub fn read_trajectory(path: &Path, topic: Option<&str>) -> Result<ReadTrajector
         bag.extend(read_bag_file(f, &wanted)?);
     }
     // Errors below name the bag as the user gave it.
-    let has_map_odom = |bag: &RawBag| -> Result<bool, TrajectoryError> {
-        Ok(bag.type_of("/tf").is_some() && !transforms(bag, "/tf", "map", "odom", path)?.is_empty())
-    };
+    let has_map_odom =
+        |bag: &RawBag| -> Result<bool, TrajectoryError> {
+            Ok(bag.type_of("/tf").is_some()
+                && !transforms(bag, "/tf", "map", "odom", path)?.is_empty())
+        };
     if want == "/tf" || (topic.is_none() && bag.type_of(want).is_none() && has_map_odom(&bag)?) {
         let map_to_odom = transforms(&bag, "/tf", "map", "odom", path)?;
         if map_to_odom.is_empty() {
-            return Err(TrajectoryError::at(path, Location::File, "no map -> odom transform on /tf"));
+            return Err(TrajectoryError::at(
+                path,
+                Location::File,
+                "no map -> odom transform on /tf",
+            ));
         }
         let odom = match bag.type_of("/odom") {
             Some(_) => Some(pose_stream(&bag, "/odom", path)?).filter(|o| !o.is_empty()),
             None => None,
         };
-        let from = if want == "/tf" { "/tf".to_string() } else { format!("/tf (no {want} in the bag)") };
-        return Ok(ReadTrajectory { source: EstimateSource::MapToOdom { map_to_odom, odom }, from });
+        let from = if want == "/tf" {
+            "/tf".to_string()
+        } else {
+            format!("/tf (no {want} in the bag)")
+        };
+        return Ok(ReadTrajectory {
+            source: EstimateSource::MapToOdom { map_to_odom, odom },
+            from,
+        });
     }
     if bag.type_of(want).is_none() {
         let names: Vec<&str> = bag.topics.iter().map(|(t, _)| t.as_str()).collect();
-        return Err(TrajectoryError::at(path, Location::File, format!("no topic {want} (topics: {})", names.join(", "))));
+        return Err(TrajectoryError::at(
+            path,
+            Location::File,
+            format!("no topic {want} (topics: {})", names.join(", ")),
+        ));
     }
     let poses = pose_stream(&bag, want, path)?;
     if poses.is_empty() {
-        return Err(TrajectoryError::at(path, Location::File, format!("topic {want} has no messages")));
+        return Err(TrajectoryError::at(
+            path,
+            Location::File,
+            format!("topic {want} has no messages"),
+        ));
     }
-    Ok(ReadTrajectory { source: EstimateSource::Poses(poses), from: want.to_string() })
+    Ok(ReadTrajectory {
+        source: EstimateSource::Poses(poses),
+        from: want.to_string(),
+    })
 }

@@ -16,12 +16,22 @@ pub fn read_db3(file: &Path, wanted: &[&str]) -> Result<RawBag, TrajectoryError>
     }
     let db = Connection::open_with_flags(file, OpenFlags::SQLITE_OPEN_READ_ONLY)
         .map_err(|e| whole(format!("cannot open as sqlite3: {e}")))?;
-    let sql = |e: rusqlite::Error| whole(format!("not a rosbag2 sqlite3 bag (tables `topics`, `messages`): {e}"));
+    let sql = |e: rusqlite::Error| {
+        whole(format!(
+            "not a rosbag2 sqlite3 bag (tables `topics`, `messages`): {e}"
+        ))
+    };
     let mut stmt = db
         .prepare("SELECT id, name, type FROM topics ORDER BY id")
         .map_err(sql)?;
     let rows = stmt
-        .query_map([], |r| Ok((r.get::<_, i64>(0)?, r.get::<_, String>(1)?, r.get::<_, String>(2)?)))
+        .query_map([], |r| {
+            Ok((
+                r.get::<_, i64>(0)?,
+                r.get::<_, String>(1)?,
+                r.get::<_, String>(2)?,
+            ))
+        })
         .map_err(sql)?;
     let mut ids = Vec::new();
     let mut topics = Vec::new();
@@ -40,7 +50,13 @@ pub fn read_db3(file: &Path, wanted: &[&str]) -> Result<RawBag, TrajectoryError>
         )
         .map_err(sql)?;
     let rows = stmt
-        .query_map([], |r| Ok((r.get::<_, i64>(0)?, r.get::<_, String>(1)?, r.get::<_, Vec<u8>>(2)?)))
+        .query_map([], |r| {
+            Ok((
+                r.get::<_, i64>(0)?,
+                r.get::<_, String>(1)?,
+                r.get::<_, Vec<u8>>(2)?,
+            ))
+        })
         .map_err(sql)?;
     for r in rows {
         let (id, topic, data) = r.map_err(sql)?;

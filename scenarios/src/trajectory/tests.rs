@@ -42,9 +42,11 @@ fn bag(dir: &Path, bad: bool) -> PathBuf {
     for i in 0..3 {
         let t = 0.1 * (i + 1) as f64;
         if bad && i == 2 {
-            b.write(p, Time::from_secs(t).nanos(), &Time::from_secs(t)).unwrap();
+            b.write(p, Time::from_secs(t).nanos(), &Time::from_secs(t))
+                .unwrap();
         } else {
-            b.write(p, Time::from_secs(t).nanos(), &amcl_pose(t, i as f64)).unwrap();
+            b.write(p, Time::from_secs(t).nanos(), &amcl_pose(t, i as f64))
+                .unwrap();
         }
     }
     b.finish().unwrap();
@@ -56,12 +58,18 @@ fn mcap_poses_read_back_at_their_stamps() {
     let d = tmp("ok");
     let r = read_trajectory(&bag(&d, false), None).unwrap();
     assert_eq!(r.from, "/amcl_pose");
-    let EstimateSource::Poses(ps) = r.source else { panic!("poses") };
+    let EstimateSource::Poses(ps) = r.source else {
+        panic!("poses")
+    };
     assert_eq!(ps.len(), 3);
     assert_eq!((ps[2].t, ps[2].pose.x, ps[2].pose.y), (0.3, 2.0, 2.0));
     assert!((ps[2].pose.theta - 0.5).abs() < 1e-15);
     let e = read_trajectory(&bag(&d, false), Some("/pose")).unwrap_err();
-    assert!(e.to_string().contains("no topic /pose (topics: /amcl_pose)"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("no topic /pose (topics: /amcl_pose)"),
+        "{e}"
+    );
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -75,7 +83,11 @@ fn malformed_mcap_names_the_offset() {
     b[1] = b'X';
     let e = parse_mcap(&b, f, &["/amcl_pose"]).unwrap_err();
     assert_eq!(e.location, Location::Offset(0));
-    assert!(e.to_string().starts_with("x.mcap: at byte offset 0: not an MCAP file"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("x.mcap: at byte offset 0: not an MCAP file"),
+        "{e}"
+    );
     // The first record (the header, at offset 8) claims more bytes than the file has.
     let mut b = bytes.clone();
     b[9..17].copy_from_slice(&(1u64 << 40).to_le_bytes());
@@ -84,11 +96,18 @@ fn malformed_mcap_names_the_offset() {
     assert!(e.what.contains("claims 1099511627776 bytes"), "{e}");
     // Cut short: the walk stops at the record it cannot finish.
     let e = parse_mcap(&bytes[..bytes.len() - 20], f, &["/amcl_pose"]).unwrap_err();
-    assert!(matches!(e.location, Location::Offset(o) if o > 8 && o < bytes.len() as u64), "{e}");
+    assert!(
+        matches!(e.location, Location::Offset(o) if o > 8 && o < bytes.len() as u64),
+        "{e}"
+    );
     // A payload that is not a PoseWithCovarianceStamped: named at its chunk's offset.
     let e = read_trajectory(&bag(&d, true), None).unwrap_err();
     assert!(matches!(e.location, Location::Offset(_)), "{e}");
-    assert!(e.what.starts_with("/amcl_pose (geometry_msgs/msg/PoseWithCovarianceStamped): CDR:"), "{e}");
+    assert!(
+        e.what
+            .starts_with("/amcl_pose (geometry_msgs/msg/PoseWithCovarianceStamped): CDR:"),
+        "{e}"
+    );
     std::fs::remove_dir_all(&d).unwrap();
 }
 
@@ -106,7 +125,8 @@ fn sqlite_bag_reads_and_names_the_bad_row() {
     )
     .unwrap();
     let good = to_cdr(&amcl_pose(0.5, 4.0)).unwrap();
-    db.execute("INSERT INTO messages VALUES (1, 1, 500000000, ?1)", [&good]).unwrap();
+    db.execute("INSERT INTO messages VALUES (1, 1, 500000000, ?1)", [&good])
+        .unwrap();
     drop(db);
     std::fs::write(
         d.join("metadata.yaml"),
@@ -114,12 +134,19 @@ fn sqlite_bag_reads_and_names_the_bad_row() {
     )
     .unwrap();
     let r = read_trajectory(&d, None).unwrap();
-    assert_eq!(r.source, EstimateSource::Poses(vec![crate::trajectory::StampedPose {
-        t: 0.5,
-        pose: localizers::Pose2::new(4.0, 2.0, Pose::planar(0.0, 0.0, 0.5).orientation.yaw()),
-    }]));
+    assert_eq!(
+        r.source,
+        EstimateSource::Poses(vec![crate::trajectory::StampedPose {
+            t: 0.5,
+            pose: localizers::Pose2::new(4.0, 2.0, Pose::planar(0.0, 0.0, 0.5).orientation.yaw()),
+        }])
+    );
     let db = rusqlite::Connection::open(&path).unwrap();
-    db.execute("INSERT INTO messages VALUES (2, 1, 600000000, ?1)", [&good[..10]]).unwrap();
+    db.execute(
+        "INSERT INTO messages VALUES (2, 1, 600000000, ?1)",
+        [&good[..10]],
+    )
+    .unwrap();
     drop(db);
     let e = read_trajectory(&d, None).unwrap_err();
     assert_eq!(e.location, Location::Row(2), "{e}");
@@ -130,6 +157,11 @@ fn sqlite_bag_reads_and_names_the_bad_row() {
     )
     .unwrap();
     let e = read_trajectory(&d, None).unwrap_err();
-    assert!(e.to_string().contains("metadata.yaml: field `rosbag2_bagfile_information.storage_identifier`: `rosbag_v1`"), "{e}");
+    assert!(
+        e.to_string().contains(
+            "metadata.yaml: field `rosbag2_bagfile_information.storage_identifier`: `rosbag_v1`"
+        ),
+        "{e}"
+    );
     std::fs::remove_dir_all(&d).unwrap();
 }

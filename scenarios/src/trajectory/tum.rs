@@ -36,12 +36,25 @@ pub fn parse_tum(text: &str, file: &Path) -> Result<Vec<StampedPose>, Trajectory
                 .parse::<f64>()
                 .ok()
                 .filter(|x| x.is_finite())
-                .ok_or_else(|| at(format!("field {} (`{}`): expected a finite number, found `{f}`", k + 1, NAMES[k])))?;
+                .ok_or_else(|| {
+                    at(format!(
+                        "field {} (`{}`): expected a finite number, found `{f}`",
+                        k + 1,
+                        NAMES[k]
+                    ))
+                })?;
         }
-        let q = Quaternion { x: v[4], y: v[5], z: v[6], w: v[7] };
+        let q = Quaternion {
+            x: v[4],
+            y: v[5],
+            z: v[6],
+            w: v[7],
+        };
         let norm = (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w).sqrt();
         if (norm - 1.0).abs() > UNIT_TOLERANCE {
-            return Err(at(format!("quaternion (qx qy qz qw) has norm {norm:.6}, expected 1")));
+            return Err(at(format!(
+                "quaternion (qx qy qz qw) has norm {norm:.6}, expected 1"
+            )));
         }
         if let Some(prev) = out.last()
             && v[0] <= prev.t
@@ -57,7 +70,11 @@ pub fn parse_tum(text: &str, file: &Path) -> Result<Vec<StampedPose>, Trajectory
         });
     }
     if out.is_empty() {
-        return Err(TrajectoryError::at(file, Location::File, "no poses (expected TUM lines `timestamp tx ty tz qx qy qz qw`)"));
+        return Err(TrajectoryError::at(
+            file,
+            Location::File,
+            "no poses (expected TUM lines `timestamp tx ty tz qx qy qz qw`)",
+        ));
     }
     Ok(out)
 }
@@ -79,8 +96,10 @@ mod tests {
 
     #[test]
     fn reads_poses_and_yaw() {
-        let t = p("# t x y z qx qy qz qw\n\n0.1 1 2 0 0 0 0.707106781 0.707106781\n0.2 1.5 2 0 0 0 0 1\n")
-            .unwrap();
+        let t = p(
+            "# t x y z qx qy qz qw\n\n0.1 1 2 0 0 0 0.707106781 0.707106781\n0.2 1.5 2 0 0 0 0 1\n",
+        )
+        .unwrap();
         assert_eq!(t.len(), 2);
         assert_eq!((t[0].t, t[0].pose.x, t[0].pose.y), (0.1, 1.0, 2.0));
         assert!((t[0].pose.theta - std::f64::consts::FRAC_PI_2).abs() < 1e-8);
@@ -90,9 +109,15 @@ mod tests {
     #[test]
     fn malformed_lines_are_named() {
         let e = p("0.1 1 2 0 0 0 0 1\n0.2 1 2 0 0 0 1\n").unwrap_err();
-        assert_eq!(e.to_string(), "est.tum:2: expected 8 fields `timestamp tx ty tz qx qy qz qw`, found 7");
+        assert_eq!(
+            e.to_string(),
+            "est.tum:2: expected 8 fields `timestamp tx ty tz qx qy qz qw`, found 7"
+        );
         let e = p("0.1 1 x 0 0 0 0 1\n").unwrap_err();
-        assert_eq!(e.to_string(), "est.tum:1: field 3 (`ty`): expected a finite number, found `x`");
+        assert_eq!(
+            e.to_string(),
+            "est.tum:1: field 3 (`ty`): expected a finite number, found `x`"
+        );
         let e = p("0.1 1 2 0 0 0 0 2\n").unwrap_err();
         assert!(e.to_string().starts_with("est.tum:1: quaternion"), "{e}");
         let e = p("#c\n0.2 1 2 0 0 0 0 1\n0.2 1 2 0 0 0 0 1\n").unwrap_err();

@@ -32,7 +32,7 @@ impl Time {
 
     /// Seconds as f64.
     pub fn secs(&self) -> f64 {
-        f64::from(self.sec) + f64::from(self.nanosec) * 1e-9
+        f64::from(self.sec) + f64::from(self.nanosec) / 1e9
     }
 }
 
@@ -73,7 +73,12 @@ impl Quaternion {
     /// A rotation about z by `yaw` radians.
     pub fn from_yaw(yaw: f64) -> Quaternion {
         let (s, c) = (yaw / 2.0).sin_cos();
-        Quaternion { x: 0.0, y: 0.0, z: s, w: c }
+        Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: s,
+            w: c,
+        }
     }
 
     /// The yaw of this rotation (for one about z, or the heading of its x axis in general).
@@ -139,7 +144,10 @@ impl<'de> Deserialize<'de> for Covariance6 {
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
                 f.write_str("36 float64")
             }
-            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut a: A) -> Result<Covariance6, A::Error> {
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut a: A,
+            ) -> Result<Covariance6, A::Error> {
                 let mut m = [0.0; 36];
                 for (i, v) in m.iter_mut().enumerate() {
                     *v = a

@@ -3,7 +3,8 @@
 //! `MSG: pkg/Name` line. Field names, types and order are those of ROS 2 Humble, so that
 //! `ros2 bag play`, Foxglove, `mcap-ros2-support` and `rosbags` decode the CDR payloads.
 
-const SEP: &str = "================================================================================\n";
+const SEP: &str =
+    "================================================================================\n";
 
 const TIME: &str = "int32 sec\nuint32 nanosec\n";
 const DURATION: &str = "int32 sec\nuint32 nanosec\n";
@@ -16,7 +17,8 @@ const POSE_WITH_COVARIANCE: &str = "Pose pose\nfloat64[36] covariance\n";
 const TWIST: &str = "Vector3 linear\nVector3 angular\n";
 const TWIST_WITH_COVARIANCE: &str = "Twist twist\nfloat64[36] covariance\n";
 const TRANSFORM: &str = "Vector3 translation\nQuaternion rotation\n";
-const TRANSFORM_STAMPED: &str = "std_msgs/Header header\nstring child_frame_id\nTransform transform\n";
+const TRANSFORM_STAMPED: &str =
+    "std_msgs/Header header\nstring child_frame_id\nTransform transform\n";
 const COLOR_RGBA: &str = "float32 r\nfloat32 g\nfloat32 b\nfloat32 a\n";
 const COMPRESSED_IMAGE: &str = "std_msgs/Header header\nstring format\nuint8[] data\n";
 const UV_COORDINATE: &str = "float32 u\nfloat32 v\n";
