@@ -58,6 +58,8 @@ fn log() -> SensorLog {
     let mut log = simulate(&p, 3, 0).expect("simulates");
     // Upside down, to exercise the roll = pi mount transform.
     log.mount.inverted = true;
+    // The Apartment's walls return every beam: one no-return reading to check +inf survives.
+    log.ticks[0].scan.ranges[0] = f32::INFINITY;
     log
 }
 

@@ -46,7 +46,7 @@ def check(reader, msgs, checks, failures):
             continue
         want = c["value"]
         if want == "inf":
-            ok = isinstance(got, float) and math.isinf(got) and got > 0
+            ok = math.isinf(float(got)) and float(got) > 0  # numpy float32 from rosbags
         elif isinstance(want, str):
             ok = got == want
         else:
