@@ -2,13 +2,16 @@
 //! once and feeds the identical sensor log to every localizer, the scoring, and the reports.
 
 pub mod external;
+pub mod imported;
 pub mod log;
 pub mod report;
+pub mod rosbag;
 pub mod runner;
 pub mod scoring;
 pub mod seed;
 pub mod spec;
 pub mod suite;
+pub mod trajectory;
 
 pub use seed::{derive_seed, splitmix64, stable_hash};
 pub use suite::{LocalizerContext, Suite, SuiteError};

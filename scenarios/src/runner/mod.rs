@@ -16,6 +16,7 @@ pub mod rejoin;
 pub mod result;
 pub mod seeding;
 pub mod simulate;
+pub mod trial_files;
 
 pub use dispatch::replay_entry;
 pub use evaluate::{Replay, region_masses, replay, replay_into, replay_with};
@@ -27,3 +28,4 @@ pub use partition_env::{PartitionEnvError, PartitionSource, SCHEDULER_VARIABLES,
 pub use prepare::{Prepared, SimError, prepare};
 pub use result::{RunKey, RunResult};
 pub use simulate::simulate;
+pub use trial_files::{BAG_DIR, trial_dir, write_trial_files};
