@@ -1,4 +1,4 @@
-//! Issue 4's end-to-end properties in the simulated Apartment (not a synthetic map): MCL tracks
+//! End-to-end properties in the simulated Apartment (not a synthetic map): MCL tracks
 //! a known start, plain MCL rarely recovers from a kidnap, and Augmented MCL usually does with
 //! either injector (uniform, Table 8.3 as written, and sensor-driven). Seeded (master seed 1),
 //! so the counts are exact for this code; the bounds leave a margin around the counts measured
@@ -64,7 +64,7 @@ localizers:
   - {name: amcl_from_sensor, spec: {type: amcl, max_particles: 2000, min_particles: 300, injector: from_sensor}}
 "#;
 
-/// Issue 4's "plain MCL rarely recovers from a kidnap while Augmented MCL usually does", with
+/// The chapter's "plain MCL rarely recovers from a kidnap while Augmented MCL usually does", with
 /// uniform injection (Table 8.3 as written) and with the sensor-driven injector. Counts
 /// measured when written (50 seeds, master seed 1, with the runner from a704454 on, where the
 /// robot rejoins its route after the teleport) are printed by the test and stated at the

@@ -47,7 +47,7 @@ pub enum InjectorKind {
     /// Uniform over free space (Table 8.3 as written).
     #[default]
     Uniform,
-    /// Measurement-driven proposals (the `proposal` module, issue 7).
+    /// Measurement-driven proposals (the `proposal` module).
     FromSensor,
 }
 

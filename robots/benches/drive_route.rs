@@ -1,5 +1,5 @@
 //! Simulated seconds per wall second: Rusty driving a random tour through the Apartment with
-//! 10 people walking and a 360-beam scan at 10 Hz (issue 3's target: >= 1000x real time on
+//! 10 people walking and a 360-beam scan at 10 Hz (the target: >= 1000x real time on
 //! one core). One iteration simulates the first SIM_SECONDS from a fresh scene (setup
 //! excluded, but the crowd's planning tables, built on first use, included); the steady-state
 //! speed-up over a minute is printed after the run.

@@ -1,4 +1,4 @@
-# The Apartment (locbench issue 2). Metres, REP-103: x right, y up, yaw counter-clockwise,
+# The Apartment. Metres, REP-103: x right, y up, yaw counter-clockwise,
 # origin at the outer lower-left corner. Walls are 0.10 m thick and centred on their segment;
 # a wall's solid is NOT extended past its end points, so a doorway is exactly the gap between
 # two wall pieces. The outer horizontals run from -0.05 to 12.05 so the corners are solid.

@@ -1,4 +1,4 @@
-//! The map format: the embedded Apartment is exactly issue 2's geometry, and bad files are
+//! The map format: the embedded Apartment is exactly the specified geometry, and bad files are
 //! refused with errors naming the file, the item and what was expected.
 
 use std::path::PathBuf;

@@ -38,7 +38,7 @@ pub struct TourSceneSpec {
 }
 
 impl Default for TourSceneSpec {
-    /// The benchmark's scene (issue 3): 10 people, a 6-goal tour from (3.5, 3.0), seed 11.
+    /// The benchmark's scene: 10 people, a 6-goal tour from (3.5, 3.0), seed 11.
     fn default() -> Self {
         TourSceneSpec {
             seed: 11,

@@ -5,7 +5,7 @@ use std::path::Path;
 use super::spec::MapSpec;
 use crate::error::WorldError;
 
-/// The Apartment's map file, compiled into the crate (issue 2's exact geometry).
+/// The Apartment's map file, compiled into the crate (its exact geometry).
 const APARTMENT_YAML: &str = include_str!("../../maps/apartment.yaml");
 
 impl MapSpec {
@@ -27,7 +27,7 @@ impl MapSpec {
         MapSpec::from_yaml_str(&text, &path.display().to_string())
     }
 
-    /// The Apartment (issue 2): three bedrooms A | B | C over a corridor, a living room and a
+    /// The Apartment: three bedrooms A | B | C over a corridor, a living room and a
     /// kitchen with wet tiles; rooms A and C are mirror images about x = 6.
     pub fn apartment() -> MapSpec {
         // The embedded file is checked by the test suite; failing here is a build defect.
