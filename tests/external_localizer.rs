@@ -83,6 +83,18 @@ fn rmse(runs: &[&RunResult]) -> f64 {
     v[v.len() / 2]
 }
 
+/// Both trials ran as an external localizer without failure, localized at >= 95% of scans,
+/// with a median position RMSE under 0.15 m.
+fn assert_tracks(runs: &[&RunResult]) {
+    assert_eq!(runs.len(), 2);
+    for r in runs {
+        assert_eq!(r.failure, None, "{:?}", r.stderr_tail);
+        assert_eq!(r.localizer_kind, "external");
+        assert!(r.tracking.success, "{}: {:?}", r.key.path(), r.tracking);
+    }
+    assert!(rmse(runs) < 0.15, "median RMSE {}", rmse(runs));
+}
+
 /// The pure-Python MCL, added with `--localizer-cmd`, tracks both trials: no failure, the
 /// truth within 0.3 m / 10 deg at >= 95% of scans (the suite's tracking success), and a
 /// measured CPU cost per correcting update.
@@ -109,15 +121,11 @@ fn python_example_tracks_through_the_protocol() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s = read_summary(&out);
     let py_runs = runs_of(&s, "python_mcl");
-    assert_eq!(py_runs.len(), 2);
+    assert_tracks(&py_runs);
     for r in &py_runs {
-        assert_eq!(r.failure, None, "{:?}", r.stderr_tail);
-        assert_eq!(r.localizer_kind, "external");
-        assert!(r.tracking.success, "{}: {:?}", r.key.path(), r.tracking);
         let ms = r.cost.ms_per_update_median.expect("a measured update cost");
         assert!(ms > 0.0, "{ms}");
     }
-    assert!(rmse(&py_runs) < 0.15, "median RMSE {}", rmse(&py_runs));
     assert!(
         out.join("runs/ext_py/0/python_mcl/timeseries.csv")
             .is_file()
@@ -157,13 +165,7 @@ fn rust_example_tracks_through_the_protocol() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let s = read_summary(&out);
-    let runs = runs_of(&s, "rust_mcl");
-    assert_eq!(runs.len(), 2);
-    for r in &runs {
-        assert_eq!(r.failure, None, "{:?}", r.stderr_tail);
-        assert!(r.tracking.success, "{}: {:?}", r.key.path(), r.tracking);
-    }
-    assert!(rmse(&runs) < 0.15, "median RMSE {}", rmse(&runs));
+    assert_tracks(&runs_of(&s, "rust_mcl"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
