@@ -41,6 +41,17 @@ pub(crate) enum Command {
         #[arg(long)]
         cost_tolerance: Option<f64>,
     },
+    /// Write the report page `index.html` (and `plots/`) of a results directory.
+    Report {
+        /// The results directory (as `suite --out` writes it).
+        results: PathBuf,
+        /// Where to write `index.html` and `plots/` (default: the results directory).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Also write every chart as PNG beside its SVG.
+        #[arg(long)]
+        png: bool,
+    },
     /// Merge the results of partitioned runs into one, after checking that every part 1..N
     /// of one job is there.
     Merge {
@@ -179,6 +190,19 @@ pub(crate) struct RunArgs {
     /// Reuse finished runs found in the results directory.
     #[arg(long)]
     pub resume: bool,
+    /// Which trials get a replay page `runs/<scenario>/<trial>/replay.html`: `failed` (a
+    /// trial where any localizer's run did not succeed), `all` or `none`.
+    #[arg(long, default_value = "failed", value_name = "none|failed|all")]
+    pub replay: scenarios::visual::ReplayMode,
+    /// Particles per localizer per frame kept on replay pages.
+    #[arg(long, default_value_t = scenarios::visual::DEFAULT_REPLAY_PARTICLES)]
+    pub replay_particles: usize,
+    /// Do not write the report page `index.html` at the end.
+    #[arg(long)]
+    pub no_report: bool,
+    /// Also write the report's charts as PNG beside their SVG files.
+    #[arg(long)]
+    pub png: bool,
     /// Worker threads (default: all cores).
     #[arg(long, short = 'j')]
     pub jobs: Option<usize>,

@@ -71,6 +71,27 @@ fn real_main() -> Result<()> {
             }
             Ok(())
         }
+        Command::Report { results, out, png } => {
+            let out = out.unwrap_or_else(|| results.clone());
+            let r = scenarios::visual::report::write_report(
+                &results,
+                &out,
+                &scenarios::visual::report::ReportOptions {
+                    png,
+                    ..Default::default()
+                },
+            )?;
+            if !r.missing.is_empty() {
+                eprintln!(
+                    "{}: {} expected files are missing (listed on the page), e.g. {}",
+                    results.display(),
+                    r.missing.len(),
+                    r.missing[0]
+                );
+            }
+            println!("report: {}", r.index.display());
+            Ok(())
+        }
         Command::Merge {
             out,
             parts,

@@ -5,7 +5,11 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use scenarios::external::ExternalSpec;
 use scenarios::report::{Summary, scorecard};
-use scenarios::runner::{ProgressReporter, Reporter, RunOptions, Silent, prepare, run};
+use scenarios::runner::{
+    ProgressReporter, Reporter, Reporters, RunOptions, Silent, prepare, run,
+};
+use scenarios::visual::report::{ReportOptions, write_report};
+use scenarios::visual::{ReplayMode, ReplayWriter};
 use scenarios::spec::{LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set};
 use scenarios::suite::add_localizers;
 
@@ -82,6 +86,8 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         git_revision: None,
         write_logs: a.write_logs,
         write_mcap: a.mcap,
+        record_particles: (!a.no_write && a.replay != ReplayMode::None)
+            .then_some(a.replay_particles),
     };
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(j) = a.jobs {
@@ -89,19 +95,35 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
     }
     let pool = pool.build().context("starting worker threads")?;
     let progress;
-    let reporter: &dyn Reporter = if a.quiet {
+    let bar: &dyn Reporter = if a.quiet {
         &Silent
     } else {
         progress = ProgressReporter::new();
         &progress
     };
+    let replays = ReplayWriter::new(&a.out, a.replay, a.replay_particles);
+    let reporter = Reporters(vec![bar, &replays]);
     let started = std::time::Instant::now();
-    let summary = pool.install(|| run(&prepared, &opts, reporter))?;
+    let summary = pool.install(|| run(&prepared, &opts, &reporter))?;
+    let (pages, errors) = replays.finish();
+    if let Some(e) = errors.first() {
+        anyhow::bail!("writing replay pages failed ({} of them): {e}", errors.len());
+    }
     if summary.interrupted {
         return Err(stop
             .interrupted(summary.runs.len(), opts.out_dir.clone())
             .into());
     }
+    let report = match (&opts.out_dir, a.no_report) {
+        (Some(out), false) => {
+            let o = ReportOptions {
+                png: a.png,
+                ..ReportOptions::default()
+            };
+            Some(write_report(out, out, &o)?)
+        }
+        _ => None,
+    };
     if !a.quiet {
         print!("{}", scorecard(&summary));
         println!(
@@ -116,6 +138,17 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
                 format!("; results in {}", a.out.display())
             }
         );
+        if !pages.is_empty() {
+            println!(
+                "{} replay pages (runs/<scenario>/<trial>/replay.html), e.g. {}",
+                pages.len(),
+                pages[0].display()
+            );
+        }
+    }
+    if let Some(r) = report {
+        // Printed even with --quiet: it is the one thing to open.
+        println!("report: {}", r.index.display());
     }
     Ok(())
 }

@@ -73,7 +73,7 @@ fn bench_runner(c: &mut Criterion) {
     });
     for e in sc.localizers() {
         group.bench_function(format!("replay_{}", e.name), |b| {
-            b.iter(|| black_box(replay(&log, builtin_spec(e), 7, &[]).steps.len()))
+            b.iter(|| black_box(replay(&log, builtin_spec(e), 7, &[], None).steps.len()))
         });
     }
     let many = [prepare(&scenario(TRIALS)).unwrap()];
@@ -96,7 +96,7 @@ fn bench_runner(c: &mut Criterion) {
     );
     for e in sc.localizers() {
         let t0 = Instant::now();
-        let r = replay(&log, builtin_spec(e), 7, &[]);
+        let r = replay(&log, builtin_spec(e), 7, &[], None);
         let wall = t0.elapsed().as_secs_f64();
         eprintln!(
             "replay {:<17} {:>7.0} simulated s per wall s ({:.1} ms per run of {SIM_SECONDS} s{})",

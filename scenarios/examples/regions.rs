@@ -15,7 +15,7 @@ fn main() {
         trial: 0,
         localizer: e.name.clone(),
     };
-    let r = scenarios::runner::replay_entry(&log, e, &key, 7, &sc.spec.regions);
+    let r = scenarios::runner::replay_entry(&log, e, &key, 7, &sc.spec.regions, None);
     for s in r.steps.iter().step_by(10) {
         println!(
             "t={:5.1} true=({:.2},{:.2}) est={:?} mass={:.2} regions={:?} n={}",

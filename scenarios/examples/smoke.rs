@@ -21,7 +21,7 @@ fn main() {
             trial: 0,
             localizer: e.name.clone(),
         };
-        let r = scenarios::runner::replay_entry(&log, e, &key, 7, &sc.spec.regions);
+        let r = scenarios::runner::replay_entry(&log, e, &key, 7, &sc.spec.regions, None);
         let score = scenarios::scoring::score_tracking(&r.steps, &sc.spec.criterion);
         println!(
             "{:>20}: {:.2?} failure={:?} rmse={:?} lost={:.1}s",

@@ -7,11 +7,13 @@ pub mod log;
 pub mod report;
 pub mod rosbag;
 pub mod runner;
+pub mod scene;
 pub mod scoring;
 pub mod seed;
 pub mod spec;
 pub mod suite;
 pub mod trajectory;
+pub mod visual;
 
 pub use seed::{derive_seed, splitmix64, stable_hash};
 pub use suite::{LocalizerContext, Suite, SuiteError};

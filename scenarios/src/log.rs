@@ -96,6 +96,8 @@ pub struct SensorLog {
     pub ticks: Vec<Tick>,
     /// Physics steps simulated.
     pub physics_steps: u64,
+    /// The world as it looked at each tick (doors, people, footprint), for replay pages only.
+    pub scene: crate::scene::Scene,
 }
 
 impl SensorLog {

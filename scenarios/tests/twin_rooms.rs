@@ -66,7 +66,7 @@ fn translated_pairs_keep_both_rooms_for_a_flat_likelihood() {
         "type": "mcl", "max_particles": 2000, "laser_model_type": "likelihood_field"
     }))
     .unwrap();
-    let r = replay(&log, &spec, 7, &sc.spec.regions);
+    let r = replay(&log, &spec, 7, &sc.spec.regions, None);
     assert!(r.failure.is_none(), "{:?}", r.failure);
     let first = r.steps[0].region_mass.clone().unwrap();
     let g = score_global(&r.steps, &LocalizedCriterion::default());

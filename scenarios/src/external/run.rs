@@ -18,6 +18,7 @@ pub fn replay_external(
     key: &RunKey,
     seed: u64,
     regions: &[RegionSpec],
+    record: Option<usize>,
 ) -> Replay {
     let run = RunMsg {
         scenario: key.scenario.clone(),
@@ -35,7 +36,7 @@ pub fn replay_external(
         loc.finish();
         return r;
     }
-    let mut r = replay_into(log, &mut loc, regions);
+    let mut r = replay_into(log, &mut loc, regions, record);
     // The process's own figures replace the harness's wall-clock ones: CPU time per update
     // (the JSON exchange included, which is part of this localizer's cost) and peak RSS.
     for (step, ms) in r.steps.iter_mut().zip(loc.cpu_ms()) {

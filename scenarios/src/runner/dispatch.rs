@@ -11,17 +11,21 @@ use crate::log::SensorLog;
 use crate::spec::{LocalizerEntry, LocalizerSource, RegionSpec};
 use crate::suite::LocalizerContext;
 
-/// Replays `log` into the localizer `entry` describes, for the run `key`, seeded by `seed`.
+/// Replays `log` into the localizer `entry` describes, for the run `key`, seeded by `seed`;
+/// `record: Some(cap)` keeps its track with at most `cap` particles per tick.
 pub fn replay_entry(
     log: &SensorLog,
     entry: &LocalizerEntry,
     key: &RunKey,
     seed: u64,
     regions: &[RegionSpec],
+    record: Option<usize>,
 ) -> Replay {
     match entry.source() {
-        Some(LocalizerSource::Builtin(spec)) => replay(log, spec, seed, regions),
-        Some(LocalizerSource::External(spec)) => replay_external(log, spec, key, seed, regions),
+        Some(LocalizerSource::Builtin(spec)) => replay(log, spec, seed, regions, record),
+        Some(LocalizerSource::External(spec)) => {
+            replay_external(log, spec, key, seed, regions, record)
+        }
         Some(LocalizerSource::Custom(custom)) => {
             let ctx = LocalizerContext {
                 map: log.map.clone(),
@@ -30,7 +34,7 @@ pub fn replay_entry(
                 run: key.clone(),
             };
             match catch_unwind(AssertUnwindSafe(|| custom.build(&ctx))) {
-                Ok(Ok(l)) => replay_with(log, l, regions),
+                Ok(Ok(l)) => replay_with(log, l, regions, record),
                 Ok(Err(e)) => failed_from_start(log, format!("could not build: {e}")),
                 Err(_) => failed_from_start(log, "panicked while building".into()),
             }

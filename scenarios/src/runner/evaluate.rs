@@ -8,6 +8,7 @@ use std::time::Instant;
 use localizers::{Diagnostics, Localizer, LocalizerSpec};
 
 use crate::log::{SensorLog, StartBelief};
+use crate::rosbag::track::{TrackEstimate, TrackStep, thin};
 use crate::scoring::StepRecord;
 use crate::spec::RegionSpec;
 
@@ -22,6 +23,9 @@ pub struct Replay {
     pub memory_bytes: Option<u64>,
     /// The last stderr lines of an external localizer process that failed (else empty).
     pub stderr_tail: Vec<String>,
+    /// With recording on, one entry per tick: the estimate with its covariance and a thinned
+    /// particle cloud (for replay pages and bags); empty otherwise.
+    pub track: Vec<TrackStep>,
 }
 
 /// Mass of `particles` inside each region (normalized by the total weight).
@@ -54,13 +58,20 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Replays `log` into a localizer built from `spec` with `seed`. Regions, when given, are
-/// filled from the particles, which are then requested at every step.
-pub fn replay(log: &SensorLog, spec: &LocalizerSpec, seed: u64, regions: &[RegionSpec]) -> Replay {
+/// filled from the particles, which are then requested at every step. `record` turns on the
+/// track (see [`replay_into`]).
+pub fn replay(
+    log: &SensorLog,
+    spec: &LocalizerSpec,
+    seed: u64,
+    regions: &[RegionSpec],
+    record: Option<usize>,
+) -> Replay {
     let built = catch_unwind(AssertUnwindSafe(|| {
         localizers::build(spec, log.map.clone(), log.mount, seed)
     }));
     match built {
-        Ok(Ok(l)) => replay_with(log, l, regions),
+        Ok(Ok(l)) => replay_with(log, l, regions, record),
         Ok(Err(e)) => failed_from_start(log, format!("could not build: {e}")),
         Err(p) => failed_from_start(log, format!("panicked while building: {}", panic_text(&*p))),
     }
@@ -76,6 +87,7 @@ pub(crate) fn failed_from_start(log: &SensorLog, why: String) -> Replay {
         failure: Some(why),
         memory_bytes: None,
         stderr_tail: Vec::new(),
+        track: Vec::new(),
     }
 }
 
@@ -84,15 +96,27 @@ pub fn replay_with(
     log: &SensorLog,
     mut localizer: Box<dyn Localizer>,
     regions: &[RegionSpec],
+    record: Option<usize>,
 ) -> Replay {
-    replay_into(log, localizer.as_mut(), regions)
+    replay_into(log, localizer.as_mut(), regions, record)
 }
 
 /// Replays `log` into `l`: initializes it from the log's start belief, then feeds it every
 /// tick; from the first error, panic or non-finite estimate on it is no longer called and the
 /// remaining steps have no estimate.
-pub fn replay_into(log: &SensorLog, l: &mut dyn Localizer, regions: &[RegionSpec]) -> Replay {
+///
+/// `record: Some(cap)` also keeps the track: per tick the estimate with its covariance and at
+/// most `cap` particles (evenly strided). Particles are then requested at every update; a
+/// localizer's outputs do not depend on being asked for them, so the scores are the same as
+/// without recording.
+pub fn replay_into(
+    log: &SensorLog,
+    l: &mut dyn Localizer,
+    regions: &[RegionSpec],
+    record: Option<usize>,
+) -> Replay {
     let mut steps = Vec::with_capacity(log.ticks.len());
+    let mut track = Vec::with_capacity(if record.is_some() { log.ticks.len() } else { 0 });
     let mut failure = None;
     let mut memory_bytes = None;
     let r = catch_unwind(AssertUnwindSafe(|| match &log.start {
@@ -104,7 +128,7 @@ pub fn replay_into(log: &SensorLog, l: &mut dyn Localizer, regions: &[RegionSpec
         Ok(Err(e)) => failure = Some(format!("could not initialize: {e}")),
         Err(p) => failure = Some(format!("panicked while initializing: {}", panic_text(&*p))),
     }
-    let want_particles = !regions.is_empty();
+    let want_particles = !regions.is_empty() || record.is_some();
     for tick in &log.ticks {
         if failure.is_some() {
             steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
@@ -153,21 +177,38 @@ pub fn replay_into(log: &SensorLog, l: &mut dyn Localizer, regions: &[RegionSpec
             update_ms,
             corrected: d.corrected,
             particle_count: d.particle_count,
-            region_mass: if want_particles {
-                region_masses(&d, regions)
-            } else {
+            region_mass: if regions.is_empty() {
                 None
+            } else {
+                region_masses(&d, regions)
             },
         });
+        if let Some(cap) = record {
+            track.push(TrackStep {
+                estimate: est.map(|e| TrackEstimate {
+                    pose: e.pose,
+                    covariance: e.covariance,
+                }),
+                particles: d.particles.map(|ps| {
+                    let poses: Vec<_> = ps.iter().map(|p| p.pose).collect();
+                    thin(&poses, cap)
+                }),
+            });
+        }
         // The peak over the run, not the last value: an adaptive filter (KLD) is smallest
         // once converged, and a run's memory budget is its largest footprint.
         memory_bytes = memory_bytes.max(l.memory_bytes().map(|b| b as u64));
+    }
+    if record.is_some() {
+        // Ticks from a failure on have no estimate and no particles (they come last).
+        track.resize(steps.len(), TrackStep::default());
     }
     Replay {
         steps,
         failure,
         memory_bytes,
         stderr_tail: Vec::new(),
+        track,
     }
 }
 
@@ -252,7 +293,7 @@ mod tests {
 
     #[test]
     fn memory_is_the_peak_over_the_run() {
-        let r = replay_with(&log(6), Box::new(Breathing(0)), &[]);
+        let r = replay_with(&log(6), Box::new(Breathing(0)), &[], None);
         assert_eq!(r.memory_bytes, Some(5000));
     }
 
@@ -285,6 +326,7 @@ mod tests {
                 })
                 .collect(),
             physics_steps: 0,
+            scene: Default::default(),
         }
     }
 
@@ -302,7 +344,7 @@ mod tests {
                 mode,
                 last: Pose2::default(),
             });
-            let r = replay_with(&l, f, &[]);
+            let r = replay_with(&l, f, &[], None);
             assert_eq!(r.steps.len(), 10, "every tick still has a record");
             let why = r.failure.clone().unwrap_or_default();
             assert!(why.starts_with(text), "mode {mode}: {why}");

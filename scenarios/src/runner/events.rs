@@ -1,7 +1,38 @@
 //! What the runner tells its reporters. The runner only emits events; reporters (progress
 //! bar, quiet CI output, tests) only consume them, as in cargo-nextest.
 
+use std::sync::Arc;
+
 use super::result::RunResult;
+use crate::log::SensorLog;
+use crate::rosbag::TrackStep;
+use crate::scoring::StepRecord;
+use crate::spec::ScenarioSpec;
+
+/// One localizer's run of a trial, with everything it produced.
+#[derive(Debug, Clone)]
+pub struct TrialRun {
+    /// Its scores.
+    pub result: RunResult,
+    /// One record per tick (what the scores were computed from).
+    pub steps: Vec<StepRecord>,
+    /// Its track (estimate, covariance, thinned particles) per tick when recording was on,
+    /// else empty.
+    pub track: Vec<TrackStep>,
+}
+
+/// A simulated (scenario, trial) and all of its fresh localizer runs.
+#[derive(Debug)]
+pub struct TrialOutcome {
+    /// The scenario variant.
+    pub scenario: ScenarioSpec,
+    /// The recorded log (with its scene).
+    pub log: SensorLog,
+    /// The runs replayed this time, in the scenario's localizer order.
+    pub runs: Vec<TrialRun>,
+    /// Runs of this trial reused from an interrupted run (no steps or track kept).
+    pub reused: Vec<RunResult>,
+}
 
 /// One thing that happened during a run.
 #[derive(Debug, Clone)]
@@ -34,6 +65,12 @@ pub enum RunnerEvent {
         /// True when it was reused from the results directory (resume).
         reused: bool,
     },
+    /// Every localizer of a (scenario, trial) has run: the log and what each produced, sent
+    /// when the run records tracks ([`super::RunOptions::record_particles`]).
+    TrialFinished {
+        /// The trial.
+        trial: Arc<TrialOutcome>,
+    },
     /// Everything is done.
     Finished {
         /// Localizer runs in total.
@@ -47,6 +84,17 @@ pub enum RunnerEvent {
 pub trait Reporter: Sync {
     /// Handles one event.
     fn on_event(&self, event: &RunnerEvent);
+}
+
+/// Several reporters, each given every event in order.
+pub struct Reporters<'a>(pub Vec<&'a dyn Reporter>);
+
+impl Reporter for Reporters<'_> {
+    fn on_event(&self, event: &RunnerEvent) {
+        for r in &self.0 {
+            r.on_event(event);
+        }
+    }
 }
 
 /// A reporter that ignores everything (`--quiet`, tests).
@@ -109,6 +157,7 @@ impl Reporter for ProgressReporter {
                 }
                 self.bar.inc(1);
             }
+            RunnerEvent::TrialFinished { .. } => {}
             RunnerEvent::Finished { .. } => self.bar.finish_and_clear(),
         }
     }

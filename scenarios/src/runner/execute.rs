@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 
 use super::dispatch::replay_entry;
-use super::events::{Reporter, RunnerEvent};
+use super::events::{Reporter, RunnerEvent, TrialOutcome, TrialRun};
 use super::fingerprint::config_fingerprint;
 use super::partition::Partition;
 use super::partition_env::PartitionSource;
@@ -47,6 +47,22 @@ pub struct RunOptions {
     pub write_logs: bool,
     /// Also write each trial as a ROS 2 bag, `runs/<scenario>/<trial>/bag/` (with `out_dir`).
     pub write_mcap: bool,
+    /// Record every localizer's track (estimate, covariance, at most this many particles per
+    /// tick) and hand it to reporters in [`RunnerEvent::TrialFinished`] (replay pages).
+    /// A bag (`write_mcap`) records tracks whatever this says.
+    pub record_particles: Option<usize>,
+}
+
+impl RunOptions {
+    /// The particle cap of the tracks recorded this run, if any are.
+    fn recording(&self) -> Option<usize> {
+        let bag = (self.write_mcap && self.out_dir.is_some())
+            .then_some(crate::rosbag::MAX_PUBLISHED_PARTICLES);
+        match (bag, self.record_particles) {
+            (Some(a), Some(b)) => Some(a.max(b)),
+            (a, b) => a.or(b),
+        }
+    }
 }
 
 /// Why a run could not proceed (a localizer failing is never one of these: it is scored).
@@ -310,7 +326,8 @@ fn run_simulation(
         .filter(|e| !done.iter().any(|d| d.key.localizer == e.name))
         .collect();
     let seed = derive_seed(opts.master_seed, &p.scenario.seed_name, trial, "localizer");
-    let results: Vec<Result<RunResult, RunError>> = entries
+    let record = opts.recording();
+    let results: Vec<Result<TrialRun, RunError>> = entries
         .par_iter()
         .map(|e| {
             let key = RunKey {
@@ -319,15 +336,16 @@ fn run_simulation(
                 localizer: e.name.clone(),
             };
             let digest = config_digest(p, e, opts.master_seed);
-            let (steps, failure, mem, kidnap_t, stderr_tail) = match &sim {
+            let (steps, failure, mem, kidnap_t, stderr_tail, track) = match &sim {
                 Ok(log) => {
-                    let r = replay_entry(log, e, &key, seed, &s.regions);
+                    let r = replay_entry(log, e, &key, seed, &s.regions, record);
                     (
                         r.steps,
                         r.failure,
                         r.memory_bytes,
                         log.kidnap_t,
                         r.stderr_tail,
+                        r.track,
                     )
                 }
                 Err(err) => (
@@ -335,6 +353,7 @@ fn run_simulation(
                     Some(format!("simulation failed: {err}")),
                     None,
                     None,
+                    Vec::new(),
                     Vec::new(),
                 ),
             };
@@ -357,12 +376,35 @@ fn run_simulation(
                 result: Box::new(r.clone()),
                 reused: false,
             });
-            Ok(r)
+            Ok(TrialRun {
+                result: r,
+                steps,
+                track,
+            })
         })
         .collect();
-    let mut out = done.to_vec();
+    let mut runs = Vec::with_capacity(results.len());
     for r in results {
-        out.push(r?);
+        runs.push(r?);
+    }
+    let mut out = done.to_vec();
+    out.extend(runs.iter().map(|r| r.result.clone()));
+    if let Ok(log) = sim {
+        if opts.write_mcap
+            && let Some(out) = &opts.out_dir
+        {
+            super::trial_files::write_bag(out, &log, &runs)?;
+        }
+        if record.is_some() {
+            reporter.on_event(&RunnerEvent::TrialFinished {
+                trial: Arc::new(TrialOutcome {
+                    scenario: p.scenario.spec.clone(),
+                    log,
+                    runs,
+                    reused: done.to_vec(),
+                }),
+            });
+        }
     }
     Ok(out)
 }

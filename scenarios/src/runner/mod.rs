@@ -20,7 +20,9 @@ pub mod trial_files;
 
 pub use dispatch::replay_entry;
 pub use evaluate::{Replay, region_masses, replay, replay_into, replay_with};
-pub use events::{ProgressReporter, Reporter, RunnerEvent, Silent};
+pub use events::{
+    ProgressReporter, Reporter, Reporters, RunnerEvent, Silent, TrialOutcome, TrialRun,
+};
 pub use execute::{Meta, RunError, RunOptions, config_digest, run, run_dir};
 pub use fingerprint::config_fingerprint;
 pub use partition::Partition;
@@ -28,4 +30,4 @@ pub use partition_env::{PartitionEnvError, PartitionSource, SCHEDULER_VARIABLES,
 pub use prepare::{Prepared, SimError, prepare};
 pub use result::{RunKey, RunResult};
 pub use simulate::simulate;
-pub use trial_files::{BAG_DIR, trial_dir, write_trial_files};
+pub use trial_files::{BAG_DIR, trial_dir, write_bag, write_trial_files};

@@ -151,6 +151,7 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
     };
 
     let mut robot = Robot::spawn(&mut world, &p.model, start, &p.drive)?;
+    let mut scene = crate::scene::Scene::of(&world, &p.model.footprint);
     if s.crowd.people > 0 {
         world.add_crowd(&WorldCrowd {
             count: s.crowd.people as usize,
@@ -335,6 +336,7 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
                 true_pose: lpose(robot.true_pose(&world)?),
                 events: std::mem::take(&mut pending),
             });
+            scene.capture(&world);
         }
         driver.update(&world, &mut robot)?;
         // Backed off again and again: if the map with today's doors blocks the path ahead (a
@@ -365,5 +367,6 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
         kidnap_t,
         ticks,
         physics_steps: total,
+        scene,
     })
 }

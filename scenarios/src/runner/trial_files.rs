@@ -4,19 +4,18 @@
 //! directory `runs/<scenario>/<trial>/bag/` (the sensor log, the truth, the events and each
 //! localizer's estimates and particles).
 //!
-//! The bag's localizer topics come from replaying each localizer a second time with the seed
-//! of its scored run: replays are deterministic, so these are the scored estimates, plus the
-//! covariances and particle clouds the scorers do not keep.
+//! The bag is written once every localizer of the trial has run, from the tracks recorded
+//! during the scored replays (estimates with covariances, thinned particle clouds).
 
 use std::path::{Path, PathBuf};
 
+use super::events::TrialRun;
 use super::execute::{RunError, RunOptions};
 use super::prepare::{Prepared, SimError};
 use crate::imported::trial::{TRIAL_FILE, TrialRecord};
 use crate::log::SensorLog;
 use crate::report::files::write_atomic;
-use crate::rosbag::{record_track, write_rosbag2};
-use crate::seed::derive_seed;
+use crate::rosbag::{Track, write_rosbag2};
 
 /// The directory of a trial's files: `runs/<scenario>/<trial>`.
 pub fn trial_dir(out: &Path, scenario: &str, trial: u32) -> PathBuf {
@@ -26,7 +25,7 @@ pub fn trial_dir(out: &Path, scenario: &str, trial: u32) -> PathBuf {
 /// The bag directory name inside a trial's directory.
 pub const BAG_DIR: &str = "bag";
 
-/// Writes `trial.json` (and with `opts.write_mcap` the bag) for a simulated trial; nothing
+/// Writes `trial.json` for a simulated trial; nothing
 /// without a results directory or when the simulation failed.
 pub fn write_trial_files(
     p: &Prepared,
@@ -43,18 +42,23 @@ pub fn write_trial_files(
     let path = dir.join(TRIAL_FILE);
     let json = serde_json::to_vec(&record).unwrap_or_default();
     write_atomic(&path, &json).map_err(|source| RunError::Io { path, source })?;
-    if opts.write_mcap {
-        let seed = derive_seed(opts.master_seed, &p.scenario.seed_name, trial, "localizer");
-        let tracks: Vec<_> = p
-            .scenario
-            .localizers()
-            .iter()
-            // Built-in localizers are replayed for their covariances and particles; an
-            // external process or a custom factory is not started a second time, so its
-            // topics are left out of the bag.
-            .filter_map(|e| Some(record_track(&e.name, log, e.spec.as_ref()?, seed)))
-            .collect();
-        write_rosbag2(&dir.join(BAG_DIR), log, &tracks)?;
-    }
+    Ok(())
+}
+
+/// Writes the trial's ROS 2 bag, `runs/<scenario>/<trial>/bag/`, from the scored runs'
+/// tracks: every localizer's estimates and particles, whatever its source (built-in, external
+/// process or custom factory), are exactly what was scored. A run reused from an interrupted
+/// run has no track and is left out.
+pub fn write_bag(out: &Path, log: &SensorLog, runs: &[TrialRun]) -> Result<(), RunError> {
+    let tracks: Vec<Track> = runs
+        .iter()
+        .filter(|r| r.track.len() == log.ticks.len())
+        .map(|r| Track {
+            name: r.result.key.localizer.clone(),
+            steps: r.track.clone(),
+        })
+        .collect();
+    let dir = trial_dir(out, &log.scenario, log.trial);
+    write_rosbag2(&dir.join(BAG_DIR), log, &tracks)?;
     Ok(())
 }

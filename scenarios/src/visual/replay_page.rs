@@ -1,0 +1,131 @@
+//! A replay page: the template `replay.html` (canvas, controls, error plot, the
+//! `window.locbench` test hook) with one trial's data filled in. The page is one file that
+//! loads nothing: no network, no fonts beyond the browser's generic families.
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use super::replay_data::{ReplayData, replay_data};
+use crate::report::files::write_atomic;
+use crate::runner::{Reporter, RunnerEvent, TrialOutcome, trial_dir};
+
+/// The page template; the two placeholders below are each in it exactly once.
+const TEMPLATE: &str = include_str!("replay.html");
+const META_SLOT: &str = "/*LOCBENCH_META*/null";
+const BLOB_SLOT: &str = "LOCBENCH_BLOB";
+
+/// The file name of a trial's replay page inside its trial directory.
+pub const REPLAY_FILE: &str = "replay.html";
+
+/// Default particles per localizer per frame on a replay page.
+pub const DEFAULT_REPLAY_PARTICLES: usize = 200;
+
+/// The page for `data`.
+pub fn replay_html(data: &ReplayData) -> String {
+    // Inside a <script> element, `<` must never start a tag: `</script>` or `<!--` in an
+    // event text would end or break the element. JSON allows the escape anywhere.
+    let meta = serde_json::to_string(&data.meta)
+        .unwrap_or_else(|_| "null".into())
+        .replace('<', "\\u003c");
+    TEMPLATE
+        .replacen(META_SLOT, &meta, 1)
+        .replacen(BLOB_SLOT, &data.blob.encode(), 1)
+}
+
+/// Which trials get a replay page.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ReplayMode {
+    /// None.
+    None,
+    /// Trials where at least one localizer's run did not succeed (the default: the runs a
+    /// regression hunt opens first).
+    #[default]
+    Failed,
+    /// Every trial.
+    All,
+}
+
+impl std::str::FromStr for ReplayMode {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "none" => Ok(ReplayMode::None),
+            "failed" => Ok(ReplayMode::Failed),
+            "all" => Ok(ReplayMode::All),
+            other => Err(format!("expected none, failed or all, found {other:?}")),
+        }
+    }
+}
+
+/// A reporter that writes `runs/<scenario>/<trial>/replay.html` for the trials `mode` picks,
+/// as each trial finishes. Write errors are kept and returned by [`ReplayWriter::finish`].
+pub struct ReplayWriter {
+    out: PathBuf,
+    mode: ReplayMode,
+    particles: usize,
+    written: Mutex<Vec<PathBuf>>,
+    errors: Mutex<Vec<String>>,
+}
+
+impl ReplayWriter {
+    /// Writes into the results directory `out`.
+    pub fn new(out: &Path, mode: ReplayMode, particles: usize) -> ReplayWriter {
+        ReplayWriter {
+            out: out.to_path_buf(),
+            mode,
+            particles,
+            written: Mutex::new(Vec::new()),
+            errors: Mutex::new(Vec::new()),
+        }
+    }
+
+    /// Does `trial` get a page?
+    pub fn wants(&self, trial: &TrialOutcome) -> bool {
+        match self.mode {
+            ReplayMode::None => false,
+            ReplayMode::All => true,
+            ReplayMode::Failed => trial.runs.iter().any(|r| !r.result.success()),
+        }
+    }
+
+    /// Writes the page of one trial; returns its path.
+    pub fn write(&self, trial: &TrialOutcome) -> std::io::Result<PathBuf> {
+        let dir = trial_dir(&self.out, &trial.log.scenario, trial.log.trial);
+        let path = dir.join(REPLAY_FILE);
+        let page = replay_html(&replay_data(trial, self.particles));
+        write_atomic(&path, page.as_bytes())?;
+        Ok(path)
+    }
+
+    /// The pages written (sorted) and the errors met, in the order they happened.
+    pub fn finish(&self) -> (Vec<PathBuf>, Vec<String>) {
+        let mut w = self.written.lock().map(|w| w.clone()).unwrap_or_default();
+        w.sort();
+        let e = self.errors.lock().map(|e| e.clone()).unwrap_or_default();
+        (w, e)
+    }
+}
+
+impl Reporter for ReplayWriter {
+    fn on_event(&self, event: &RunnerEvent) {
+        let RunnerEvent::TrialFinished { trial } = event else {
+            return;
+        };
+        if !self.wants(trial) {
+            return;
+        }
+        match self.write(trial) {
+            Ok(p) => {
+                if let Ok(mut w) = self.written.lock() {
+                    w.push(p);
+                }
+            }
+            Err(e) => {
+                if let Ok(mut errs) = self.errors.lock() {
+                    let dir = trial_dir(&self.out, &trial.log.scenario, trial.log.trial);
+                    errs.push(format!("{}: {e}", dir.join(REPLAY_FILE).display()));
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,61 @@
+(function () {
+  "use strict";
+  var errors = [];
+  window.addEventListener("error", function (e) { errors.push(String(e.message)); });
+  function key(td) {
+    var v = td.getAttribute("data-sort");
+    var n = Number(v);
+    return v !== null && v !== "" && !isNaN(n) ? n : String(v);
+  }
+  function sortBy(table, col, th) {
+    var body = table.tBodies[0];
+    var rows = Array.prototype.slice.call(body.rows);
+    var asc = !th.classList.contains("asc");
+    Array.prototype.forEach.call(th.parentNode.children, function (h) { h.classList.remove("asc", "desc"); });
+    th.classList.add(asc ? "asc" : "desc");
+    rows.sort(function (a, b) {
+      var x = key(a.cells[col]), y = key(b.cells[col]);
+      var c = (typeof x === "number" && typeof y === "number") ? x - y : String(x).localeCompare(String(y));
+      return asc ? c : -c;
+    });
+    rows.forEach(function (r) { body.appendChild(r); });
+  }
+  var tables = document.querySelectorAll("table.sortable");
+  Array.prototype.forEach.call(tables, function (t) {
+    var heads = t.tHead ? t.tHead.rows[0].cells : [];
+    Array.prototype.forEach.call(heads, function (th, i) {
+      th.addEventListener("click", function () { sortBy(t, i, th); });
+    });
+  });
+  // A link to a runs table opens it.
+  function openTarget() {
+    var id = decodeURIComponent(location.hash.slice(1));
+    var el = id && document.getElementById(id);
+    if (el && el.tagName === "DETAILS") { el.open = true; }
+  }
+  window.addEventListener("hashchange", openTarget);
+  openTarget();
+  var data = JSON.parse(document.getElementById("locbench-data").textContent);
+  window.locbench = {
+    ready: true,
+    scenarios: data.scenarios,
+    localizers: data.localizers,
+    runs: data.runs,
+    missing: data.missing,
+    charts: document.querySelectorAll(".chart svg").length,
+    sortableTables: tables.length,
+    replays: document.querySelectorAll("a[href$='replay.html']").length,
+    errors: errors,
+    resources: performance.getEntriesByType("resource").length,
+    sort: function (tableId, col) {
+      var t = document.getElementById(tableId);
+      sortBy(t, col, t.tHead.rows[0].cells[col]);
+      return Array.prototype.map.call(t.tBodies[0].rows, function (r) { return r.cells[col].textContent; });
+    }
+  };
+  var state = document.getElementById("locbench-state");
+  var s = {};
+  ["ready", "scenarios", "localizers", "runs", "missing", "charts", "sortableTables", "replays", "errors", "resources"].forEach(function (k) { s[k] = window.locbench[k]; });
+  s.sortedBySuccess = window.locbench.sort("scorecard", 3).length;
+  state.textContent = JSON.stringify(s);
+})();
