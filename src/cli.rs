@@ -40,6 +40,9 @@ pub(crate) enum Command {
         /// Allowed relative increase of the update time (not compared unless given).
         #[arg(long)]
         cost_tolerance: Option<f64>,
+        /// Also write the comparison as an HTML page: both side by side, regressions marked.
+        #[arg(long, value_name = "FILE.html")]
+        html: Option<PathBuf>,
     },
     /// Write the report page `index.html` (and `plots/`) of a results directory.
     Report {

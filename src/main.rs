@@ -53,6 +53,7 @@ fn real_main() -> Result<()> {
             rmse_tolerance,
             time_tolerance,
             cost_tolerance,
+            html,
         } => {
             let b = read_summary(&baseline)?;
             let n = read_summary(&new)?;
@@ -66,6 +67,10 @@ fn real_main() -> Result<()> {
                 },
             );
             print!("{}", c.render());
+            if let Some(file) = &html {
+                scenarios::visual::report::write_compare_page(&b, &n, &c, file)?;
+                println!("comparison page: {}", file.display());
+            }
             if !c.regressions.is_empty() {
                 std::process::exit(1);
             }

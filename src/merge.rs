@@ -1,7 +1,8 @@
 //! `locbench merge`: checks that the given parts are every part 1..N of one job, then writes
 //! the merged results directory: the parts' per-run files, `config.json` (the first part's,
-//! its partition cleared), `meta.json` (saying how many parts it was merged from) and, last,
-//! `summary.json`. Nothing is written before every check passed, and nothing into a part.
+//! its partition cleared), `meta.json` (saying how many parts it was merged from), then
+//! `summary.json` and, from the merged directory, its report page `index.html`. Nothing is written
+//! before every check passed, and nothing into a part.
 
 use std::path::{Path, PathBuf};
 
@@ -52,5 +53,8 @@ pub(crate) fn merge_command(out: &Path, inputs: &[PathBuf], allow_mixed: bool) -
         summary.runs.len(),
         path.display()
     );
+    // The parts' replay pages came along with their runs; the report covers the whole job.
+    let r = scenarios::visual::report::write_report(out, out, &Default::default())?;
+    println!("report: {}", r.index.display());
     Ok(())
 }

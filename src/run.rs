@@ -5,13 +5,11 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use scenarios::external::ExternalSpec;
 use scenarios::report::{Summary, scorecard};
-use scenarios::runner::{
-    ProgressReporter, Reporter, Reporters, RunOptions, Silent, prepare, run,
-};
-use scenarios::visual::report::{ReportOptions, write_report};
-use scenarios::visual::{ReplayMode, ReplayWriter};
+use scenarios::runner::{ProgressReporter, Reporter, Reporters, RunOptions, Silent, prepare, run};
 use scenarios::spec::{LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set};
 use scenarios::suite::add_localizers;
+use scenarios::visual::report::{ReportOptions, write_report};
+use scenarios::visual::{ReplayMode, ReplayWriter};
 
 use crate::cli::RunArgs;
 
@@ -107,7 +105,10 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
     let summary = pool.install(|| run(&prepared, &opts, &reporter))?;
     let (pages, errors) = replays.finish();
     if let Some(e) = errors.first() {
-        anyhow::bail!("writing replay pages failed ({} of them): {e}", errors.len());
+        anyhow::bail!(
+            "writing replay pages failed ({} of them): {e}",
+            errors.len()
+        );
     }
     if summary.interrupted {
         return Err(stop

@@ -96,8 +96,8 @@ fn assert_tracks(runs: &[&RunResult]) {
 }
 
 /// The pure-Python MCL, added with `--localizer-cmd`, tracks both trials: no failure, the
-/// truth within 0.3 m / 10 deg at >= 95% of scans (the suite's tracking success), and a
-/// measured CPU cost per correcting update.
+/// truth within 0.3 m / 10 deg at >= 95% of scans (the suite's tracking success), a
+/// measured CPU cost per correcting update, and its estimates in the trial's ROS 2 bag.
 #[test]
 fn python_example_tracks_through_the_protocol() {
     let Some(py) = python() else { return };
@@ -114,6 +114,7 @@ fn python_example_tracks_through_the_protocol() {
         &cmd,
         "--localizer-name",
         "python_mcl",
+        "--mcap",
         "--out",
         out.to_str().unwrap(),
         "-q",
@@ -122,6 +123,12 @@ fn python_example_tracks_through_the_protocol() {
     let s = read_summary(&out);
     let py_runs = runs_of(&s, "python_mcl");
     assert_tracks(&py_runs);
+    // The bag is written from the scored runs' tracks, so the process's estimates are in it
+    // beside the built-in MCL's (they used to be left out: bags replayed built-ins only).
+    let meta = std::fs::read_to_string(out.join("runs/ext_py/0/bag/metadata.yaml")).unwrap();
+    for topic in ["/locbench/python_mcl/pose", "/locbench/mcl/pose"] {
+        assert!(meta.contains(topic), "{topic} not in the bag:\n{meta}");
+    }
     for r in &py_runs {
         let ms = r.cost.ms_per_update_median.expect("a measured update cost");
         assert!(ms > 0.0, "{ms}");

@@ -46,3 +46,25 @@ fn the_kidnapped_robot_keeps_moving_after_the_teleport() {
     let total: f64 = travelled.iter().map(|t| t.1).sum();
     assert!(total >= 50.0, "{total:.1} m in all");
 }
+
+/// Guards the random tour's start: with master seed 1, trials 19 and 44 of the built-in
+/// `kidnapped` drew a start pose in a pocket from which no goal was reachable, and the simulation
+/// failed ("no reachable goal for the random tour"), which scored all five localizers of
+/// those trials as failures that were the harness's. Now such a start is drawn again.
+#[test]
+fn a_start_in_a_pocket_is_drawn_again_instead_of_failing_the_trial() {
+    let sc = builtin("kidnapped").unwrap().unwrap();
+    let p = prepare(&sc).unwrap();
+    for trial in [19, 44] {
+        let log = simulate(&p, 1, trial).unwrap_or_else(|e| panic!("trial {trial}: {e}"));
+        let start = log.ticks[0].true_pose;
+        let end = log.ticks.last().unwrap().true_pose;
+        let moved = (end.x - start.x).hypot(end.y - start.y);
+        assert!(log.kidnap_t.is_some(), "trial {trial} is kidnapped");
+        assert!(
+            log.ticks.len() > 400,
+            "trial {trial}: the whole 45 s is simulated"
+        );
+        println!("trial {trial}: start {start:?}, {moved:.1} m from it at the end");
+    }
+}

@@ -59,6 +59,56 @@ fn random_free_pose(nav: &NavGrid, r: f64, rng: &mut Xoshiro256PlusPlus) -> Opti
     ))
 }
 
+/// Draws a start (unless `fixed`) and a tour through `goals` reachable goals. A drawn start
+/// from which no goal is reachable (a pocket behind furniture, a few cells wide) is drawn
+/// again, up to [`START_DRAWS`] times: the harness must not hand a localizer a failed
+/// simulation. Only such trials draw more numbers, so every other trial's tour is unchanged.
+fn random_tour(
+    nav: &NavGrid,
+    r: f64,
+    goals: u32,
+    fixed: Option<Pose2>,
+    rng: &mut Xoshiro256PlusPlus,
+) -> Result<(Pose2, Vec<(f64, f64)>), SimError> {
+    let draws = if fixed.is_some() { 1 } else { START_DRAWS };
+    for _ in 0..draws {
+        let start = match fixed {
+            Some(p) => p,
+            None => random_free_pose(nav, r, rng)
+                .ok_or_else(|| SimError::Setup("no free start pose for the random tour".into()))?,
+        };
+        let mut path = Vec::new();
+        let mut at = (start.x, start.y);
+        let mut stuck = false;
+        for _ in 0..goals {
+            let mut leg = None;
+            for _ in 0..50 {
+                let g = random_free_pose(nav, r, rng)
+                    .ok_or_else(|| SimError::Setup("no free goal for the random tour".into()))?;
+                if let Some(l) = world::people::plan_path(nav, at, (g.x, g.y), r) {
+                    leg = Some(l);
+                    break;
+                }
+            }
+            let Some(leg) = leg else {
+                stuck = true;
+                break;
+            };
+            at = *leg.last().unwrap_or(&at);
+            path.extend(leg);
+        }
+        if !stuck {
+            return Ok((start, path));
+        }
+    }
+    Err(SimError::Setup(format!(
+        "no reachable goal for the random tour from {draws} start pose(s)"
+    )))
+}
+
+/// Start poses drawn for a random tour before giving up.
+const START_DRAWS: usize = 20;
+
 /// The kidnap time of a trial: fixed, or uniform in the window (seeded by `kidnap`).
 pub fn kidnap_time(sc: &LoadedScenario, rng: &mut Xoshiro256PlusPlus) -> Option<f64> {
     let t = &sc.spec.task;
@@ -125,28 +175,11 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
             .random_tour
             .expect("validated: waypoints or random_tour");
         let r = tour.clearance_m.max(reach);
-        let start = match &s.start {
-            Some(sp) => Pose2::new(sp.value.x, sp.value.y, sp.value.yaw_deg.to_radians()),
-            None => random_free_pose(&nav, r, &mut route_rng)
-                .ok_or_else(|| SimError::Setup("no free start pose for the random tour".into()))?,
-        };
-        let mut path = Vec::new();
-        let mut at = (start.x, start.y);
-        for _ in 0..tour.goals {
-            let mut leg = None;
-            for _ in 0..50 {
-                let g = random_free_pose(&nav, r, &mut route_rng)
-                    .ok_or_else(|| SimError::Setup("no free goal for the random tour".into()))?;
-                if let Some(l) = world::people::plan_path(&nav, at, (g.x, g.y), r) {
-                    leg = Some(l);
-                    break;
-                }
-            }
-            let leg =
-                leg.ok_or_else(|| SimError::Setup("no reachable goal for the random tour".into()))?;
-            at = *leg.last().unwrap_or(&at);
-            path.extend(leg);
-        }
+        let fixed = s
+            .start
+            .as_ref()
+            .map(|sp| Pose2::new(sp.value.x, sp.value.y, sp.value.yaw_deg.to_radians()));
+        let (start, path) = random_tour(&nav, r, tour.goals, fixed, &mut route_rng)?;
         (start, path)
     };
 

@@ -129,7 +129,10 @@ mod tests {
         assert_eq!(idx["c"]["offset"], 12);
         let back = decode(&b.encode()).expect("decodes");
         assert_eq!(back, b.bytes());
-        assert_eq!(i32::from_le_bytes(back[8..12].try_into().unwrap()), i32::MIN);
+        assert_eq!(
+            i32::from_le_bytes(back[8..12].try_into().unwrap()),
+            i32::MIN
+        );
         assert_eq!(cm(1.234), 123);
         assert_eq!(mrad(-0.0015), -2);
         assert_eq!(cm(f64::INFINITY), i32::MAX, "saturates, never wraps");

@@ -59,7 +59,13 @@ pub fn replay_data(trial: &TrialOutcome, particles_per_frame: usize) -> ReplayDa
         "truth",
         &log.ticks
             .iter()
-            .flat_map(|t| [cm(t.true_pose.x), cm(t.true_pose.y), mrad(t.true_pose.theta)])
+            .flat_map(|t| {
+                [
+                    cm(t.true_pose.x),
+                    cm(t.true_pose.y),
+                    mrad(t.true_pose.theta),
+                ]
+            })
             .collect::<Vec<_>>(),
     );
     let beams = log.ticks.first().map_or(0, |t| t.scan.ranges.len());
@@ -177,9 +183,9 @@ pub fn replay_data(trial: &TrialOutcome, particles_per_frame: usize) -> ReplayDa
         .iter()
         .enumerate()
         .flat_map(|(i, t)| {
-            t.events.iter().map(move |e| {
-                json!({"t": t.t, "frame": i, "kind": event_kind(e), "text": e.describe()})
-            })
+            t.events.iter().map(
+                move |e| json!({"t": t.t, "frame": i, "kind": event_kind(e), "text": e.describe()}),
+            )
         })
         .collect();
     let first = log.ticks.first().map(|t| &t.scan);

@@ -171,6 +171,7 @@ mod tests {
     fn sample_charts() -> Vec<Chart> {
         vec![
             Chart::Bars(SuccessBars {
+                palette: Vec::new(),
                 title: "bars".into(),
                 groups: vec![BarGroup {
                     label: "corridor".into(),
@@ -184,6 +185,7 @@ mod tests {
                 }],
             }),
             Chart::Survival(SurvivalPlot {
+                palette: Vec::new(),
                 title: "km".into(),
                 x_label: "t [s]".into(),
                 curves: vec![SurvivalCurve {
@@ -192,6 +194,7 @@ mod tests {
                 }],
             }),
             Chart::Error(ErrorPlot {
+                palette: Vec::new(),
                 title: "err".into(),
                 t: vec![0.0, 1.0, 2.0],
                 series: vec![ErrorSeries {
@@ -208,6 +211,7 @@ mod tests {
                 max_heading_error_deg: 10.0,
             }),
             Chart::Cost(CostPlot {
+                palette: Vec::new(),
                 title: "cost".into(),
                 rows: vec![cost::CostRow {
                     label: "amcl".into(),
@@ -275,6 +279,7 @@ mod tests {
     #[test]
     fn invalid_sizes_are_errors() {
         let chart = Chart::Cost(CostPlot {
+            palette: Vec::new(),
             title: "x".into(),
             rows: vec![],
         });

@@ -19,6 +19,10 @@ const Y_MAX: f64 = 1.1;
 pub struct SuccessBars {
     /// Chart title.
     pub title: String,
+    /// Labels in the order that fixes their colours (e.g. every localizer of a report), so
+    /// that a label has one colour in every chart; a label not in it (or an empty list)
+    /// takes the colour of its position in this chart.
+    pub palette: Vec<String>,
     /// One group per scenario, drawn left to right.
     pub groups: Vec<BarGroup>,
 }
@@ -62,7 +66,13 @@ pub fn draw<DB: DrawingBackend>(
     let entries: Vec<LegendEntry> = labels
         .iter()
         .enumerate()
-        .map(|(i, l)| LegendEntry::new(l.clone(), palette::color_for(i), Swatch::Box))
+        .map(|(i, l)| {
+            LegendEntry::new(
+                l.clone(),
+                palette::series_color(&chart.palette, l, i),
+                Swatch::Box,
+            )
+        })
         .collect();
     let plot = layout::header(area, &chart.title, &entries)?;
     if chart.groups.is_empty() {
@@ -132,7 +142,7 @@ pub fn draw<DB: DrawingBackend>(
         let slot = 0.8 / bars.len() as f64;
         let bar_px = (slot * 0.88 * group_px) as u32;
         for (j, (ci, bar)) in bars.iter().enumerate() {
-            let color = palette::color_for(*ci);
+            let color = palette::series_color(&chart.palette, &bar.label, *ci);
             let x0 = g as f64 + 0.1 + j as f64 * slot + slot * 0.06;
             let x1 = x0 + slot * 0.88;
             let xc = (x0 + x1) / 2.0;
@@ -179,6 +189,7 @@ mod tests {
     #[test]
     fn svg_has_title_legend_and_one_font_face() {
         let chart = Chart::Bars(SuccessBars {
+            palette: Vec::new(),
             title: "Success by scenario".into(),
             groups: vec![
                 BarGroup {
@@ -218,6 +229,7 @@ mod tests {
             }],
         ] {
             let chart = Chart::Bars(SuccessBars {
+                palette: Vec::new(),
                 title: String::new(),
                 groups,
             });

@@ -16,6 +16,10 @@ use super::palette;
 pub struct CostPlot {
     /// Chart title.
     pub title: String,
+    /// Labels in the order that fixes their colours (e.g. every localizer of a report), so
+    /// that a label has one colour in every chart; a label not in it (or an empty list)
+    /// takes the colour of its position in this chart.
+    pub palette: Vec<String>,
     /// One row per localizer, drawn top to bottom.
     pub rows: Vec<CostRow>,
 }
@@ -198,7 +202,8 @@ pub fn draw<DB: DrawingBackend>(
             pa.draw(&Text::new("no data", (x0, yc), style))?;
             continue;
         };
-        let color = palette::color_for(i);
+        let label = chart.rows.get(i).map_or("", |r| r.label.as_str());
+        let color = palette::series_color(&chart.palette, label, i);
         let [p5, q1, med, q3, p95] = [s.p5, s.q1, s.median, s.q3, s.p95].map(tx);
         let whisk = color.stroke_width(2);
         pa.draw(&PathElement::new(vec![(p5, yc), (q1, yc)], whisk))?;
@@ -246,6 +251,7 @@ mod tests {
     fn log_axis_when_spanning_decades() {
         let chart = |ms: Vec<f64>| {
             Chart::Cost(CostPlot {
+                palette: Vec::new(),
                 title: "Update cost".into(),
                 rows: vec![
                     CostRow {
@@ -281,6 +287,7 @@ mod tests {
             }],
         ] {
             let chart = Chart::Cost(CostPlot {
+                palette: Vec::new(),
                 title: "t".into(),
                 rows,
             });

@@ -22,6 +22,10 @@ const Y_LABEL_AREA: i32 = 66;
 pub struct ErrorPlot {
     /// Chart title.
     pub title: String,
+    /// Labels in the order that fixes their colours (e.g. every localizer of a report), so
+    /// that a label has one colour in every chart; a label not in it (or an empty list)
+    /// takes the colour of its position in this chart.
+    pub palette: Vec<String>,
     /// Sample times in seconds, shared by all series.
     pub t: Vec<f64>,
     /// One series per localizer, indexed like `t`.
@@ -66,7 +70,13 @@ pub fn draw<DB: DrawingBackend>(
         .series
         .iter()
         .enumerate()
-        .map(|(i, s)| LegendEntry::new(s.label.clone(), palette::color_for(i), Swatch::Line))
+        .map(|(i, s)| {
+            LegendEntry::new(
+                s.label.clone(),
+                palette::series_color(&chart.palette, &s.label, i),
+                Swatch::Line,
+            )
+        })
         .collect();
     if !chart.series.is_empty() {
         entries.push(LegendEntry::new(
@@ -255,7 +265,8 @@ fn draw_panel<DB: DrawingBackend>(
         ))?;
     }
     for (i, series) in values.iter().enumerate() {
-        let color = palette::color_for(i);
+        let label = chart.series.get(i).map_or("", |s| s.label.as_str());
+        let color = palette::series_color(&chart.palette, label, i);
         for run in axis::segments(&chart.t, series, y_max) {
             if let [single] = run.as_slice() {
                 pa.draw(&Circle::new(*single, 2, color.filled()))?;
@@ -282,12 +293,14 @@ mod tests {
         let charts = [
             ErrorPlot::default(),
             ErrorPlot {
+                palette: Vec::new(),
                 t: vec![0.0, 1.0, 2.0],
                 series: vec![all_none],
                 max_position_error_m: f64::NAN,
                 ..ErrorPlot::default()
             },
             ErrorPlot {
+                palette: Vec::new(),
                 t: vec![5.0],
                 series: vec![ErrorSeries {
                     label: "one".into(),

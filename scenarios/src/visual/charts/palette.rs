@@ -50,6 +50,14 @@ pub fn color_for_label<S: AsRef<str>>(labels_in_order: &[S], label: &str) -> RGB
         .map_or(UNKNOWN, color_for)
 }
 
+/// Colour of `label`: its place in `order` when it is there, else the `index`-th colour.
+pub fn series_color(order: &[String], label: &str, index: usize) -> RGBColor {
+    order
+        .iter()
+        .position(|l| l == label)
+        .map_or_else(|| color_for(index), color_for)
+}
+
 /// Colour of an event marker by kind (`kidnap`, `door`, `person`); other
 /// kinds are grey. Chosen to stay apart from the first series colours.
 pub fn marker_color(kind: &str) -> RGBColor {

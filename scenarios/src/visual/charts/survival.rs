@@ -15,6 +15,10 @@ use super::palette;
 pub struct SurvivalPlot {
     /// Chart title.
     pub title: String,
+    /// Labels in the order that fixes their colours (e.g. every localizer of a report), so
+    /// that a label has one colour in every chart; a label not in it (or an empty list)
+    /// takes the colour of its position in this chart.
+    pub palette: Vec<String>,
     /// Description of the time axis, e.g. `"time to recover [s]"`.
     pub x_label: String,
     /// One curve per localizer.
@@ -92,8 +96,8 @@ pub fn draw<DB: DrawingBackend>(
         .enumerate()
         .map(|(i, c)| {
             let n = c.samples.iter().filter(|(t, _)| t.is_finite()).count();
-            let label = format!("{} (n={n})", c.label);
-            LegendEntry::new(label, palette::color_for(i), Swatch::Line)
+            let color = palette::series_color(&chart.palette, &c.label, i);
+            LegendEntry::new(format!("{} (n={n})", c.label), color, Swatch::Line)
         })
         .collect();
     let plot = layout::header(area, &chart.title, &entries)?;
@@ -138,7 +142,7 @@ pub fn draw<DB: DrawingBackend>(
 
     let pa = cc.plotting_area();
     for (i, curve) in chart.curves.iter().enumerate() {
-        let color = palette::color_for(i);
+        let color = palette::series_color(&chart.palette, &curve.label, i);
         let km = kaplan_meier(&curve.samples);
         let Some(&(start, _)) = km.first() else {
             continue;
@@ -219,6 +223,7 @@ mod tests {
     #[test]
     fn svg_has_legend_with_counts() {
         let chart = Chart::Survival(SurvivalPlot {
+            palette: Vec::new(),
             title: "Recovery after kidnap".into(),
             x_label: "time since kidnap [s]".into(),
             curves: vec![
@@ -250,6 +255,7 @@ mod tests {
             }],
         ] {
             let chart = Chart::Survival(SurvivalPlot {
+                palette: Vec::new(),
                 curves,
                 ..SurvivalPlot::default()
             });

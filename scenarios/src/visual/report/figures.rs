@@ -48,6 +48,7 @@ pub fn success_bars(d: &ResultsDir) -> SuccessBars {
         .collect();
     SuccessBars {
         title: "Task success (95% Wilson interval)".into(),
+        palette: names(d).1,
         groups,
     }
 }
@@ -78,10 +79,12 @@ pub fn survival(d: &ResultsDir, scenario: &str) -> Option<SurvivalPlot> {
                     match task {
                         TaskKind::Kidnapped => {
                             let k = r.kidnap?;
-                            Some(match (r.failure.is_none() && k.recovered, k.recovery_time_s) {
-                                (true, Some(t)) => (t, true),
-                                _ => (k.recovery_horizon_s, false),
-                            })
+                            Some(
+                                match (r.failure.is_none() && k.recovered, k.recovery_time_s) {
+                                    (true, Some(t)) => (t, true),
+                                    _ => (k.recovery_horizon_s, false),
+                                },
+                            )
                         }
                         _ => {
                             let g = r.global?;
@@ -106,6 +109,7 @@ pub fn survival(d: &ResultsDir, scenario: &str) -> Option<SurvivalPlot> {
     };
     Some(SurvivalPlot {
         title: format!("{scenario}: share of runs {what}"),
+        palette: localizers.clone(),
         x_label: x_label.into(),
         curves,
     })
@@ -159,6 +163,7 @@ pub fn error_plot(d: &ResultsDir, scenario: &str, trial: u32) -> Option<ErrorPlo
     let (max_p, max_h) = d.criterion(scenario, trial);
     Some(ErrorPlot {
         title: format!("{scenario} / trial {trial}: error over time"),
+        palette: names(d).1,
         t: first.t.clone(),
         series,
         markers,
@@ -199,6 +204,7 @@ pub fn cost(d: &ResultsDir) -> CostPlot {
         .collect();
     CostPlot {
         title: "Update time per correction (wall clock, ms)".into(),
+        palette: localizers.clone(),
         rows,
     }
 }

@@ -83,7 +83,8 @@ pub fn parse_series(text: &str) -> Option<Series> {
         s.position_m.push(parse_opt(f[pe]));
         s.heading_deg.push(parse_opt(f[he]));
         s.update_ms.push(parse_opt(f[ms]).unwrap_or(0.0));
-        s.corrected.push(f[corr].trim() == "1" || f[corr].trim() == "true");
+        s.corrected
+            .push(f[corr].trim() == "1" || f[corr].trim() == "true");
         s.events.push(f[ev].to_string());
     }
     Some(s)
@@ -123,10 +124,12 @@ impl ResultsDir {
                 expected: SCHEMA_VERSION,
             });
         }
-        let summary = Summary::from_json(&text, &summary_path.to_string_lossy())
-            .map_err(|why| ReportError::Invalid {
-                path: summary_path.clone(),
-                why,
+        let summary =
+            Summary::from_json(&text, &summary_path.to_string_lossy()).map_err(|why| {
+                ReportError::Invalid {
+                    path: summary_path.clone(),
+                    why,
+                }
             })?;
         let mut missing = Vec::new();
         let mut series = Vec::with_capacity(summary.runs.len());
@@ -145,7 +148,9 @@ impl ResultsDir {
             }
             let rd = run_dir(dir, &r.key);
             let csv = rd.join("timeseries.csv");
-            let s = std::fs::read_to_string(&csv).ok().and_then(|t| parse_series(&t));
+            let s = std::fs::read_to_string(&csv)
+                .ok()
+                .and_then(|t| parse_series(&t));
             if s.is_none() {
                 missing.push(rel(dir, &csv));
             }

@@ -26,7 +26,12 @@ pub fn runs_anchor(scenario: &str, localizer: &str) -> String {
             .collect()
     };
     let h = crate::seed::stable_hash(&[scenario, localizer]);
-    format!("runs-{}-{}-{:08x}", clean(scenario), clean(localizer), h as u32)
+    format!(
+        "runs-{}-{}-{:08x}",
+        clean(scenario),
+        clean(localizer),
+        h as u32
+    )
 }
 
 fn secs(s: &Option<Spread>) -> (String, f64) {
@@ -101,7 +106,7 @@ fn row(out: &mut String, a: &Aggregate) {
 /// The scorecard table.
 pub fn scorecard(d: &ResultsDir) -> String {
     let mut out = String::from(
-        "<table class=\"sortable\" id=\"scorecard\"><thead><tr><th>scenario</th><th>localizer</th>\
+        "<div class=\"scroll\"><table class=\"sortable\" id=\"scorecard\"><thead><tr><th>scenario</th><th>localizer</th>\
 <th>task</th><th>success (95% CI)</th><th>failures</th><th>position RMSE (median)</th>\
 <th>heading RMSE (median)</th><th>recovery / convergence (median)</th><th>update (median)</th>\
 </tr></thead><tbody>\n",
@@ -109,7 +114,7 @@ pub fn scorecard(d: &ResultsDir) -> String {
     for a in &d.summary.aggregates {
         row(&mut out, a);
     }
-    out.push_str("</tbody></table>\n");
+    out.push_str("</tbody></table></div>\n");
     out
 }
 

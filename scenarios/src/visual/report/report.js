@@ -47,15 +47,26 @@
     replays: document.querySelectorAll("a[href$='replay.html']").length,
     errors: errors,
     resources: performance.getEntriesByType("resource").length,
-    sort: function (tableId, col) {
+    // Sorts a table by a column and returns the column's cells in that order; `restore`
+    // puts the rows back as the page had them.
+    sort: function (tableId, col, restore) {
       var t = document.getElementById(tableId);
+      var before = Array.prototype.slice.call(t.tBodies[0].rows);
       sortBy(t, col, t.tHead.rows[0].cells[col]);
-      return Array.prototype.map.call(t.tBodies[0].rows, function (r) { return r.cells[col].textContent; });
+      var cells = Array.prototype.map.call(t.tBodies[0].rows, function (r) { return r.cells[col].getAttribute("data-sort"); });
+      if (restore) {
+        before.forEach(function (r) { t.tBodies[0].appendChild(r); });
+        Array.prototype.forEach.call(t.tHead.rows[0].cells, function (h) { h.classList.remove("asc", "desc"); });
+      }
+      return cells;
     }
   };
   var state = document.getElementById("locbench-state");
   var s = {};
   ["ready", "scenarios", "localizers", "runs", "missing", "charts", "sortableTables", "replays", "errors", "resources"].forEach(function (k) { s[k] = window.locbench[k]; });
-  s.sortedBySuccess = window.locbench.sort("scorecard", 3).length;
+  // Sorting works: the success column ascending is in order (and the page is left as it was).
+  var col = window.locbench.sort("scorecard", 3, true).map(Number);
+  s.sortedBySuccess = col.length;
+  s.sortOrdered = col.every(function (v, i) { return i === 0 || col[i - 1] <= v; });
   state.textContent = JSON.stringify(s);
 })();

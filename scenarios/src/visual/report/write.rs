@@ -119,7 +119,7 @@ pub fn write_report(
     let mut body = String::new();
     let _ = write!(
         body,
-        "<h1>locbench results</h1><p class=\"meta\">{} runs of {} scenarios x {} localizers, \
+        "<h1>locbench results</h1><p class=\"meta\">{} runs of {} scenario(s) x {} localizer(s), \
 master seed {}, git {}, locbench {}{}{}</p>",
         s.runs.len(),
         scenarios.len(),

@@ -1,0 +1,141 @@
+//! `locbench report` on what it is given: a results directory (the page is written, and what
+//! the directory lacks is listed on it), and the bad inputs it must refuse by name: a
+//! directory that is not a results directory and a summary of another schema version.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("locbench-report-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn locbench(args: &[&str], extra: &[&Path]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_locbench"))
+        .args(args)
+        .args(extra)
+        .output()
+        .expect("runs the binary")
+}
+
+const TINY: &str = r#"
+name: tiny
+trials: 2
+duration_s: 4
+route:
+  waypoints: [[2.0, 3.0], [3.75, 3.2], [3.75, 4.75]]
+  max_speed_mps: 0.5
+task: {type: tracking, initial_sigma_xy_m: 0.05, initial_sigma_yaw_deg: 2}
+localizers:
+  - {name: mcl, spec: {type: mcl, max_particles: 200}}
+"#;
+
+#[test]
+fn a_directory_without_a_summary_is_refused_naming_it() {
+    let d = tmp("empty");
+    let out = locbench(&["report"], &[&d]);
+    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(&d.display().to_string()), "{err}");
+    assert!(err.contains("not a results directory"), "{err}");
+    assert!(!d.join("index.html").exists(), "nothing written");
+}
+
+#[test]
+fn another_schema_version_is_refused_with_the_version() {
+    let d = tmp("schema");
+    std::fs::write(
+        d.join("summary.json"),
+        r#"{"schema_version": 99, "runs": [], "aggregates": []}"#,
+    )
+    .unwrap();
+    let out = locbench(&["report"], &[&d]);
+    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("summary.json"), "{err}");
+    assert!(err.contains("schema_version 99"), "{err}");
+}
+
+#[test]
+fn missing_run_files_are_listed_on_the_page_and_the_rest_is_drawn() {
+    let d = tmp("missing");
+    let file = d.join("tiny.yaml");
+    std::fs::write(&file, TINY).unwrap();
+    let results = d.join("results");
+    let out = locbench(
+        &["run", "--quiet", "--replay", "none", "--out"],
+        &[&results, &file],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        results.join("index.html").is_file(),
+        "written at the end of a run"
+    );
+    let gone = results.join("runs/tiny/1/mcl/timeseries.csv");
+    std::fs::remove_file(&gone).unwrap();
+    let page_dir = d.join("page");
+    let out = locbench(&["report", "--out"], &[&page_dir, &results]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("1 expected files are missing"), "{err}");
+    let html = std::fs::read_to_string(page_dir.join("index.html")).unwrap();
+    assert!(
+        html.contains("runs/tiny/1/mcl/timeseries.csv"),
+        "listed on the page"
+    );
+    // Trial 0 still has its series: its error plot is drawn; trial 1 has none to draw.
+    assert!(page_dir.join("plots/error/tiny_0.svg").is_file());
+    assert!(!page_dir.join("plots/error/tiny_1.svg").exists());
+    let svg = std::fs::read_to_string(page_dir.join("plots/success.svg")).unwrap();
+    assert_eq!(
+        svg.matches("@font-face").count(),
+        1,
+        "the font travels with the SVG"
+    );
+}
+
+#[test]
+fn a_comparison_page_marks_the_regressed_pair() {
+    let d = tmp("compare");
+    let file = d.join("tiny.yaml");
+    std::fs::write(&file, TINY).unwrap();
+    let base = d.join("base");
+    let out = locbench(
+        &["run", "--quiet", "--replay", "none", "--no-report", "--out"],
+        &[&base, &file],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // The candidate: the same summary with the position RMSE three times worse.
+    let mut s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(base.join("summary.json")).unwrap()).unwrap();
+    let m = &mut s["aggregates"][0]["rmse_position_m"]["median"];
+    *m = serde_json::json!(m.as_f64().unwrap() * 3.0 + 0.05);
+    let cand = d.join("cand.json");
+    std::fs::write(&cand, s.to_string()).unwrap();
+    let page = d.join("compare.html");
+    let out = locbench(&["compare", "--html"], &[&page, &base, &cand]);
+    assert_eq!(out.status.code(), Some(1), "a regression exits 1: {out:?}");
+    let html = std::fs::read_to_string(&page).unwrap();
+    assert!(html.contains("1 regression(s) beyond tolerance"), "{html}");
+    assert_eq!(html.matches("<tr class=\"regression\">").count(), 1);
+    assert!(html.contains("<td>tiny</td><td>mcl</td>"));
+    assert_eq!(
+        html.matches("<svg").count(),
+        2,
+        "baseline and candidate charts"
+    );
+}
