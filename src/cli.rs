@@ -200,6 +200,10 @@ pub(crate) struct RunArgs {
     /// Particles per localizer per frame kept on replay pages.
     #[arg(long, default_value_t = scenarios::visual::DEFAULT_REPLAY_PARTICLES)]
     pub replay_particles: usize,
+    /// Exit 0 even when some trial's world could not be simulated (such trials are always
+    /// left out of the scores; without this flag the run ends with exit code 2 naming them).
+    #[arg(long)]
+    pub allow_sim_failures: bool,
     /// Do not write the report page `index.html` at the end.
     #[arg(long)]
     pub no_report: bool,

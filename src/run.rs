@@ -151,6 +151,16 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         // Printed even with --quiet: it is the one thing to open.
         println!("report: {}", r.index.display());
     }
+    let failed = scenarios::report::scorecard::simulation_failures(&summary);
+    if !failed.is_empty() {
+        eprint!("{failed}");
+        if !a.allow_sim_failures {
+            anyhow::bail!(
+                "some trials could not be simulated (listed above; their runs are left out of \
+                 every score); pass --allow-sim-failures to accept that"
+            );
+        }
+    }
     Ok(())
 }
 

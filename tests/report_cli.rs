@@ -139,3 +139,49 @@ fn a_comparison_page_marks_the_regressed_pair() {
         "baseline and candidate charts"
     );
 }
+
+/// A trial whose world cannot be simulated (a kidnap target 40 m away in a 12 m x 9 m
+/// apartment) is the harness's failure: named on stderr with its trial, seed and reason, in
+/// no localizer's denominator, and the run exits 2 unless `--allow-sim-failures`.
+#[test]
+fn a_simulation_failure_is_named_left_out_and_fails_the_run() {
+    let d = tmp("simfail");
+    let file = d.join("far.yaml");
+    std::fs::write(
+        &file,
+        TINY.replace("name: tiny", "name: far").replace(
+            "task: {type: tracking, initial_sigma_xy_m: 0.05, initial_sigma_yaw_deg: 2}",
+            "task: {type: kidnapped, kidnap_at_s: 2, min_distance_m: 40}",
+        ),
+    )
+    .unwrap();
+    let results = d.join("results");
+    let out = locbench(&["run", "--quiet", "--out"], &[&results, &file]);
+    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    for want in [
+        "SIMULATION FAILURES (2 trials",
+        "far trial 0 (master seed 1): ",
+        "far trial 1 (master seed 1): ",
+        "no free kidnap target 40 m away",
+        "--allow-sim-failures",
+    ] {
+        assert!(err.contains(want), "{want:?} not in {err}");
+    }
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(results.join("summary.json")).unwrap())
+            .unwrap();
+    let a = &s["aggregates"][0];
+    assert_eq!(a["runs"], 0, "{a}");
+    assert_eq!(a["simulation_failures"], 2);
+    assert_eq!(a["failures"], 0, "no localizer failed");
+    assert!(
+        results.join("index.html").is_file(),
+        "the report is still written"
+    );
+    let out = locbench(
+        &["run", "--quiet", "--allow-sim-failures", "--out"],
+        &[&d.join("again"), &file],
+    );
+    assert_eq!(out.status.code(), Some(0), "{out:?}");
+}

@@ -65,7 +65,40 @@ pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
 }
 
 fn common(a: &Aggregate) -> Vec<String> {
-    vec![a.scenario.clone(), a.localizer.clone(), a.runs.to_string()]
+    let runs = if a.simulation_failures > 0 {
+        // Not the localizer's: left out of the denominators, but never out of sight.
+        format!("{} (+{} sim failed)", a.runs, a.simulation_failures)
+    } else {
+        a.runs.to_string()
+    };
+    vec![a.scenario.clone(), a.localizer.clone(), runs]
+}
+
+/// The trials whose world could not be simulated, one line each, or nothing.
+pub fn simulation_failures(s: &Summary) -> String {
+    let mut seen: Vec<(&str, u32)> = Vec::new();
+    let mut out = String::new();
+    for r in &s.runs {
+        let Some(why) = &r.simulation_failure else {
+            continue;
+        };
+        if seen.contains(&(r.key.scenario.as_str(), r.key.trial)) {
+            continue;
+        }
+        seen.push((&r.key.scenario, r.key.trial));
+        let _ = writeln!(
+            out,
+            "  {} trial {} (master seed {}): {why}",
+            r.key.scenario, r.key.trial, s.master_seed
+        );
+    }
+    if out.is_empty() {
+        return out;
+    }
+    format!(
+        "SIMULATION FAILURES ({} trials; the harness's, not the localizers': left out of every figure)\n{out}\n",
+        seen.len()
+    )
 }
 
 /// Median and p95 of the update time: many updates are cheap skips (the filters correct
@@ -203,6 +236,7 @@ pub fn scorecard(s: &Summary) -> String {
         },
     );
     out.push_str(&cost_table(s));
+    out.push_str(&simulation_failures(s));
     out
 }
 
@@ -286,6 +320,62 @@ mod tests {
         assert_eq!(median(&s, 0), "never");
         assert_eq!(median(&Spread::of(&[]), 0), "-");
         assert_eq!(median(&Spread::of(&[Some(2.0), None, Some(3.0)]), 1), "3.0");
+    }
+
+    /// Guards the denominators: a trial whose world could not be simulated used to be scored
+    /// as a failure of every localizer (2 of the 50 kidnaps, published as 48/50 for filters
+    /// that recovered 48 of 48); now it is counted apart and named.
+    #[test]
+    fn a_failed_simulation_is_in_no_localizer_s_denominator() {
+        use crate::runner::result::{RunKey, RunResult};
+        use crate::scoring::{LocalizedCriterion, StepRecord};
+        use localizers::Pose2;
+        let c = LocalizedCriterion::default();
+        let key = |trial| RunKey {
+            scenario: "k".into(),
+            trial,
+            localizer: "amcl".into(),
+        };
+        // Two trials tracked perfectly for 5 s, one that could not be simulated.
+        let steps: Vec<StepRecord> = (0..50)
+            .map(|i| StepRecord {
+                estimate: Some(Pose2::new(1.0, 2.0, 0.0)),
+                mass: 1.0,
+                ..StepRecord::without_estimate(i as f64 * 0.1, Pose2::new(1.0, 2.0, 0.0))
+            })
+            .collect();
+        let ok = |t| {
+            RunResult::score(
+                key(t),
+                TaskKind::Tracking,
+                "amcl",
+                "d".into(),
+                &steps,
+                None,
+                None,
+                None,
+                &c,
+            )
+        };
+        let failed = RunResult::simulation_failed(
+            key(2),
+            TaskKind::Tracking,
+            "amcl",
+            "d".into(),
+            "no reachable goal for the random tour".into(),
+            &c,
+        );
+        assert!(!failed.success());
+        let s = Summary::from_runs(vec![ok(0), ok(1), failed], 7, "g".into(), None);
+        let a = s.aggregate("k", "amcl").unwrap();
+        assert_eq!((a.runs, a.simulation_failures, a.failures), (2, 1, 0));
+        assert_eq!((a.success.successes, a.success.trials), (2, 2));
+        let card = scorecard(&s);
+        assert!(card.contains("2 (+1 sim failed)"), "{card}");
+        assert!(
+            card.contains("k trial 2 (master seed 7): no reachable goal for the random tour"),
+            "{card}"
+        );
     }
 
     #[test]

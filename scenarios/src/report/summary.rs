@@ -27,8 +27,12 @@ pub struct Aggregate {
     pub localizer: String,
     /// Task of the scenario.
     pub task: TaskKind,
-    /// Number of runs (seeds).
+    /// Number of runs (seeds) scored: trials whose world was simulated.
     pub runs: u32,
+    /// Trials whose world could not be simulated: no localizer ran on them, and they are in
+    /// none of this aggregate's denominators.
+    #[serde(default)]
+    pub simulation_failures: u32,
     /// Runs stopped early (diverged, NaN, panic).
     pub failures: u32,
     /// Task success (tracking: localized >= 95% of steps; global: converged; kidnapped:
@@ -107,9 +111,15 @@ fn spread(v: impl Iterator<Item = Option<f64>>) -> Spread {
     Spread::of(&v.collect::<Vec<_>>())
 }
 
-/// Aggregates the runs of one (scenario, localizer).
-pub fn aggregate(runs: &[&RunResult]) -> Aggregate {
-    let first = runs[0];
+/// Aggregates the runs of one (scenario, localizer). Runs whose simulation failed are counted
+/// apart and left out of every figure.
+pub fn aggregate(all: &[&RunResult]) -> Aggregate {
+    let first = all[0];
+    let runs: Vec<&RunResult> = all
+        .iter()
+        .copied()
+        .filter(|r| r.simulation_failure.is_none())
+        .collect();
     let n = runs.len() as u32;
     let count = |f: &dyn Fn(&RunResult) -> bool| runs.iter().filter(|r| f(r)).count() as u32;
     let task = first.task;
@@ -131,6 +141,7 @@ pub fn aggregate(runs: &[&RunResult]) -> Aggregate {
         localizer: first.key.localizer.clone(),
         task,
         runs: n,
+        simulation_failures: (all.len() - runs.len()) as u32,
         failures: count(&|r| r.failure.is_some()),
         success: Rate::new(count(&|r| r.success()), n),
         rmse_position_m: Spread::of(
@@ -190,9 +201,11 @@ pub fn aggregate(runs: &[&RunResult]) -> Aggregate {
         }),
         ms_per_update_median: quantile(&medians, 0.5),
         ms_per_update_p95: p95s,
-        particles_mean: runs.iter().map(|r| r.cost.particles_mean).sum::<f64>() / f64::from(n),
+        particles_mean: runs.iter().map(|r| r.cost.particles_mean).sum::<f64>()
+            / f64::from(n.max(1)),
         particles_max: runs.iter().map(|r| r.cost.particles_max).max().unwrap_or(0),
-        corrected_share: runs.iter().map(|r| r.cost.corrected_share).sum::<f64>() / f64::from(n),
+        corrected_share: runs.iter().map(|r| r.cost.corrected_share).sum::<f64>()
+            / f64::from(n.max(1)),
         memory_bytes: runs.iter().filter_map(|r| r.cost.memory_bytes).max(),
     }
 }

@@ -336,39 +336,35 @@ fn run_simulation(
                 localizer: e.name.clone(),
             };
             let digest = config_digest(p, e, opts.master_seed);
-            let (steps, failure, mem, kidnap_t, stderr_tail, track) = match &sim {
+            let (r, steps, track) = match &sim {
                 Ok(log) => {
-                    let r = replay_entry(log, e, &key, seed, &s.regions, record);
-                    (
-                        r.steps,
-                        r.failure,
-                        r.memory_bytes,
+                    let rep = replay_entry(log, e, &key, seed, &s.regions, record);
+                    let mut r = RunResult::score(
+                        key,
+                        s.task.kind,
+                        e.kind(),
+                        digest,
+                        &rep.steps,
+                        rep.failure,
+                        rep.memory_bytes,
                         log.kidnap_t,
-                        r.stderr_tail,
-                        r.track,
-                    )
+                        &s.criterion,
+                    );
+                    r.stderr_tail = rep.stderr_tail;
+                    (r, rep.steps, rep.track)
                 }
-                Err(err) => (
-                    Vec::new(),
-                    Some(format!("simulation failed: {err}")),
-                    None,
-                    None,
-                    Vec::new(),
-                    Vec::new(),
-                ),
+                Err(err) => {
+                    let r = RunResult::simulation_failed(
+                        key,
+                        s.task.kind,
+                        e.kind(),
+                        digest,
+                        err.to_string(),
+                        &s.criterion,
+                    );
+                    (r, Vec::new(), Vec::new())
+                }
             };
-            let mut r = RunResult::score(
-                key,
-                s.task.kind,
-                e.kind(),
-                digest,
-                &steps,
-                failure,
-                mem,
-                kidnap_t,
-                &s.criterion,
-            );
-            r.stderr_tail = stderr_tail;
             if let Some(out) = &opts.out_dir {
                 write_run(out, &r, &steps, &events, p, opts.write_series)?;
             }

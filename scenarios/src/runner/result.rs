@@ -63,6 +63,10 @@ pub struct RunResult {
     /// The last stderr lines of an external localizer process whose run failed.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stderr_tail: Vec<String>,
+    /// Why the world could not be simulated, when it could not: then nothing was replayed,
+    /// the run is no localizer's result, and aggregates leave it out of every denominator.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub simulation_failure: Option<String>,
 }
 
 impl RunResult {
@@ -95,13 +99,39 @@ impl RunResult {
             },
             cost: score_cost(steps, memory_bytes),
             stderr_tail: Vec::new(),
+            simulation_failure: None,
         }
+    }
+
+    /// The record of a run whose simulation failed (`why`): no steps, no localizer failure,
+    /// never a success, and left out of the aggregates.
+    pub fn simulation_failed(
+        key: RunKey,
+        task: TaskKind,
+        localizer_kind: &str,
+        config_digest: String,
+        why: String,
+        c: &LocalizedCriterion,
+    ) -> RunResult {
+        let mut r = RunResult::score(
+            key,
+            task,
+            localizer_kind,
+            config_digest,
+            &[],
+            None,
+            None,
+            None,
+            c,
+        );
+        r.simulation_failure = Some(why);
+        r
     }
 
     /// Did this run succeed at its task? Tracking: localized >= 95% of steps; global:
     /// converged; kidnapped: recovered. A failed (diverged) run never succeeds.
     pub fn success(&self) -> bool {
-        if self.failure.is_some() {
+        if self.failure.is_some() || self.simulation_failure.is_some() {
             return false;
         }
         match self.task {

@@ -71,12 +71,14 @@ fn random_tour(
     rng: &mut Xoshiro256PlusPlus,
 ) -> Result<(Pose2, Vec<(f64, f64)>), SimError> {
     let draws = if fixed.is_some() { 1 } else { START_DRAWS };
+    let mut last = None;
     for _ in 0..draws {
         let start = match fixed {
             Some(p) => p,
             None => random_free_pose(nav, r, rng)
                 .ok_or_else(|| SimError::Setup("no free start pose for the random tour".into()))?,
         };
+        last = Some(start);
         let mut path = Vec::new();
         let mut at = (start.x, start.y);
         let mut stuck = false;
@@ -101,8 +103,11 @@ fn random_tour(
             return Ok((start, path));
         }
     }
+    let at = last.map_or(String::new(), |p| {
+        format!(", the last at ({:.2}, {:.2})", p.x, p.y)
+    });
     Err(SimError::Setup(format!(
-        "no reachable goal for the random tour from {draws} start pose(s)"
+        "no reachable goal for the random tour from {draws} start pose(s){at}"
     )))
 }
 

@@ -131,7 +131,9 @@ pub fn error_plot(d: &ResultsDir, scenario: &str, trial: u32) -> Option<ErrorPlo
     let runs: Vec<usize> = (0..d.summary.runs.len())
         .filter(|&i| {
             let k = &d.summary.runs[i].key;
-            k.scenario == scenario && k.trial == trial && d.series[i].is_some()
+            k.scenario == scenario
+                && k.trial == trial
+                && d.series[i].as_ref().is_some_and(|s| !s.t.is_empty())
         })
         .collect();
     let first = d.series[*runs.first()?].as_ref()?;

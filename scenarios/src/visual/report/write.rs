@@ -151,6 +151,28 @@ would show is left out:<ul>",
         }
         body.push_str("</ul></div>");
     }
+    let mut sim_failed: Vec<(&str, u32, &str)> = Vec::new();
+    for r in &s.runs {
+        if let Some(why) = &r.simulation_failure
+            && !sim_failed
+                .iter()
+                .any(|(sc, t, _)| *sc == r.key.scenario && *t == r.key.trial)
+        {
+            sim_failed.push((&r.key.scenario, r.key.trial, why));
+        }
+    }
+    if !sim_failed.is_empty() {
+        let _ = write!(
+            body,
+            "<div class=\"missing\" id=\"simulation-failures\"><b>{} trials could not be \
+simulated</b>: the harness's failures, not the localizers', left out of every figure below.<ul>",
+            sim_failed.len()
+        );
+        for (sc, t, why) in &sim_failed {
+            let _ = write!(body, "<li>{} trial {t}: {}</li>", esc(sc), esc(why));
+        }
+        body.push_str("</ul></div>");
+    }
     body.push_str("<h2>Scorecard</h2><p class=\"note\">Click a header to sort; a cell opens the runs behind it.</p>");
     body.push_str(&scorecard(&d));
 
