@@ -157,11 +157,19 @@ pub fn scorecard(s: &Summary) -> String {
         s,
         TaskKind::Tracking,
         "TRACKING (success = localized >= 95% of steps; medians across seeds)",
-        &["success [95% CI]", "rmse m", "rmse deg", "lost s", "fail"],
+        &[
+            "success [95% CI]",
+            "rmse m",
+            "at corr. m",
+            "rmse deg",
+            "lost s",
+            "fail",
+        ],
         |a| {
             vec![
                 rate(&a.success),
                 num(a.rmse_position_m.median, 3),
+                num(a.rmse_position_corrected_m.median, 3),
                 num(a.rmse_heading_deg.median, 2),
                 num(a.time_lost_s.median, 1),
                 a.failures.to_string(),

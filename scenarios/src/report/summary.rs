@@ -42,6 +42,10 @@ pub struct Aggregate {
     pub rmse_position_m: Spread,
     /// Per-run heading RMSE across seeds, degrees.
     pub rmse_heading_deg: Spread,
+    /// Per-run position RMSE over the correcting scans only, across seeds, metres: the
+    /// filter's own accuracy apart from the odometry drift between corrections.
+    #[serde(default = "Spread::empty")]
+    pub rmse_position_corrected_m: Spread,
     /// Per-run time lost across seeds, seconds.
     pub time_lost_s: Spread,
     /// Global: time to converge across seeds (censored = never), seconds.
@@ -154,6 +158,12 @@ pub fn aggregate(all: &[&RunResult]) -> Aggregate {
             &runs
                 .iter()
                 .filter_map(|r| r.tracking.rmse_heading_deg.map(Some))
+                .collect::<Vec<_>>(),
+        ),
+        rmse_position_corrected_m: Spread::of(
+            &runs
+                .iter()
+                .filter_map(|r| r.tracking.rmse_position_corrected_m.map(Some))
                 .collect::<Vec<_>>(),
         ),
         time_lost_s: spread(runs.iter().map(|r| Some(r.tracking.time_lost_s))),

@@ -100,6 +100,11 @@ pub struct Spread {
 }
 
 impl Spread {
+    /// The spread of no values (what an older summary without the field reads as).
+    pub fn empty() -> Self {
+        Spread::of(&[])
+    }
+
     /// The spread of `values`, where `None` marks a censored value. JSON has no infinity, so
     /// a censored quantile is reported as `None` next to the `censored` count.
     pub fn of(values: &[Option<f64>]) -> Self {

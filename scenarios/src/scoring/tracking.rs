@@ -33,6 +33,14 @@ pub struct TrackingScore {
     pub steps_without_estimate: u32,
     /// `localized_share >= TRACKING_SUCCESS_SHARE` (95%).
     pub success: bool,
+    /// Position RMSE over the scans whose update ran a measurement correction only, metres:
+    /// the filter's own accuracy, apart from the odometry drift between its corrections
+    /// (`rmse_position_m` is over every scan, as a user of the estimate gets it).
+    #[serde(default)]
+    pub rmse_position_corrected_m: Option<f64>,
+    /// Heading RMSE over the correcting scans only, degrees.
+    #[serde(default)]
+    pub rmse_heading_corrected_deg: Option<f64>,
 }
 
 /// Scores a tracking trace. An empty trace scores as a failure with no errors.
@@ -44,6 +52,14 @@ pub fn score_tracking(steps: &[StepRecord], c: &LocalizedCriterion) -> TrackingS
     let head: Vec<f64> = steps
         .iter()
         .filter_map(StepRecord::heading_error)
+        .map(f64::to_degrees)
+        .collect();
+    let corrected = |f: fn(&StepRecord) -> Option<f64>| -> Vec<f64> {
+        steps.iter().filter(|s| s.corrected).filter_map(f).collect()
+    };
+    let pos_corr = corrected(StepRecord::position_error);
+    let head_corr: Vec<f64> = corrected(StepRecord::heading_error)
+        .into_iter()
         .map(f64::to_degrees)
         .collect();
     let rmse = |v: &[f64]| {
@@ -75,6 +91,8 @@ pub fn score_tracking(steps: &[StepRecord], c: &LocalizedCriterion) -> TrackingS
         localized_share,
         steps_without_estimate: (steps.len() - pos.len()) as u32,
         success: !steps.is_empty() && localized_share >= TRACKING_SUCCESS_SHARE,
+        rmse_position_corrected_m: rmse(&pos_corr),
+        rmse_heading_corrected_deg: rmse(&head_corr),
     }
 }
 
@@ -107,6 +125,29 @@ mod tests {
         assert_eq!(s.localized_share, 0.5);
         assert_eq!(s.steps_without_estimate, 1);
         assert!(!s.success);
+    }
+
+    #[test]
+    fn correcting_scans_are_scored_apart_as_well() {
+        // Errors 0.1 (corrected), 0.3, 0.2 (corrected) m and 2 (corrected), 6, 4 (corrected)
+        // deg: all scans sqrt(0.14 / 3) m, sqrt(56 / 3) deg; corrected sqrt(0.05 / 2) m,
+        // sqrt(20 / 2) deg.
+        let mut steps = vec![
+            step(0.0, Some(0.1), 2.0),
+            step(0.1, Some(0.3), 6.0),
+            step(0.2, Some(0.2), 4.0),
+        ];
+        // `step` marks every scan corrected; the middle one is a gated scan here.
+        steps[1].corrected = false;
+        let s = score_tracking(&steps, &LocalizedCriterion::default());
+        assert!((s.rmse_position_m.unwrap() - (0.14f64 / 3.0).sqrt()).abs() < 1e-9);
+        assert!((s.rmse_position_corrected_m.unwrap() - 0.025f64.sqrt()).abs() < 1e-9);
+        assert!((s.rmse_heading_deg.unwrap() - (56.0f64 / 3.0).sqrt()).abs() < 1e-9);
+        assert!((s.rmse_heading_corrected_deg.unwrap() - 10.0f64.sqrt()).abs() < 1e-9);
+        // No correction at all: no corrected figure, not a zero.
+        steps.iter_mut().for_each(|s| s.corrected = false);
+        let s = score_tracking(&steps, &LocalizedCriterion::default());
+        assert_eq!(s.rmse_position_corrected_m, None);
     }
 
     #[test]

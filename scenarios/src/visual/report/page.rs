@@ -82,6 +82,10 @@ fn row(out: &mut String, a: &Aggregate) {
             (t, v, false)
         },
         {
+            let (t, v) = opt(a.rmse_position_corrected_m.median, 3, " m");
+            (t, v, false)
+        },
+        {
             let (t, v) = opt(a.rmse_heading_deg.median, 2, "&deg;");
             (t, v, false)
         },
@@ -108,6 +112,7 @@ pub fn scorecard(d: &ResultsDir) -> String {
     let mut out = String::from(
         "<div class=\"scroll\"><table class=\"sortable\" id=\"scorecard\"><thead><tr><th>scenario</th><th>localizer</th>\
 <th>task</th><th>success (95% CI)</th><th>failures</th><th>position RMSE (median)</th>\
+<th>position RMSE at corrections</th>\
 <th>heading RMSE (median)</th><th>recovery / convergence (median)</th><th>update (median)</th>\
 </tr></thead><tbody>\n",
     );
