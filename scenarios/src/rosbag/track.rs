@@ -43,6 +43,35 @@ pub fn thin(ps: &[Pose2], cap: usize) -> Vec<Pose2> {
     ps.iter().step_by(stride).copied().collect()
 }
 
+/// At most `cap` poses drawn from a weighted cloud where its mass is: systematic
+/// (low-variance) selection with the fixed offset 1/2, so no random stream is touched and a
+/// belief spread over many low-weight cells (the grid's) is shown where it is heavy, not
+/// evenly strided. An equally weighted cloud gives every `len/cap`-th particle, as [`thin`].
+/// Weights that do not sum to a positive finite total fall back to [`thin`].
+pub fn thin_weighted(ps: &[localizers::WeightedPose], cap: usize) -> Vec<Pose2> {
+    let poses = || ps.iter().map(|p| p.pose).collect::<Vec<_>>();
+    if ps.len() <= cap {
+        return poses();
+    }
+    let total: f64 = ps.iter().map(|p| p.weight.max(0.0)).sum();
+    if !(total.is_finite() && total > 0.0) || cap == 0 {
+        return thin(&poses(), cap);
+    }
+    let step = total / cap as f64;
+    let mut out = Vec::with_capacity(cap);
+    let mut cum = 0.0;
+    let mut i = 0;
+    for k in 0..cap {
+        let target = (k as f64 + 0.5) * step;
+        while i + 1 < ps.len() && cum + ps[i].weight.max(0.0) < target {
+            cum += ps[i].weight.max(0.0);
+            i += 1;
+        }
+        out.push(ps[i].pose);
+    }
+    out
+}
+
 /// Replays `log` into a localizer built from `spec` with `seed` and records its outputs (at
 /// most [`MAX_PUBLISHED_PARTICLES`] particles per tick). It is the scored replay with
 /// recording on, so a localizer that fails to build, errors, panics or goes non-finite has
@@ -58,6 +87,38 @@ pub fn record_track(name: &str, log: &SensorLog, spec: &LocalizerSpec, seed: u64
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn weighted_thinning_draws_where_the_mass_is() {
+        use localizers::WeightedPose;
+        // 1000 cells: the last 10 hold 90% of the mass.
+        let ps: Vec<WeightedPose> = (0..1000)
+            .map(|i| WeightedPose {
+                pose: Pose2::new(i as f64, 0.0, 0.0),
+                weight: if i >= 990 { 0.09 } else { 0.1 / 990.0 },
+            })
+            .collect();
+        let t = thin_weighted(&ps, 100);
+        assert_eq!(t.len(), 100);
+        let heavy = t.iter().filter(|p| p.x >= 990.0).count();
+        assert_eq!(heavy, 90, "90% of the draws in 90% of the mass");
+        // Equal weights: every 10th, starting at the middle of the first stride.
+        let eq: Vec<WeightedPose> = (0..1000)
+            .map(|i| WeightedPose {
+                pose: Pose2::new(i as f64, 0.0, 0.0),
+                weight: 1.0,
+            })
+            .collect();
+        let t = thin_weighted(&eq, 100);
+        assert_eq!((t[0].x, t[1].x, t[99].x), (4.0, 14.0, 994.0));
+        // Degenerate weights fall back to striding; a small cloud is kept whole.
+        let zero: Vec<WeightedPose> = eq
+            .iter()
+            .map(|p| WeightedPose { weight: 0.0, ..*p })
+            .collect();
+        assert_eq!(thin_weighted(&zero, 100).len(), 100);
+        assert_eq!(thin_weighted(&eq[..7], 100).len(), 7);
+    }
 
     #[test]
     fn thinning_keeps_at_most_the_cap() {

@@ -8,7 +8,7 @@ use std::time::Instant;
 use localizers::{Diagnostics, Localizer, LocalizerSpec};
 
 use crate::log::{SensorLog, StartBelief};
-use crate::rosbag::track::{TrackEstimate, TrackStep, thin};
+use crate::rosbag::track::{TrackEstimate, TrackStep, thin_weighted};
 use crate::scoring::StepRecord;
 use crate::spec::RegionSpec;
 
@@ -106,7 +106,7 @@ pub fn replay_with(
 /// remaining steps have no estimate.
 ///
 /// `record: Some(cap)` also keeps the track: per tick the estimate with its covariance and at
-/// most `cap` particles (evenly strided). Particles are then requested at every update; a
+/// most `cap` particles (drawn where the mass is, see [`thin_weighted`]). Particles are then requested at every update; a
 /// localizer's outputs do not depend on being asked for them, so the scores are the same as
 /// without recording.
 pub fn replay_into(
@@ -189,10 +189,7 @@ pub fn replay_into(
                     pose: e.pose,
                     covariance: e.covariance,
                 }),
-                particles: d.particles.map(|ps| {
-                    let poses: Vec<_> = ps.iter().map(|p| p.pose).collect();
-                    thin(&poses, cap)
-                }),
+                particles: d.particles.map(|ps| thin_weighted(&ps, cap)),
             });
         }
         // The peak over the run, not the last value: an adaptive filter (KLD) is smallest
