@@ -107,6 +107,11 @@ fn a_45_s_replay_with_five_localizers_is_under_2_mb() {
 
 fn browser_or_skip(test: &str) -> Option<PathBuf> {
     let b = browser::chromium();
+    if b.is_none() && std::env::var_os("LOCBENCH_REQUIRE_BROWSER").is_some() {
+        panic!(
+            "{test}: LOCBENCH_REQUIRE_BROWSER is set (as .ci/run sets it) and no chromium was found"
+        );
+    }
     if b.is_none() {
         println!(
             "SKIP {test}: no chromium on PATH (install Debian's chromium, as .ci/run does, or set LOCBENCH_CHROMIUM)"
@@ -261,6 +266,141 @@ fn the_replay_of_the_events_trial_draws_the_person_and_the_door() {
         .collect();
     assert!(layers.contains(&"people"), "{layers:?}");
     assert!(layers.contains(&"doors"), "{layers:?}");
+    assert_eq!(st["doors"]["room_b"], false, "closed 10-20 s: {st}");
+    assert!(st["people"].as_u64() >= Some(1), "the visitor is in: {st}");
+    // 25 s: the door is open again and the visitor (who left at 24 s) is gone.
+    let dom = browser::run(
+        &b,
+        &browser::file_url(&page, "#t=25"),
+        &["--dump-dom".into()],
+    );
+    let st = browser::state(&dom.stdout);
+    assert_eq!(st["doors"]["room_b"], true, "{st}");
+    assert_eq!(st["people"], 0, "{st}");
+}
+
+/// The page's data, decoded as the page decodes it, against the run's own files: one frame per
+/// scan, every array of the length the header says, each event at the frame of the CSV row
+/// that carries it, the truth of every frame the CSV's to the centimetre, and the door and
+/// people frames aligned with the scans (room B closed from the scan at 10 s to the one
+/// before 20 s; the visitor in from 4 s to 24 s). No browser needed.
+#[test]
+fn the_replay_data_matches_the_run_files_frame_by_frame() {
+    let dir = results();
+    let text = std::fs::read_to_string(dir.join("runs/events/0/replay.html")).unwrap();
+    let slot = |id: &str| -> String {
+        let open = format!("<script id=\"{id}\"");
+        let at = text.find(&open).expect("slot") + open.len();
+        let start = at + text[at..].find('>').unwrap() + 1;
+        let end = start + text[start..].find("</script>").unwrap();
+        text[start..end].to_string()
+    };
+    let meta: Value = serde_json::from_str(&slot("locbench-meta")).expect("meta is JSON");
+    let blob = scenarios::visual::blob::decode(&slot("locbench-blob")).expect("blob decodes");
+    let rows = csv(dir, "events/0/mcl");
+    let n = rows.len();
+    assert_eq!(meta["frames"].as_u64(), Some(n as u64));
+    let arrays = meta["arrays"].as_object().unwrap();
+    let size = |t: &str| match t {
+        "u8" => 1,
+        "u16" | "i16" => 2,
+        _ => 4,
+    };
+    for (name, a) in arrays {
+        let (off, len) = (a["offset"].as_u64().unwrap(), a["length"].as_u64().unwrap());
+        assert_eq!(off % 4, 0, "{name} aligned");
+        assert!(
+            off + len * size(a["type"].as_str().unwrap()) <= blob.len() as u64,
+            "{name}"
+        );
+    }
+    let i32s = |name: &str| -> Vec<i32> {
+        let a = &arrays[name];
+        let off = a["offset"].as_u64().unwrap() as usize;
+        (0..a["length"].as_u64().unwrap() as usize)
+            .map(|k| i32::from_le_bytes(blob[off + 4 * k..off + 4 * k + 4].try_into().unwrap()))
+            .collect()
+    };
+    let u8s = |name: &str| -> Vec<u8> {
+        let a = &arrays[name];
+        let off = a["offset"].as_u64().unwrap() as usize;
+        blob[off..off + a["length"].as_u64().unwrap() as usize].to_vec()
+    };
+    let truth = i32s("truth");
+    assert_eq!(truth.len(), 3 * n);
+    for (f, r) in rows.iter().enumerate() {
+        assert!(
+            (f64::from(truth[3 * f]) / 100.0 - r.1).abs() <= 0.005,
+            "frame {f}"
+        );
+        assert!(
+            (f64::from(truth[3 * f + 1]) / 100.0 - r.2).abs() <= 0.005,
+            "frame {f}"
+        );
+    }
+    for m in ["mcl", "amcl"] {
+        let k = meta["localizers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .position(|l| l["name"] == m)
+            .unwrap();
+        let est = i32s(&format!("L{k}_est"));
+        for (f, r) in csv(dir, &format!("events/0/{m}")).iter().enumerate() {
+            match r.3 {
+                Some(x) => assert!((f64::from(est[3 * f]) / 100.0 - x).abs() <= 0.005),
+                None => assert_eq!(est[3 * f], i32::MIN, "{m} frame {f}: no estimate"),
+            }
+        }
+    }
+    // Events: the CSV's events column is the last.
+    let csv_text = std::fs::read_to_string(dir.join("runs/events/0/mcl/timeseries.csv")).unwrap();
+    let with_events: Vec<usize> = csv_text
+        .lines()
+        .skip(1)
+        .enumerate()
+        .filter(|(_, l)| !l.ends_with(','))
+        .map(|(i, _)| i)
+        .collect();
+    let frames: Vec<usize> = meta["events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["frame"].as_u64().unwrap() as usize)
+        .collect();
+    let mut distinct = frames.clone();
+    distinct.dedup();
+    assert_eq!(
+        distinct, with_events,
+        "event frames are the CSV rows with events"
+    );
+    assert_eq!(frames.len(), 4, "appear, close, open, leave");
+    let doors = u8s("doors_open");
+    let ids: Vec<&str> = meta["doors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["id"].as_str().unwrap())
+        .collect();
+    let b = ids
+        .iter()
+        .position(|d| *d == "room_b")
+        .expect("room B's door");
+    assert_eq!(doors.len(), n * ids.len());
+    let pc: Vec<u16> = {
+        let a = &arrays["people_count"];
+        let off = a["offset"].as_u64().unwrap() as usize;
+        (0..n)
+            .map(|k| u16::from_le_bytes(blob[off + 2 * k..off + 2 * k + 2].try_into().unwrap()))
+            .collect()
+    };
+    for (f, r) in rows.iter().enumerate() {
+        let t = r.0;
+        let closed = (10.0..20.0).contains(&t);
+        assert_eq!(doors[f * ids.len() + b] == 0, closed, "door at t = {t}");
+        let visitor = (4.0..24.0).contains(&t);
+        assert_eq!(pc[f] == 1, visitor, "people at t = {t}: {}", pc[f]);
+    }
 }
 
 #[test]

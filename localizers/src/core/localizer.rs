@@ -119,4 +119,11 @@ pub trait Localizer: Send {
     fn memory_bytes(&self) -> Option<usize> {
         None
     }
+
+    /// The belief's hypotheses after the latest update (particles, or cells with mass), for
+    /// pictures and bags. Asked outside the timed update, so recording them costs the
+    /// localizer nothing in its scores. `None` (the default) when it has none to show.
+    fn particles(&self) -> Option<Vec<WeightedPose>> {
+        None
+    }
 }

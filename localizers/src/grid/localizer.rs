@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use crate::core::error::LocalizerError;
 use crate::core::grid_map::OccupancyGrid;
-use crate::core::localizer::{Diagnostics, Estimate, Initialization, Localizer};
+use crate::core::localizer::{Diagnostics, Estimate, Initialization, Localizer, WeightedPose};
 use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
 use crate::core::scan::{LaserScan, SensorMount};
 
@@ -281,6 +281,12 @@ impl Localizer for GridLocalizer {
         self.latest_odom = None;
         self.refresh_estimate();
         Ok(())
+    }
+
+    /// The cells with mass, as weighted poses at their centres and yaw bins.
+    fn particles(&self) -> Option<Vec<WeightedPose>> {
+        self.initialized
+            .then(|| self.belief.particles(&self.layout))
     }
 
     /// Heap bytes held by the localizer: belief, scratch, layout and the likelihood lookup

@@ -79,6 +79,19 @@ impl<S: SensorModel + 'static, R: Recovery + 'static> Localizer for ParticleFilt
         self.step(&u, scan, want_particles)
     }
 
+    fn particles(&self) -> Option<Vec<crate::WeightedPose>> {
+        Some(
+            ParticleFilter::particles(self)
+                .iter()
+                .zip(self.weights())
+                .map(|(p, w)| crate::WeightedPose {
+                    pose: *p,
+                    weight: *w,
+                })
+                .collect(),
+        )
+    }
+
     /// The dominant cluster at the last correction, carried to the latest update's odometry
     /// pose by the odometry since (the trait's estimate contract).
     fn estimate(&self) -> Option<Estimate> {

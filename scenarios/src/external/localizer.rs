@@ -48,6 +48,8 @@ pub struct ExternalLocalizer {
     stamps: Vec<f64>,
     seq: u64,
     estimate: Option<Estimate>,
+    /// The particles of the latest answer that carried any (for replays and bags).
+    last_particles: Option<Vec<WeightedPose>>,
     /// The process's CPU time per update, milliseconds (wall time where `/proc` is missing).
     cpu_ms: Vec<f64>,
     /// The full reason of the first failure, with the phase and tick.
@@ -85,6 +87,7 @@ impl ExternalLocalizer {
             stamps,
             seq: 0,
             estimate: None,
+            last_particles: None,
             cpu_ms: Vec::new(),
             failure: None,
             _map_dir: map_dir,
@@ -360,18 +363,22 @@ impl Localizer for ExternalLocalizer {
                     mass: mass.unwrap_or(1.0),
                 });
                 let n = particles.as_ref().map(Vec::len);
+                let cloud: Option<Vec<WeightedPose>> = particles.map(|ps| {
+                    ps.iter()
+                        .map(|p| WeightedPose {
+                            pose: Pose2::new(p[0], p[1], p[2]),
+                            weight: p[3],
+                        })
+                        .collect()
+                });
+                if cloud.is_some() {
+                    self.last_particles.clone_from(&cloud);
+                }
                 Ok(Diagnostics {
                     particle_count: particle_count.or(n).unwrap_or(0),
                     lost_signal: lost.unwrap_or(false),
                     corrected: corrected.unwrap_or(true),
-                    particles: particles.filter(|_| want_particles).map(|ps| {
-                        ps.iter()
-                            .map(|p| WeightedPose {
-                                pose: Pose2::new(p[0], p[1], p[2]),
-                                weight: p[3],
-                            })
-                            .collect()
-                    }),
+                    particles: cloud.filter(|_| want_particles),
                     ..Diagnostics::default()
                 })
             }
@@ -387,6 +394,12 @@ impl Localizer for ExternalLocalizer {
                 Err(LocalizerError::Diverged(self.fail(&phase, e)))
             }
         }
+    }
+
+    /// What the process last sent (it sends particles when a tick asks for them, which the
+    /// harness does only for scenarios with mode regions, so recording costs it nothing).
+    fn particles(&self) -> Option<Vec<WeightedPose>> {
+        self.last_particles.clone()
     }
 
     fn estimate(&self) -> Option<Estimate> {

@@ -218,6 +218,7 @@ pub fn scorecard(s: &Summary) -> String {
             "never",
             "detected",
             "detect s",
+            "false /min",
             "loc. before",
         ],
         |a| {
@@ -239,6 +240,7 @@ pub fn scorecard(s: &Summary) -> String {
                 a.detection_latency_s
                     .as_ref()
                     .map_or("-".into(), |s| median(s, 1)),
+                num(a.false_alarms_per_min, 2),
                 count(a.localized_before_kidnap.as_ref()),
             ]
         },

@@ -71,6 +71,11 @@ pub struct Aggregate {
     pub localized_before_kidnap: Option<Rate>,
     /// Kidnapped: detection latency (censored = never signalled), seconds.
     pub detection_latency_s: Option<Spread>,
+    /// Kidnapped: false alarms of the lost signal per minute of localized driving before the
+    /// kidnap, pooled over runs (rises of the signal while localized, over the time
+    /// localized); `None` without any such time.
+    #[serde(default)]
+    pub false_alarms_per_min: Option<f64>,
     /// Median over runs of the per-run median update time, milliseconds (wall clock).
     pub ms_per_update_median: Option<f64>,
     /// Largest per-run p95 update time, milliseconds (wall clock).
@@ -209,6 +214,15 @@ pub fn aggregate(all: &[&RunResult]) -> Aggregate {
                     .map(|r| r.kidnap.and_then(|k| k.detection_latency_s)),
             )
         }),
+        false_alarms_per_min: {
+            let (alarms, secs) = runs
+                .iter()
+                .filter_map(|r| r.kidnap)
+                .fold((0u32, 0.0f64), |(a, t), k| {
+                    (a + k.false_alarms, t + k.localized_before_s)
+                });
+            (kid && secs > 0.0).then(|| f64::from(alarms) / (secs / 60.0))
+        },
         ms_per_update_median: quantile(&medians, 0.5),
         ms_per_update_p95: p95s,
         particles_mean: runs.iter().map(|r| r.cost.particles_mean).sum::<f64>()

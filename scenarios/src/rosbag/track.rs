@@ -37,8 +37,11 @@ pub struct Track {
     pub steps: Vec<TrackStep>,
 }
 
-/// Every `stride`-th particle so that at most `cap` remain (at least one when there are any).
+/// Every `stride`-th particle so that at most `cap` remain.
 pub fn thin(ps: &[Pose2], cap: usize) -> Vec<Pose2> {
+    if cap == 0 {
+        return Vec::new();
+    }
     let stride = ps.len().div_ceil(cap.max(1)).max(1);
     ps.iter().step_by(stride).copied().collect()
 }

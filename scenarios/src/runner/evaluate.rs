@@ -106,9 +106,9 @@ pub fn replay_with(
 /// remaining steps have no estimate.
 ///
 /// `record: Some(cap)` also keeps the track: per tick the estimate with its covariance and at
-/// most `cap` particles (drawn where the mass is, see [`thin_weighted`]). Particles are then requested at every update; a
-/// localizer's outputs do not depend on being asked for them, so the scores are the same as
-/// without recording.
+/// most `cap` particles (drawn where the mass is, see [`thin_weighted`]), taken from
+/// [`Localizer::particles`] after the timed update, so recording changes no score, the
+/// update times included.
 pub fn replay_into(
     log: &SensorLog,
     l: &mut dyn Localizer,
@@ -128,7 +128,7 @@ pub fn replay_into(
         Ok(Err(e)) => failure = Some(format!("could not initialize: {e}")),
         Err(p) => failure = Some(format!("panicked while initializing: {}", panic_text(&*p))),
     }
-    let want_particles = !regions.is_empty() || record.is_some();
+    let want_particles = !regions.is_empty();
     for tick in &log.ticks {
         if failure.is_some() {
             steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
@@ -189,7 +189,16 @@ pub fn replay_into(
                     pose: e.pose,
                     covariance: e.covariance,
                 }),
-                particles: d.particles.map(|ps| thin_weighted(&ps, cap)),
+                particles: d
+                    .particles
+                    .as_ref()
+                    .map(|ps| thin_weighted(ps, cap))
+                    .or_else(|| {
+                        catch_unwind(AssertUnwindSafe(|| l.particles()))
+                            .ok()
+                            .flatten()
+                            .map(|ps| thin_weighted(&ps, cap))
+                    }),
             });
         }
         // The peak over the run, not the last value: an adaptive filter (KLD) is smallest

@@ -15,7 +15,8 @@ use super::prepare::{Prepared, SimError};
 use crate::imported::trial::{TRIAL_FILE, TrialRecord};
 use crate::log::SensorLog;
 use crate::report::files::write_atomic;
-use crate::rosbag::{Track, write_rosbag2};
+use crate::rosbag::track::thin;
+use crate::rosbag::{MAX_PUBLISHED_PARTICLES, Track, write_rosbag2};
 
 /// The directory of a trial's files: `runs/<scenario>/<trial>`.
 pub fn trial_dir(out: &Path, scenario: &str, trial: u32) -> PathBuf {
@@ -48,14 +49,25 @@ pub fn write_trial_files(
 /// Writes the trial's ROS 2 bag, `runs/<scenario>/<trial>/bag/`, from the scored runs'
 /// tracks: every localizer's estimates and particles, whatever its source (built-in, external
 /// process or custom factory), are exactly what was scored. A run reused from an interrupted
-/// run has no track and is left out.
+/// run is not among `runs` and is left out.
 pub fn write_bag(out: &Path, log: &SensorLog, runs: &[TrialRun]) -> Result<(), RunError> {
     let tracks: Vec<Track> = runs
         .iter()
-        .filter(|r| r.track.len() == log.ticks.len())
-        .map(|r| Track {
-            name: r.result.key.localizer.clone(),
-            steps: r.track.clone(),
+        .map(|r| {
+            // A localizer that could not even start has no track: it is in the bag with no
+            // estimate at any tick, as scored. Clouds are thinned to the bag's own cap
+            // whatever a replay page asked to record.
+            let steps = (0..log.ticks.len())
+                .map(|i| {
+                    let mut s = r.track.get(i).cloned().unwrap_or_default();
+                    s.particles = s.particles.map(|ps| thin(&ps, MAX_PUBLISHED_PARTICLES));
+                    s
+                })
+                .collect();
+            Track {
+                name: r.result.key.localizer.clone(),
+                steps,
+            }
         })
         .collect();
     let dir = trial_dir(out, &log.scenario, log.trial);

@@ -21,9 +21,10 @@ pub const NO_ESTIMATE: i32 = i32::MIN;
 /// A beam with no return (infinite, NaN or beyond what `u16` centimetres hold).
 pub const NO_RETURN: u16 = u16::MAX;
 
-/// Metres to centimetres, saturating at the `i32` range (NaN becomes 0).
+/// Metres to centimetres, saturating at the `i32` range but for [`NO_ESTIMATE`], which a
+/// far-off estimate must not turn into (NaN becomes 0).
 pub fn cm(m: f64) -> i32 {
-    (m * 100.0).round() as i32
+    ((m * 100.0).round() as i32).max(NO_ESTIMATE + 1)
 }
 
 /// Radians to milliradians, saturating at the `i32` range (NaN becomes 0).
@@ -136,5 +137,6 @@ mod tests {
         assert_eq!(cm(1.234), 123);
         assert_eq!(mrad(-0.0015), -2);
         assert_eq!(cm(f64::INFINITY), i32::MAX, "saturates, never wraps");
+        assert_eq!(cm(-1e12), NO_ESTIMATE + 1, "far off is not 'no estimate'");
     }
 }

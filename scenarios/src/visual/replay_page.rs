@@ -27,9 +27,11 @@ pub fn replay_html(data: &ReplayData) -> String {
     let meta = serde_json::to_string(&data.meta)
         .unwrap_or_else(|_| "null".into())
         .replace('<', "\\u003c");
+    // The blob first: base64 never contains the meta slot, while the meta (a localizer or a
+    // person named like the blob slot) may contain the blob's.
     TEMPLATE
-        .replacen(META_SLOT, &meta, 1)
         .replacen(BLOB_SLOT, &data.blob.encode(), 1)
+        .replacen(META_SLOT, &meta, 1)
 }
 
 /// Which trials get a replay page.
@@ -45,14 +47,19 @@ pub enum ReplayMode {
     All,
 }
 
+/// A `--replay` value that is none of `none`, `failed`, `all`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("expected none, failed or all, found {0:?}")]
+pub struct ReplayModeError(pub String);
+
 impl std::str::FromStr for ReplayMode {
-    type Err = String;
+    type Err = ReplayModeError;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "none" => Ok(ReplayMode::None),
             "failed" => Ok(ReplayMode::Failed),
             "all" => Ok(ReplayMode::All),
-            other => Err(format!("expected none, failed or all, found {other:?}")),
+            other => Err(ReplayModeError(other.to_string())),
         }
     }
 }
@@ -84,7 +91,10 @@ impl ReplayWriter {
         match self.mode {
             ReplayMode::None => false,
             ReplayMode::All => true,
-            ReplayMode::Failed => trial.runs.iter().any(|r| !r.result.success()),
+            ReplayMode::Failed => {
+                trial.runs.iter().any(|r| !r.result.success())
+                    || trial.reused.iter().any(|r| !r.success())
+            }
         }
     }
 
@@ -112,6 +122,10 @@ impl Reporter for ReplayWriter {
             return;
         };
         if !self.wants(trial) {
+            // A page left by an earlier run into this directory (another seed, another
+            // configuration) must not be linked beside these scores.
+            let dir = trial_dir(&self.out, &trial.log.scenario, trial.log.trial);
+            let _ = std::fs::remove_file(dir.join(REPLAY_FILE));
             return;
         }
         match self.write(trial) {
@@ -127,5 +141,39 @@ impl Reporter for ReplayWriter {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::visual::blob::Blob;
+
+    /// A name that looks like the blob's slot, or that would close the script element, must
+    /// not move the data or break the page: the meta is filled last and escaped.
+    #[test]
+    fn hostile_names_neither_take_the_data_slot_nor_close_the_script() {
+        let mut blob = Blob::new();
+        blob.u8("x", &[1, 2, 3]);
+        let data = ReplayData {
+            meta: serde_json::json!({"localizers": [{"name": "LOCBENCH_BLOB</script><!--"}]}),
+            blob,
+        };
+        let page = replay_html(&data);
+        let scripts = TEMPLATE.matches("</script>").count();
+        assert_eq!(
+            page.matches("</script>").count(),
+            scripts,
+            "no element closed early"
+        );
+        assert!(
+            page.contains(&format!(">{}<", data.blob.encode())),
+            "the data is in its slot"
+        );
+        assert!(
+            page.contains("LOCBENCH_BLOB\\u003c/script>\\u003c!--"),
+            "the name, escaped"
+        );
+        assert!(!page.contains("/*LOCBENCH_META*/null"));
     }
 }

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 /// A results directory that cannot be reported on, or an output that cannot be written.
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    /// The directory has neither `summary.json` nor `meta.json`.
+    /// The directory has no `summary.json`.
     #[error(
         "{path}: not a results directory (expected summary.json, as `locbench suite --out` writes)"
     )]
@@ -14,7 +14,7 @@ pub enum ReportError {
         /// The directory given.
         path: PathBuf,
     },
-    /// `summary.json` (or `meta.json`) is of another schema version.
+    /// `summary.json` is of another schema version.
     #[error("{path}: schema_version {found}, this locbench reads {expected}")]
     Schema {
         /// The file.

@@ -76,6 +76,7 @@ pub fn survival(d: &ResultsDir, scenario: &str) -> Option<SurvivalPlot> {
                 .runs_of(scenario, l)
                 .filter_map(|i| {
                     let r = &d.summary.runs[i];
+                    r.simulation_failure.as_ref().map_or(Some(()), |_| None)?;
                     match task {
                         TaskKind::Kidnapped => {
                             let k = r.kidnap?;
@@ -184,7 +185,7 @@ pub fn cost(d: &ResultsDir) -> CostPlot {
         .map(|l| {
             let mut ms = Vec::new();
             for (i, r) in d.summary.runs.iter().enumerate() {
-                if &r.key.localizer != l {
+                if &r.key.localizer != l || r.simulation_failure.is_some() {
                     continue;
                 }
                 match &d.series[i] {

@@ -39,6 +39,9 @@ pub struct ResultsDir {
     pub replays: Vec<Option<String>>,
     /// What was expected and not found (paths relative to `path`), for the page to list.
     pub missing: Vec<String>,
+    /// Prefix of links from the page to the directory's files: empty when the page is written
+    /// into the results directory, else the relative path from the page's directory to it.
+    pub link_prefix: String,
     /// The localized criterion (max position error m, max heading error deg) per
     /// (scenario, trial), from its `trial.json`.
     pub criteria: std::collections::BTreeMap<(String, u32), (f64, f64)>,
@@ -90,6 +93,30 @@ pub fn parse_series(text: &str) -> Option<Series> {
     Some(s)
 }
 
+/// The relative path from directory `from` to directory `to`, ending in `/` (empty when they
+/// are the same); both are resolved first, and an absolute path is used when they share no
+/// root.
+pub fn relative_dir(from: &Path, to: &Path) -> String {
+    let (Ok(f), Ok(t)) = (std::fs::canonicalize(from), std::fs::canonicalize(to)) else {
+        return format!("{}/", to.display());
+    };
+    let fc: Vec<_> = f.components().collect();
+    let tc: Vec<_> = t.components().collect();
+    let common = fc.iter().zip(&tc).take_while(|(a, b)| a == b).count();
+    if common == 0 {
+        return format!("{}/", t.display());
+    }
+    let mut out = String::new();
+    for _ in common..fc.len() {
+        out.push_str("../");
+    }
+    for c in &tc[common..] {
+        out.push_str(&c.as_os_str().to_string_lossy());
+        out.push('/');
+    }
+    out
+}
+
 fn rel(root: &Path, p: &Path) -> String {
     p.strip_prefix(root)
         .unwrap_or(p)
@@ -136,6 +163,13 @@ impl ResultsDir {
         let mut replays = Vec::with_capacity(summary.runs.len());
         let mut criteria = std::collections::BTreeMap::new();
         for r in &summary.runs {
+            if r.simulation_failure.is_some() {
+                // Nothing was written for a trial that could not be simulated; the page lists
+                // it as such, not as missing files.
+                series.push(None);
+                replays.push(None);
+                continue;
+            }
             let trial = (r.key.scenario.clone(), r.key.trial);
             if let std::collections::btree_map::Entry::Vacant(e) = criteria.entry(trial) {
                 let tj = trial_dir(dir, &r.key.scenario, r.key.trial).join("trial.json");
@@ -169,6 +203,7 @@ impl ResultsDir {
             series,
             replays,
             missing,
+            link_prefix: String::new(),
             criteria,
         })
     }
@@ -196,8 +231,35 @@ impl ResultsDir {
             .map(|(i, _)| i)
     }
 
-    /// The directory of a run, relative to the results directory.
+    /// The directory of a run, as the page links it.
     pub fn run_link(&self, key: &RunKey) -> String {
-        rel(&self.path, &run_dir(&self.path, key))
+        self.link(&rel(&self.path, &run_dir(&self.path, key)))
+    }
+
+    /// A path relative to the results directory, as the page links it.
+    pub fn link(&self, relative: &str) -> String {
+        format!("{}{relative}", self.link_prefix)
+    }
+
+    /// Links from a page written into `out`: relative from `out` to the results directory.
+    pub fn link_from(&mut self, out: &Path) {
+        self.link_prefix = relative_dir(out, &self.path);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relative_dirs_walk_up_and_down() {
+        let base = std::env::temp_dir().join(format!("locbench-rel-{}", std::process::id()));
+        let (a, b) = (base.join("x/results"), base.join("y/page"));
+        std::fs::create_dir_all(&a).unwrap();
+        std::fs::create_dir_all(&b).unwrap();
+        assert_eq!(relative_dir(&b, &a), "../../x/results/");
+        assert_eq!(relative_dir(&a, &a), "");
+        assert_eq!(relative_dir(&base, &a), "x/results/");
+        std::fs::remove_dir_all(&base).unwrap();
     }
 }

@@ -149,7 +149,7 @@ pub fn runs_tables(d: &ResultsDir) -> String {
                 esc(&dir)
             );
             if let Some(p) = &d.replays[i] {
-                let _ = write!(files, " <a href=\"{}\">replay</a>", esc(p));
+                let _ = write!(files, " <a href=\"{}\">replay</a>", esc(&d.link(p)));
             }
             let (pos, pos_key) = opt(r.tracking.rmse_position_m, 3, " m");
             let (t, t_key) = opt(time, 1, " s");

@@ -29,7 +29,8 @@
   });
   // A link to a runs table opens it.
   function openTarget() {
-    var id = decodeURIComponent(location.hash.slice(1));
+    var id;
+    try { id = decodeURIComponent(location.hash.slice(1)); } catch (e) { return; }
     var el = id && document.getElementById(id);
     if (el && el.tagName === "DETAILS") { el.open = true; }
   }

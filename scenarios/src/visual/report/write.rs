@@ -52,8 +52,12 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ReportError + '_ {
     }
 }
 
+/// A file name for a scenario: its label when it is made of `[A-Za-z0-9_-]` only, else the
+/// label with the others as `_` and a digest of it, so `office.v2` and `office_v2` do not
+/// share a file.
 fn file_stem(s: &str) -> String {
-    s.chars()
+    let clean: String = s
+        .chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
                 c
@@ -61,7 +65,12 @@ fn file_stem(s: &str) -> String {
                 '_'
             }
         })
-        .collect()
+        .collect();
+    if clean == s {
+        return clean;
+    }
+    let h = crate::seed::stable_hash(&[s]) as u32;
+    format!("{clean}-{h:08x}")
 }
 
 struct Writer<'a> {
@@ -108,7 +117,9 @@ pub fn write_report(
     out: &Path,
     opts: &ReportOptions,
 ) -> Result<ReportOutput, ReportError> {
-    let d = ResultsDir::load(results)?;
+    let mut d = ResultsDir::load(results)?;
+    std::fs::create_dir_all(out).map_err(io(out))?;
+    d.link_from(out);
     let mut w = Writer {
         plots: out.join("plots"),
         opts,
