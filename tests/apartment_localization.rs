@@ -87,7 +87,8 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
         n(uniform),
         n(sensor)
     );
-    // Measured when written: mcl 6/50, amcl 46/50, amcl_from_sensor 47/50.
+    // Measured when written: mcl 6/50, amcl 46/50, amcl_from_sensor 47/50; since the random
+    // tour no longer fails two of these trials: 6, 47 and 49 of 50.
     assert!(n(mcl) <= 12, "mcl recovered {:?}", mcl.success);
     // "Usually": a clear majority (at least 76%) for both injectors; 38 also excludes the
     // earlier resampler's 33.
@@ -103,10 +104,17 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
         n(uniform),
         n(mcl)
     );
-    // The detector fired after the kidnap in most runs; plain MCL has no detector at all.
+    // The injection signal as a detector: it fires while tracking well (measured when written:
+    // 3.7 and 4.0 false alarms per minute localized), so it often is already on at the kidnap
+    // and a rise from 2 s of quiet after it is counted in only about half the runs (21 and
+    // 27 of 50; every run counted "detected" before false alarms were scored). Plain MCL has
+    // no detector at all.
     for a in [uniform, sensor] {
         let detected = a.detected.expect("detection rate");
-        assert!(detected.successes >= 40, "{detected:?}");
+        assert!((10..=40).contains(&detected.successes), "{detected:?}");
+        let fa = a.false_alarms_per_min.expect("false-alarm rate");
+        assert!(fa > 1.0, "false alarms per minute {fa}");
     }
     assert_eq!(mcl.detected.map_or(0, |d| d.successes), 0);
+    assert_eq!(mcl.false_alarms_per_min, Some(0.0));
 }
