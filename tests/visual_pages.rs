@@ -105,6 +105,16 @@ fn a_45_s_replay_with_five_localizers_is_under_2_mb() {
     );
 }
 
+/// The layers the page drew in its last frame.
+fn layers(st: &Value) -> Vec<&str> {
+    st["layers"]
+        .as_array()
+        .expect("layers")
+        .iter()
+        .filter_map(Value::as_str)
+        .collect()
+}
+
 fn browser_or_skip(test: &str) -> Option<PathBuf> {
     let b = browser::chromium();
     if b.is_none() && std::env::var_os("LOCBENCH_REQUIRE_BROWSER").is_some() {
@@ -191,12 +201,7 @@ fn the_replay_at_the_kidnap_draws_the_csv_truth_and_estimates() {
             _ => assert!(e.is_null(), "{n} has no estimate in the CSV: {e}"),
         }
     }
-    let layers: Vec<&str> = st["layers"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_str().unwrap())
-        .collect();
+    let layers = layers(&st);
     for want in ["map", "scan", "robot", "particles:amcl", "estimate:amcl"] {
         assert!(layers.contains(&want), "{want} not drawn: {layers:?}");
     }
@@ -258,12 +263,7 @@ fn the_replay_of_the_events_trial_draws_the_person_and_the_door() {
     let st = browser::state(&dom.stdout);
     assert_eq!(st["ready"], true, "{st}");
     assert_eq!(st["errors"], serde_json::json!([]));
-    let layers: Vec<&str> = st["layers"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_str().unwrap())
-        .collect();
+    let layers = layers(&st);
     assert!(layers.contains(&"people"), "{layers:?}");
     assert!(layers.contains(&"doors"), "{layers:?}");
     assert_eq!(st["doors"]["room_b"], false, "closed 10-20 s: {st}");

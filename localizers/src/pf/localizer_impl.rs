@@ -59,16 +59,7 @@ impl<S: SensorModel + 'static, R: Recovery + 'static> Localizer for ParticleFilt
                         ..Diagnostics::default()
                     };
                     if want_particles {
-                        d.particles = Some(
-                            self.particles()
-                                .iter()
-                                .zip(self.weights())
-                                .map(|(p, w)| crate::WeightedPose {
-                                    pose: *p,
-                                    weight: *w,
-                                })
-                                .collect(),
-                        );
+                        d.particles = Localizer::particles(self);
                     }
                     return Ok(d);
                 }

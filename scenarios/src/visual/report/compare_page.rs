@@ -6,42 +6,12 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::error::ReportError;
+use super::figures::success_bars_of;
 use super::page::{STYLE, esc};
 use crate::report::compare::Comparison;
 use crate::report::files::write_atomic;
 use crate::report::summary::{Aggregate, Summary};
-use crate::visual::charts::{Bar, BarGroup, Chart, SuccessBars, render_svg_body, svg_font_face};
-
-fn bars(s: &Summary, title: &str, palette: &[String]) -> SuccessBars {
-    let mut scenarios: Vec<&str> = Vec::new();
-    for a in &s.aggregates {
-        if !scenarios.contains(&a.scenario.as_str()) {
-            scenarios.push(&a.scenario);
-        }
-    }
-    SuccessBars {
-        title: title.into(),
-        palette: palette.to_vec(),
-        groups: scenarios
-            .iter()
-            .map(|sc| BarGroup {
-                label: sc.to_string(),
-                bars: s
-                    .aggregates
-                    .iter()
-                    .filter(|a| a.scenario == *sc)
-                    .map(|a| Bar {
-                        label: a.localizer.clone(),
-                        rate: a.success.rate,
-                        lo: a.success.lo95,
-                        hi: a.success.hi95,
-                        n: a.success.trials,
-                    })
-                    .collect(),
-            })
-            .collect(),
-    }
-}
+use crate::visual::charts::{Chart, render_svg_body, svg_font_face};
 
 fn cell(a: Option<&Aggregate>, f: impl Fn(&Aggregate) -> String) -> String {
     a.map_or_else(|| "<i>missing</i>".to_string(), f)
@@ -79,7 +49,7 @@ pub fn write_compare_page(
         }
     }
     let chart = |s: &Summary, title: &str| {
-        let c = Chart::Bars(bars(s, title, &palette));
+        let c = Chart::Bars(success_bars_of(s, title, palette.clone()));
         let h = (160 + 26 * s.aggregates.len().min(60) as u32).max(360);
         render_svg_body(&c, 620, h).map_err(|e| ReportError::Chart {
             what: title.into(),

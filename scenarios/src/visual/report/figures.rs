@@ -3,6 +3,7 @@
 //! censored), error over time per trial with its events, and update-time distributions.
 
 use super::load::ResultsDir;
+use crate::report::summary::Summary;
 use crate::spec::TaskKind;
 use crate::visual::charts::{
     Bar, BarGroup, CostPlot, CostRow, ErrorPlot, ErrorSeries, EventMarker, SuccessBars,
@@ -26,16 +27,25 @@ pub fn names(d: &ResultsDir) -> (Vec<String>, Vec<String>) {
 
 /// Success rate per scenario x localizer.
 pub fn success_bars(d: &ResultsDir) -> SuccessBars {
-    let (scenarios, _) = names(d);
+    success_bars_of(&d.summary, "Task success (95% Wilson interval)", names(d).1)
+}
+
+/// Success rate per scenario x localizer of a summary, colours fixed by `palette`.
+pub fn success_bars_of(s: &Summary, title: &str, palette: Vec<String>) -> SuccessBars {
+    let mut scenarios: Vec<&str> = Vec::new();
+    for a in &s.aggregates {
+        if !scenarios.contains(&a.scenario.as_str()) {
+            scenarios.push(&a.scenario);
+        }
+    }
     let groups = scenarios
         .iter()
-        .map(|s| BarGroup {
-            label: s.clone(),
-            bars: d
-                .summary
+        .map(|sc| BarGroup {
+            label: sc.to_string(),
+            bars: s
                 .aggregates
                 .iter()
-                .filter(|a| &a.scenario == s)
+                .filter(|a| a.scenario == *sc)
                 .map(|a| Bar {
                     label: a.localizer.clone(),
                     rate: a.success.rate,
@@ -47,8 +57,8 @@ pub fn success_bars(d: &ResultsDir) -> SuccessBars {
         })
         .collect();
     SuccessBars {
-        title: "Task success (95% Wilson interval)".into(),
-        palette: names(d).1,
+        title: title.into(),
+        palette,
         groups,
     }
 }
