@@ -143,6 +143,37 @@ fn section(
     out.push('\n');
 }
 
+/// The criterion of a task's rows as the title says it: "localized = <= 0.3 m and <= 10 deg"
+/// and the hold ("2 s") when every row of the task was scored with the same one, else a
+/// pointer to the per-scenario figures.
+fn criterion_text(s: &Summary, task: TaskKind) -> (String, Option<String>) {
+    let mut seen: Vec<crate::scoring::LocalizedCriterion> = Vec::new();
+    for c in s
+        .aggregates
+        .iter()
+        .filter(|a| a.task == task)
+        .filter_map(|a| a.criterion)
+    {
+        if !seen.contains(&c) {
+            seen.push(c);
+        }
+    }
+    match seen.as_slice() {
+        [c] => (
+            format!(
+                "localized = within {} m and {} deg",
+                c.max_position_error_m, c.max_heading_error_deg
+            ),
+            Some(format!("{} s", c.hold_s)),
+        ),
+        [] => ("localized as each scenario defines".into(), None),
+        _ => (
+            "criteria differ by scenario: see `criterion` in summary.json".into(),
+            None,
+        ),
+    }
+}
+
 /// `successes/trials` of an optional rate, `-` when absent.
 fn count(r: Option<&Rate>) -> String {
     r.map_or("-".into(), |d| format!("{}/{}", d.successes, d.trials))
@@ -152,11 +183,15 @@ fn count(r: Option<&Rate>) -> String {
 /// then the COST table.
 pub fn scorecard(s: &Summary) -> String {
     let mut out = String::new();
+    let share = 100.0 * crate::scoring::TRACKING_SUCCESS_SHARE;
+    let (loc, _) = criterion_text(s, TaskKind::Tracking);
     section(
         &mut out,
         s,
         TaskKind::Tracking,
-        "TRACKING (success = localized >= 95% of steps; medians across seeds)",
+        &format!(
+            "TRACKING ({loc}; success = localized >= {share:.0}% of scans; medians across seeds)"
+        ),
         &[
             "success [95% CI]",
             "rmse m",
@@ -180,7 +215,13 @@ pub fn scorecard(s: &Summary) -> String {
         &mut out,
         s,
         TaskKind::Global,
-        "GLOBAL (converged = localized and staying so 2 s; times med / p90 / max)",
+        &{
+            let (loc, hold) = criterion_text(s, TaskKind::Global);
+            format!(
+                "GLOBAL ({loc}; converged = localized and staying so {}; times med / p90 / max)",
+                hold.unwrap_or_else(|| "the hold".into())
+            )
+        },
         &[
             "converged [95% CI]",
             "time s",
@@ -210,7 +251,13 @@ pub fn scorecard(s: &Summary) -> String {
         &mut out,
         s,
         TaskKind::Kidnapped,
-        "KIDNAPPED (recovered = localized again and staying so 2 s; never = censored)",
+        &{
+            let (loc, hold) = criterion_text(s, TaskKind::Kidnapped);
+            format!(
+                "KIDNAPPED ({loc}; recovered = localized again and staying so {}; never = censored)",
+                hold.unwrap_or_else(|| "the hold".into())
+            )
+        },
         &[
             "recovered [95% CI]",
             "time s",
@@ -382,6 +429,42 @@ mod tests {
         assert_eq!((a.success.successes, a.success.trials), (2, 2));
         let card = scorecard(&s);
         assert!(card.contains("2 (+1 sim failed)"), "{card}");
+        // The title says the criterion the runs were scored with.
+        assert!(
+            card.contains(
+                "TRACKING (localized = within 0.3 m and 10 deg; success = localized >= 95% of scans"
+            ),
+            "{card}"
+        );
+        let mut strict = LocalizedCriterion {
+            max_position_error_m: 0.1,
+            hold_s: 3.0,
+            ..c
+        };
+        let r = |k, c: &LocalizedCriterion| {
+            RunResult::score(
+                key(k),
+                TaskKind::Kidnapped,
+                "amcl",
+                "d".into(),
+                &steps,
+                None,
+                None,
+                Some(1.0),
+                c,
+            )
+        };
+        let ks = Summary::from_runs(vec![r(0, &strict), r(1, &strict)], 7, "g".into(), None);
+        let kc = scorecard(&ks);
+        let title = "KIDNAPPED (localized = within 0.1 m and 10 deg; recovered = localized again \
+                     and staying so 3 s";
+        assert!(kc.contains(title), "{kc}");
+        assert_eq!(ks.aggregates[0].criterion, Some(strict));
+        strict.hold_s = 1.0;
+        let mut other = r(1, &c);
+        other.key.scenario = "k2".into();
+        let mixed = Summary::from_runs(vec![r(0, &strict), other], 7, "g".into(), None);
+        assert!(scorecard(&mixed).contains("criteria differ by scenario"));
         assert!(
             card.contains("k trial 2 (master seed 7): no reachable goal for the random tour"),
             "{card}"

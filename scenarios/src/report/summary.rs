@@ -29,6 +29,9 @@ pub struct Aggregate {
     pub task: TaskKind,
     /// Number of runs (seeds) scored: trials whose world was simulated.
     pub runs: u32,
+    /// The criterion the runs were scored with ("localized", the hold), as recorded by them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub criterion: Option<crate::scoring::LocalizedCriterion>,
     /// Trials whose world could not be simulated: no localizer ran on them, and they are in
     /// none of this aggregate's denominators.
     #[serde(default)]
@@ -151,6 +154,7 @@ pub fn aggregate(all: &[&RunResult]) -> Aggregate {
         task,
         runs: n,
         simulation_failures: (all.len() - runs.len()) as u32,
+        criterion: all.iter().find_map(|r| r.criterion),
         failures: count(&|r| r.failure.is_some()),
         success: Rate::new(count(&|r| r.success()), n),
         rmse_position_m: Spread::of(

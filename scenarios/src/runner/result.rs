@@ -63,6 +63,9 @@ pub struct RunResult {
     /// The last stderr lines of an external localizer process whose run failed.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stderr_tail: Vec<String>,
+    /// The criterion this run was scored with (absent in results of older builds).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub criterion: Option<LocalizedCriterion>,
     /// Why the world could not be simulated, when it could not: then nothing was replayed,
     /// the run is no localizer's result, and aggregates leave it out of every denominator.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -99,6 +102,7 @@ impl RunResult {
             },
             cost: score_cost(steps, memory_bytes),
             stderr_tail: Vec::new(),
+            criterion: Some(*c),
             simulation_failure: None,
         }
     }

@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use super::trace::StepRecord;
 
 /// Localized means position error <= `max_position_error_m` and heading error <=
-/// `max_heading_error_deg`, in the map frame with no trajectory alignment (the issue's
+/// `max_heading_error_deg`, in the map frame with no trajectory alignment (the suite's
 /// definition; defaults 0.3 m and 10 deg). `hold_s` is how long a condition must last to count
 /// as converged or recovered (default 2 s).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
