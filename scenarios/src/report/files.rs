@@ -92,23 +92,28 @@ pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[St
     out
 }
 
-/// `git rev-parse HEAD` in the current directory, or "unknown".
+/// The git revision locbench was built from (`-dirty` when tracked files differed from it),
+/// or "unknown" when it was built outside a git checkout; recorded by the build script.
 pub fn git_revision() -> String {
-    std::process::Command::new("git")
-        .args(["rev-parse", "HEAD"])
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .and_then(|o| String::from_utf8(o.stdout).ok())
-        .map(|s| s.trim().to_string())
-        .filter(|s| !s.is_empty())
-        .unwrap_or_else(|| "unknown".into())
+    env!("LOCBENCH_GIT_REVISION").to_string()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use localizers::Pose2;
+
+    #[test]
+    fn the_revision_is_the_commit_built_from() {
+        // Built from this checkout: a 40-hex-digit commit, dirty or not. (It used to be read
+        // from the current directory at run time: "unknown", or another repository's.)
+        let r = git_revision();
+        let hash = r.strip_suffix("-dirty").unwrap_or(&r);
+        assert!(
+            r == "unknown" || (hash.len() == 40 && hash.chars().all(|c| c.is_ascii_hexdigit())),
+            "{r}"
+        );
+    }
 
     #[test]
     fn tum_quaternion_of_a_quarter_turn() {
