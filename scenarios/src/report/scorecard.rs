@@ -76,29 +76,23 @@ fn common(a: &Aggregate) -> Vec<String> {
 
 /// The trials whose world could not be simulated, one line each, or nothing.
 pub fn simulation_failures(s: &Summary) -> String {
-    let mut seen: Vec<(&str, u32)> = Vec::new();
-    let mut out = String::new();
-    for r in &s.runs {
-        let Some(why) = &r.simulation_failure else {
-            continue;
-        };
-        if seen.contains(&(r.key.scenario.as_str(), r.key.trial)) {
-            continue;
-        }
-        seen.push((&r.key.scenario, r.key.trial));
+    let failed = s.simulation_failures();
+    if failed.is_empty() {
+        return String::new();
+    }
+    let mut out = format!(
+        "SIMULATION FAILURES ({} trials; the harness's, not the localizers': left out of every figure)\n",
+        failed.len()
+    );
+    for (scenario, trial, why) in failed {
         let _ = writeln!(
             out,
-            "  {} trial {} (master seed {}): {why}",
-            r.key.scenario, r.key.trial, s.master_seed
+            "  {scenario} trial {trial} (master seed {}): {why}",
+            s.master_seed
         );
     }
-    if out.is_empty() {
-        return out;
-    }
-    format!(
-        "SIMULATION FAILURES ({} trials; the harness's, not the localizers': left out of every figure)\n{out}\n",
-        seen.len()
-    )
+    out.push('\n');
+    out
 }
 
 /// Median and p95 of the update time: many updates are cheap skips (the filters correct

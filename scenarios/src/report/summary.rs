@@ -302,6 +302,22 @@ impl Summary {
         serde_json::from_str(text).map_err(|e| format!("{file}: malformed summary: {e}"))
     }
 
+    /// The trials whose world could not be simulated, once each, in run order:
+    /// (scenario, trial, why).
+    pub fn simulation_failures(&self) -> Vec<(&str, u32, &str)> {
+        let mut out: Vec<(&str, u32, &str)> = Vec::new();
+        for r in &self.runs {
+            if let Some(why) = &r.simulation_failure
+                && !out
+                    .iter()
+                    .any(|(sc, t, _)| *sc == r.key.scenario && *t == r.key.trial)
+            {
+                out.push((&r.key.scenario, r.key.trial, why));
+            }
+        }
+        out
+    }
+
     /// The aggregate of `(scenario, localizer)`, if present.
     pub fn aggregate(&self, scenario: &str, localizer: &str) -> Option<&Aggregate> {
         self.aggregates

@@ -12,9 +12,14 @@ use crate::visual::charts::{
 
 /// Scenario names in summary order (first appearance), and localizer labels likewise.
 pub fn names(d: &ResultsDir) -> (Vec<String>, Vec<String>) {
+    names_of(&d.summary)
+}
+
+/// [`names`] of a summary.
+pub fn names_of(s: &Summary) -> (Vec<String>, Vec<String>) {
     let mut sc: Vec<String> = Vec::new();
     let mut loc: Vec<String> = Vec::new();
-    for a in &d.summary.aggregates {
+    for a in &s.aggregates {
         if !sc.contains(&a.scenario) {
             sc.push(a.scenario.clone());
         }
@@ -32,20 +37,14 @@ pub fn success_bars(d: &ResultsDir) -> SuccessBars {
 
 /// Success rate per scenario x localizer of a summary, colours fixed by `palette`.
 pub fn success_bars_of(s: &Summary, title: &str, palette: Vec<String>) -> SuccessBars {
-    let mut scenarios: Vec<&str> = Vec::new();
-    for a in &s.aggregates {
-        if !scenarios.contains(&a.scenario.as_str()) {
-            scenarios.push(&a.scenario);
-        }
-    }
-    let groups = scenarios
-        .iter()
+    let groups = names_of(s)
+        .0
+        .into_iter()
         .map(|sc| BarGroup {
-            label: sc.to_string(),
             bars: s
                 .aggregates
                 .iter()
-                .filter(|a| a.scenario == *sc)
+                .filter(|a| a.scenario == sc)
                 .map(|a| Bar {
                     label: a.localizer.clone(),
                     rate: a.success.rate,
@@ -54,6 +53,7 @@ pub fn success_bars_of(s: &Summary, title: &str, palette: Vec<String>) -> Succes
                     n: a.success.trials,
                 })
                 .collect(),
+            label: sc,
         })
         .collect();
     SuccessBars {
@@ -86,7 +86,9 @@ pub fn survival(d: &ResultsDir, scenario: &str) -> Option<SurvivalPlot> {
                 .runs_of(scenario, l)
                 .filter_map(|i| {
                     let r = &d.summary.runs[i];
-                    r.simulation_failure.as_ref().map_or(Some(()), |_| None)?;
+                    if r.simulation_failure.is_some() {
+                        return None;
+                    }
                     match task {
                         TaskKind::Kidnapped => {
                             let k = r.kidnap?;

@@ -162,16 +162,7 @@ would show is left out:<ul>",
         }
         body.push_str("</ul></div>");
     }
-    let mut sim_failed: Vec<(&str, u32, &str)> = Vec::new();
-    for r in &s.runs {
-        if let Some(why) = &r.simulation_failure
-            && !sim_failed
-                .iter()
-                .any(|(sc, t, _)| *sc == r.key.scenario && *t == r.key.trial)
-        {
-            sim_failed.push((&r.key.scenario, r.key.trial, why));
-        }
-    }
+    let sim_failed = s.simulation_failures();
     if !sim_failed.is_empty() {
         let _ = write!(
             body,
