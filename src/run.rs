@@ -6,7 +6,9 @@ use anyhow::{Context, Result, bail};
 use scenarios::external::ExternalSpec;
 use scenarios::report::{Summary, scorecard};
 use scenarios::runner::{ProgressReporter, Reporter, Reporters, RunOptions, Silent, prepare, run};
-use scenarios::spec::{LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set};
+use scenarios::spec::{
+    LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set, validate_values,
+};
 use scenarios::suite::add_localizers;
 use scenarios::visual::report::{ReportOptions, write_report};
 use scenarios::visual::{ReplayMode, ReplayWriter};
@@ -67,7 +69,14 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         eprintln!("partition {p} ({}: {:?})", source.scheme, source.variables);
     }
     let (partition, partition_source) = resolved.unzip();
-    // Everything is checked before anything runs.
+    // Everything is checked before anything runs: the values again, now that --set,
+    // --nav2-params and --localizer-cmd have had their say, then the geometry.
+    let mut notes = Vec::new();
+    for s in &scenarios {
+        validate_values(&s.spec, &s.source)?;
+        notes.extend(s.localizer_notes());
+    }
+    crate::nav2::print_notes(&notes);
     let prepared = scenarios
         .iter()
         .map(prepare)

@@ -118,3 +118,43 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
     assert_eq!(mcl.detected.map_or(0, |d| d.successes), 0);
     assert_eq!(mcl.false_alarms_per_min, Some(0.0));
 }
+
+/// The chapter's exercise "blind the detector on purpose" as the built-in `blind_detector`
+/// scenario: `recovery_alpha_fast == recovery_alpha_slow` is accepted (it used to be refused
+/// as an inverted detector) and behaves as the exercise predicts. On the 0.6 s LiDAR glitch
+/// the usual gains inject while localized (false alarms) and the blind filter does not; on
+/// the kidnap the usual gains recover and the blind filter, which can never inject, mostly
+/// does not. Measured when written (12 trials, master seed 1): amcl 12/12 recovered, 3.2
+/// false alarms per minute; amcl_blind 2/12, no detection, no false alarm.
+#[test]
+fn a_blind_detector_never_injects_on_a_glitch_or_a_kidnap() {
+    let sc = scenarios::spec::builtin("blind_detector")
+        .expect("built in")
+        .expect("valid");
+    let p = prepare(&sc).expect("prepares");
+    let opts = RunOptions {
+        master_seed: 1,
+        git_revision: Some("test".into()),
+        ..RunOptions::default()
+    };
+    let s = run(&[p], &opts, &Silent).expect("runs");
+    let amcl = s.aggregate("blind_detector", "amcl").expect("amcl");
+    let blind = s.aggregate("blind_detector", "amcl_blind").expect("blind");
+    eprintln!(
+        "recovered of 12: amcl {}, amcl_blind {}; false alarms / min: {:?} vs {:?}",
+        amcl.success.successes,
+        blind.success.successes,
+        amcl.false_alarms_per_min,
+        blind.false_alarms_per_min
+    );
+    // Blind by construction: p_inject is 0 at every step of every run.
+    for r in s.runs.iter().filter(|r| r.key.localizer == "amcl_blind") {
+        let k = r.kidnap.as_ref().expect("kidnap score");
+        assert!(!k.detected && k.false_alarms == 0, "{:?}: {k:?}", r.key);
+    }
+    assert_eq!(blind.false_alarms_per_min, Some(0.0));
+    assert!(blind.success.successes <= 4, "{:?}", blind.success);
+    // The usual gains see the glitch and the kidnap.
+    assert!(amcl.false_alarms_per_min.expect("rate") > 0.5);
+    assert!(amcl.success.successes >= 10, "{:?}", amcl.success);
+}

@@ -16,7 +16,7 @@ use crate::core::grid_map::OccupancyGrid;
 use crate::core::localizer::Localizer;
 use crate::core::scan::SensorMount;
 use crate::mixture::{KdeConfig, MixtureParams, MixtureRecovery};
-use crate::models::beam_model::{BeamModel, BeamModelParams, check_mixture_sum};
+use crate::models::beam_model::{BeamModel, BeamModelParams};
 use crate::models::beam_skip::BeamSkipParams;
 use crate::models::likelihood_field::{Aggregation, LikelihoodField, LikelihoodFieldParams};
 use crate::models::motion_odometry::OdometryMotionParams;
@@ -458,21 +458,7 @@ fn assemble<R: Recovery + 'static>(
     free: Arc<FreeSpace>,
     seed: u64,
 ) -> Result<Box<dyn Localizer>, LocalizerError> {
-    s.filter.validate()?;
-    if s.lf.beam_skip.is_some() && s.model != LaserModelType::LikelihoodFieldProb {
-        // Nav2 has beam skipping in `likelihood_field_model_prob.cpp` only.
-        return Err(LocalizerError::InvalidParameter {
-            name: "do_beamskip".into(),
-            expected: "laser_model_type likelihood_field_prob (the only model Nav2 skips beams in)"
-                .into(),
-            got: format!("true with laser_model_type {:?}", s.model),
-        });
-    }
-    // The four-way mixture must be a distribution wherever it is a likelihood: the proper
-    // likelihood field, the beam model, and the range test's p(short | z).
-    if s.model != LaserModelType::LikelihoodField || s.filter.range_test.is_some() {
-        check_mixture_sum(&s.four)?;
-    }
+    validate::check_shared(&s)?;
     let range_model = match s.filter.range_test {
         Some(_) => Some(BeamModel::new(map.clone(), mount, s.beam)?),
         None => None,
@@ -533,6 +519,7 @@ pub fn build(
     mount: SensorMount,
     seed: u64,
 ) -> Result<Box<dyn Localizer>, LocalizerError> {
+    spec.validate()?;
     let free = Arc::new(FreeSpace::new(&map)?);
     match spec {
         LocalizerSpec::Grid(c) => Ok(Box::new(crate::grid::GridLocalizer::new(
@@ -544,8 +531,8 @@ pub fn build(
             assemble("mcl", shared_of!(c), NoRecovery, &map, mount, free, seed)
         }
         LocalizerSpec::Amcl(c) => {
-            let detector =
-                SurpriseDetector::validated(c.recovery_alpha_fast, c.recovery_alpha_slow)?;
+            // Gains checked by `validate` (equal gains are the chapter's blind detector).
+            let detector = SurpriseDetector::new(c.recovery_alpha_fast, c.recovery_alpha_slow);
             let injector = make_injector(c, &map, &free)?;
             let recovery = AugmentedRecovery::new(detector, injector);
             assemble("amcl", shared_of!(c), recovery, &map, mount, free, seed)
@@ -564,8 +551,8 @@ pub fn build(
                     seed,
                 );
             }
-            let detector =
-                SurpriseDetector::validated(c.recovery_alpha_fast, c.recovery_alpha_slow)?;
+            // Gains checked by `validate` (equal gains are the chapter's blind detector).
+            let detector = SurpriseDetector::new(c.recovery_alpha_fast, c.recovery_alpha_slow);
             let injector = make_injector(c, &map, &free)?;
             let recovery = AugmentedRecovery::new(detector, injector);
             assemble(
@@ -579,15 +566,6 @@ pub fn build(
             )
         }
         LocalizerSpec::MixtureMcl(c) => {
-            if c.robot_model_type != RobotModelType::Differential {
-                return Err(LocalizerError::InvalidParameter {
-                    name: "robot_model_type".into(),
-                    expected:
-                        "differential (Mixture-MCL weights with the differential model's density)"
-                            .into(),
-                    got: format!("{:?}", c.robot_model_type),
-                });
-            }
             let params = MixtureParams {
                 phi: c.phi,
                 kidnap_prior: c.kidnap_prior,
@@ -607,3 +585,5 @@ pub fn build(
         }
     }
 }
+
+mod validate;

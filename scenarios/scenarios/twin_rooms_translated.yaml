@@ -11,7 +11,7 @@ description: twin rooms, initial particles in translated pairs (x, y) and (x + 8
 trials: 6
 duration_s: 40
 lidar: {noise: {sigma_hit: 0.01}}
-start: {x: 2.7, y: 6.5, yaw_deg: 0}
+start: {x: 2.7, y: 6.5, yaw_deg: 0, jitter_xy_m: 0.15, jitter_yaw_deg: 20}
 route:
   waypoints: [[3.3, 6.5], [3.3, 6.1], [2.6, 6.1], [2.6, 6.6], [3.2, 6.6], [3.2, 6.0], [1.95, 6.0], [1.95, 4.75], [3.75, 4.75], [6.0, 4.75]]
   max_speed_mps: 0.4

@@ -35,6 +35,11 @@ pub enum LogEvent {
         /// Their name.
         name: String,
     },
+    /// The LiDAR started returning garbage for `duration_s` seconds.
+    LidarGlitch {
+        /// How long, seconds.
+        duration_s: f64,
+    },
 }
 
 impl LogEvent {
@@ -49,6 +54,7 @@ impl LogEvent {
             }
             LogEvent::PersonAppeared { name } => format!("person {name} appears"),
             LogEvent::PersonLeft { name } => format!("person {name} leaves"),
+            LogEvent::LidarGlitch { duration_s } => format!("lidar glitch {duration_s} s"),
         }
     }
 }

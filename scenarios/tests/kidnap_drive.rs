@@ -36,10 +36,11 @@ fn the_kidnapped_robot_keeps_moving_after_the_teleport() {
     println!("(trial, metres after the kidnap, seconds): {travelled:?}");
     // Without the rejoin (the follower pursuing its old carrot from the new pose) 6 of these
     // 8 trials drove < 2 m after the kidnap (0.5-1.9 m; 28 m in all); with it every trial
-    // drives >= 4.4 m (69 m in all; turns, back-offs and the route's end take the rest).
+    // drives >= 3.8 m (67 m in all, with goals drawn in the start's region; turns, back-offs
+    // and the route's end take the rest).
     for &(trial, d, window) in &travelled {
         assert!(
-            d >= 4.0,
+            d >= 3.0,
             "trial {trial}: {d:.2} m in {window:.1} s at <= {speed} m/s"
         );
     }
@@ -67,4 +68,43 @@ fn a_start_in_a_pocket_is_drawn_again_instead_of_failing_the_trial() {
         );
         println!("trial {trial}: start {start:?}, {moved:.1} m from it at the end");
     }
+}
+
+/// A random tour from a fixed start in a pocket (free space the robot fits in, walled off from
+/// the rest) cannot work on any trial: it is refused before anything runs, at the `start`
+/// line, instead of failing every trial's simulation. The pocket is found, not hard-coded: the
+/// smallest free region of the Apartment's nav grid at the tour's clearance.
+#[test]
+fn a_fixed_start_in_a_pocket_is_refused_up_front() {
+    let sc = builtin("kidnapped").unwrap().unwrap();
+    let p = prepare(&sc).unwrap();
+    let r = 0.35_f64.max(p.model.footprint.reach());
+    let mut w = world::World::new(&p.map, world::WorldConfig::default()).unwrap();
+    let nav = w.nav_grid();
+    let mut seen = vec![false; nav.width * nav.height];
+    let mut pocket = None;
+    for cy in 0..nav.height {
+        for cx in 0..nav.width {
+            if seen[cy * nav.width + cx] || !nav.passable(cx, cy, r) {
+                continue;
+            }
+            let region = nav.region(cx, cy, r);
+            for &(x, y) in &region {
+                seen[y * nav.width + x] = true;
+            }
+            let area = region.len() as f64 * nav.resolution * nav.resolution;
+            if area < 1.0 && pocket.is_none_or(|(a, _)| area < a) {
+                pocket = Some((area, nav.center(cx, cy)));
+            }
+        }
+    }
+    let (area, (x, y)) = pocket.expect("the Apartment has pockets behind its furniture");
+    println!("pocket of {area:.2} m^2 at ({x:.2}, {y:.2})");
+    let text = format!(
+        "name: pocket\ntrials: 2\nduration_s: 10\nstart: {{x: {x}, y: {y}, yaw_deg: 0}}\nroute:\n  random_tour: {{goals: 4, clearance_m: 0.35}}\ntask: {{type: tracking}}\n"
+    );
+    let sc = scenarios::spec::load_str(&text, "pocket.yaml", None).unwrap();
+    let e = prepare(&sc).unwrap_err().to_string();
+    assert!(e.starts_with("pocket.yaml:4:8: field `start`"), "{e}");
+    assert!(e.contains("m^2 of free space"), "{e}");
 }

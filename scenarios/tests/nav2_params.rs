@@ -232,7 +232,7 @@ fn a_scenario_reads_nav2_params_relative_to_itself_with_overrides() {
         &d,
         "s.yaml",
         &scenario(
-            "  - {name: a, spec: {nav2_params: p.yaml}}\n  - {name: b, spec: {type: nav2_amcl, nav2_params: p.yaml, max_particles: 900, chi_rej: 0.5}}\n",
+            "  - {name: a, spec: {nav2_params: p.yaml}}\n  - {name: b, spec: {type: nav2_amcl, nav2_params: p.yaml, max_particles: 900, chi_rej: 0.5, z_rand: 0.4}}\n",
         ),
     );
     let (loaded, notes) = load_file_noted(&sc).unwrap();

@@ -3,7 +3,8 @@
 //! twins' few differing beams holds both rooms for a while.
 //!
 //! One simulated trial of the built-in `twin_rooms_translated` (route cut to 18 s: the loop in
-//! the east half of room A, before the doorway), seed 1.
+//! the east half of room A, before the doorway), seed 1, from the scenario's start without its
+//! per-trial jitter.
 
 use localizers::models::{LikelihoodField, LikelihoodFieldParams, SensorModel};
 use localizers::{LocalizerSpec, Pose2};
@@ -15,6 +16,11 @@ use scenarios::spec::{LoadedScenario, builtin};
 fn scenario(seconds: f64) -> LoadedScenario {
     let mut sc = builtin("twin_rooms_translated").unwrap().unwrap();
     sc.spec.duration_s.value = seconds;
+    // The scenario's own start (its trials jitter it so that they are distinct samples; the
+    // figures here are of this one pose).
+    let start = &mut sc.spec.start.as_mut().unwrap().value;
+    start.jitter_xy_m = 0.0;
+    start.jitter_yaw_deg = 0.0;
     sc
 }
 

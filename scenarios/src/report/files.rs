@@ -55,9 +55,12 @@ pub fn tum(steps: &[StepRecord]) -> (String, String) {
 /// just before step `i` (kidnap, door, people), `;`-separated; missing entries are empty.
 pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[String]) -> String {
     let mut out = String::from(
-        "t_s,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,pos_err_m,heading_err_deg,mass,localized,p_inject,lost_signal,particles,update_ms,corrected,region_mass,events\n",
+        "t_s,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,pos_err_m,heading_err_deg,mass,localized,p_inject,lost_signal,particles,update_ms,corrected,ess,w_fast,w_slow,injected,rejected_beams,region_mass,events\n",
     );
     let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.6}"));
+    // The likelihood averages are per-beam geometric means, often far below 1e-6: keep their
+    // significant digits.
+    let sci = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.6e}"));
     for (i, s) in steps.iter().enumerate() {
         let regions = s.region_mass.as_ref().map_or(String::new(), |m| {
             m.iter()
@@ -68,7 +71,7 @@ pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[St
         let ev = events.get(i).map_or("", String::as_str);
         let _ = writeln!(
             out,
-            "{:.3},{:.6},{:.6},{:.6},{},{},{},{},{},{:.4},{},{},{},{},{:.4},{},{},{}",
+            "{:.3},{:.6},{:.6},{:.6},{},{},{},{},{},{:.4},{},{},{},{},{:.4},{},{},{},{},{},{},{},{}",
             s.t,
             s.true_pose.x,
             s.true_pose.y,
@@ -85,6 +88,11 @@ pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[St
             s.particle_count,
             s.update_ms,
             u8::from(s.corrected),
+            opt(s.telemetry.ess),
+            sci(s.telemetry.w_fast),
+            sci(s.telemetry.w_slow),
+            s.telemetry.injected,
+            s.telemetry.rejected_beams,
             regions,
             ev
         );

@@ -65,6 +65,7 @@ mod tests {
                 corrected: true,
                 particle_count: 10,
                 region_mass: None,
+                telemetry: Default::default(),
             })
             .collect();
         let key = RunKey {

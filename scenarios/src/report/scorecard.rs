@@ -65,12 +65,15 @@ pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
 }
 
 fn common(a: &Aggregate) -> Vec<String> {
-    let runs = if a.simulation_failures > 0 {
-        // Not the localizer's: left out of the denominators, but never out of sight.
-        format!("{} (+{} sim failed)", a.runs, a.simulation_failures)
-    } else {
-        a.runs.to_string()
-    };
+    // Not the localizer's, or not another sample: left out of the denominators, but never
+    // out of sight.
+    let mut runs = a.runs.to_string();
+    if a.simulation_failures > 0 {
+        runs += &format!(" (+{} sim failed)", a.simulation_failures);
+    }
+    if a.repeated_trials > 0 {
+        runs += &format!(" (+{} repeated)", a.repeated_trials);
+    }
     vec![a.scenario.clone(), a.localizer.clone(), runs]
 }
 
@@ -376,6 +379,56 @@ mod tests {
     /// Guards the denominators: a trial whose world could not be simulated used to be scored
     /// as a failure of every localizer (2 of the 50 kidnaps, published as 48/50 for filters
     /// that recovered 48 of 48); now it is counted apart and named.
+    /// Guards the intervals against copies: six twin-room trials that differed only in
+    /// their seeds' unused streams gave a deterministic localizer six identical runs, scored
+    /// 6/6 [0.61-1.00] as if they were six samples. A run that repeats an earlier trial step
+    /// for step is now counted once and shown as repeated.
+    #[test]
+    fn a_repeated_trial_is_counted_once() {
+        use crate::runner::result::{RunKey, RunResult};
+        use crate::scoring::{LocalizedCriterion, StepRecord};
+        use localizers::Pose2;
+        let c = LocalizedCriterion::default();
+        let steps: Vec<StepRecord> = (0..50)
+            .map(|i| StepRecord {
+                estimate: Some(Pose2::new(1.0, 2.0, 0.0)),
+                mass: 1.0,
+                ..StepRecord::without_estimate(i as f64 * 0.1, Pose2::new(1.0, 2.0, 0.0))
+            })
+            .collect();
+        let mut other = steps.clone();
+        other[7].estimate = Some(Pose2::new(1.0 + 1e-12, 2.0, 0.0));
+        let run = |trial, steps: &[StepRecord]| {
+            let key = RunKey {
+                scenario: "g".into(),
+                trial,
+                localizer: "grid".into(),
+            };
+            RunResult::score(
+                key,
+                TaskKind::Tracking,
+                "grid",
+                "d".into(),
+                steps,
+                None,
+                None,
+                None,
+                &c,
+            )
+        };
+        let runs = vec![
+            run(0, &steps),
+            run(1, &steps),
+            run(2, &steps),
+            run(3, &other),
+        ];
+        let s = Summary::from_runs(runs, 7, "g".into(), None);
+        let a = s.aggregate("g", "grid").unwrap();
+        assert_eq!((a.runs, a.repeated_trials), (2, 2));
+        assert_eq!((a.success.successes, a.success.trials), (2, 2));
+        assert!(scorecard(&s).contains("2 (+2 repeated)"));
+    }
+
     #[test]
     fn a_failed_simulation_is_in_no_localizer_s_denominator() {
         use crate::runner::result::{RunKey, RunResult};
@@ -387,21 +440,25 @@ mod tests {
             trial,
             localizer: "amcl".into(),
         };
-        // Two trials tracked perfectly for 5 s, one that could not be simulated.
-        let steps: Vec<StepRecord> = (0..50)
-            .map(|i| StepRecord {
-                estimate: Some(Pose2::new(1.0, 2.0, 0.0)),
-                mass: 1.0,
-                ..StepRecord::without_estimate(i as f64 * 0.1, Pose2::new(1.0, 2.0, 0.0))
-            })
-            .collect();
+        // Two trials tracked perfectly for 5 s (at different places: distinct experiments),
+        // one that could not be simulated.
+        let steps = |t: u32| -> Vec<StepRecord> {
+            let p = Pose2::new(1.0 + f64::from(t), 2.0, 0.0);
+            (0..50)
+                .map(|i| StepRecord {
+                    estimate: Some(p),
+                    mass: 1.0,
+                    ..StepRecord::without_estimate(i as f64 * 0.1, p)
+                })
+                .collect()
+        };
         let ok = |t| {
             RunResult::score(
                 key(t),
                 TaskKind::Tracking,
                 "amcl",
                 "d".into(),
-                &steps,
+                &steps(t),
                 None,
                 None,
                 None,
@@ -441,7 +498,7 @@ mod tests {
                 TaskKind::Kidnapped,
                 "amcl",
                 "d".into(),
-                &steps,
+                &steps(k),
                 None,
                 None,
                 Some(1.0),
@@ -485,6 +542,7 @@ mod tests {
                     corrected: i < corrected,
                     particle_count: n,
                     region_mass: None,
+                    telemetry: Default::default(),
                 })
                 .collect();
             let key = RunKey {

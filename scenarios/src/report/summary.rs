@@ -27,7 +27,8 @@ pub struct Aggregate {
     pub localizer: String,
     /// Task of the scenario.
     pub task: TaskKind,
-    /// Number of runs (seeds) scored: trials whose world was simulated.
+    /// Number of runs (seeds) scored: trials whose world was simulated, each distinct
+    /// experiment once.
     pub runs: u32,
     /// The criterion the runs were scored with ("localized", the hold), as recorded by them.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -36,6 +37,10 @@ pub struct Aggregate {
     /// none of this aggregate's denominators.
     #[serde(default)]
     pub simulation_failures: u32,
+    /// Trials whose run repeated an earlier trial's step for step (the same trace digest):
+    /// counted once, so `runs` and every interval are over distinct experiments only.
+    #[serde(default)]
+    pub repeated_trials: u32,
     /// Runs stopped early (diverged, NaN, panic).
     pub failures: u32,
     /// Task success (tracking: localized >= 95% of steps; global: converged; kidnapped:
@@ -127,10 +132,17 @@ fn spread(v: impl Iterator<Item = Option<f64>>) -> Spread {
 /// apart and left out of every figure.
 pub fn aggregate(all: &[&RunResult]) -> Aggregate {
     let first = all[0];
-    let runs: Vec<&RunResult> = all
+    let simulated: Vec<&RunResult> = all
         .iter()
         .copied()
         .filter(|r| r.simulation_failure.is_none())
+        .collect();
+    // A run that repeats an earlier trial step for step is not another sample.
+    let mut seen = std::collections::HashSet::new();
+    let runs: Vec<&RunResult> = simulated
+        .iter()
+        .copied()
+        .filter(|r| r.trace_digest.as_ref().is_none_or(|d| seen.insert(d)))
         .collect();
     let n = runs.len() as u32;
     let count = |f: &dyn Fn(&RunResult) -> bool| runs.iter().filter(|r| f(r)).count() as u32;
@@ -153,7 +165,8 @@ pub fn aggregate(all: &[&RunResult]) -> Aggregate {
         localizer: first.key.localizer.clone(),
         task,
         runs: n,
-        simulation_failures: (all.len() - runs.len()) as u32,
+        simulation_failures: (all.len() - simulated.len()) as u32,
+        repeated_trials: (simulated.len() - runs.len()) as u32,
         criterion: all.iter().find_map(|r| r.criterion),
         failures: count(&|r| r.failure.is_some()),
         success: Rate::new(count(&|r| r.success()), n),

@@ -9,7 +9,7 @@ use localizers::{Diagnostics, Localizer, LocalizerSpec};
 
 use crate::log::{SensorLog, StartBelief};
 use crate::rosbag::track::{TrackEstimate, TrackStep, thin_weighted};
-use crate::scoring::StepRecord;
+use crate::scoring::{FilterTelemetry, StepRecord};
 use crate::spec::RegionSpec;
 
 /// What replaying a log into one localizer produced.
@@ -181,6 +181,13 @@ pub fn replay_into(
                 None
             } else {
                 region_masses(&d, regions)
+            },
+            telemetry: FilterTelemetry {
+                ess: d.ess,
+                w_fast: d.w_fast,
+                w_slow: d.w_slow,
+                injected: d.injected,
+                rejected_beams: d.rejected_beams,
             },
         });
         if let Some(cap) = record {

@@ -10,6 +10,8 @@ use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::load::LoadedScenario;
 use crate::spec::validate::{FreeSpace, validate_geometry};
 
+use super::simulate::{MIN_REGION_M2, region_too_small, tour_region_cells};
+
 /// Why a simulation could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
@@ -38,6 +40,7 @@ pub struct Prepared {
 }
 
 pub(super) struct WorldFree<'a>(&'a World);
+
 impl FreeSpace for WorldFree<'_> {
     fn is_free(&self, x: f64, y: f64, clearance: f64) -> bool {
         self.0.is_free(x, y, clearance)
@@ -101,6 +104,29 @@ pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
         })?;
     }
     validate_geometry(s, file, &WorldFree(&w), model.footprint.reach())?;
+    if let (Some(tour), Some(start)) = (&s.route.random_tour, &s.start) {
+        // Every trial would fail the same way: refuse now.
+        let r = tour.clearance_m.max(model.footprint.reach());
+        let nav = w.nav_grid();
+        let cells = tour_region_cells(&nav, (start.value.x, start.value.y), r).len();
+        if region_too_small(&nav, cells) {
+            return Err(invalid(
+                file,
+                start.referenced.into(),
+                "start",
+                format!(
+                    "a start from which a random tour at clearance {r:.2} m can reach at least \
+                     {MIN_REGION_M2} m^2 of free space"
+                ),
+                format!(
+                    "({}, {}) in a pocket of {:.2} m^2",
+                    start.value.x,
+                    start.value.y,
+                    cells as f64 * nav.resolution * nav.resolution
+                ),
+            ));
+        }
+    }
     Ok(Prepared {
         scenario: sc.clone(),
         map,

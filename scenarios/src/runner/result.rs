@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::scoring::{
     CostScore, GlobalScore, KidnapScore, LocalizedCriterion, StepRecord, TrackingScore, score_cost,
-    score_global, score_kidnap, score_tracking,
+    score_global, score_kidnap, score_tracking, trace_digest,
 };
 use crate::seed::stable_hash;
 use crate::spec::TaskKind;
@@ -70,6 +70,10 @@ pub struct RunResult {
     /// the run is no localizer's result, and aggregates leave it out of every denominator.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub simulation_failure: Option<String>,
+    /// [`trace_digest`] of the run's steps: a run with the digest of an earlier trial of the
+    /// same scenario and localizer repeats it, and aggregates count it once.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trace_digest: Option<String>,
 }
 
 impl RunResult {
@@ -104,6 +108,7 @@ impl RunResult {
             stderr_tail: Vec::new(),
             criterion: Some(*c),
             simulation_failure: None,
+            trace_digest: (!steps.is_empty()).then(|| trace_digest(steps)),
         }
     }
 

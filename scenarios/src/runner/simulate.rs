@@ -59,10 +59,12 @@ fn random_free_pose(nav: &NavGrid, r: f64, rng: &mut Xoshiro256PlusPlus) -> Opti
     ))
 }
 
-/// Draws a start (unless `fixed`) and a tour through `goals` reachable goals. A drawn start
-/// from which no goal is reachable (a pocket behind furniture, a few cells wide) is drawn
-/// again, up to [`START_DRAWS`] times: the harness must not hand a localizer a failed
-/// simulation. Only such trials draw more numbers, so every other trial's tour is unchanged.
+/// Draws a start (unless `fixed`) and a tour through `goals` goals drawn in the start's own
+/// connected free region ([`NavGrid::region`] at clearance `r`), so every goal is reachable
+/// by construction. A drawn start whose region is a pocket (smaller than [`MIN_REGION_M2`]
+/// m^2, behind furniture) is drawn again, up to [`START_DRAWS`] times: the harness must not
+/// hand a localizer a failed simulation. A fixed start in such a pocket is refused before
+/// anything runs ([`tour_region_cells`], called by `prepare`).
 fn random_tour(
     nav: &NavGrid,
     r: f64,
@@ -79,36 +81,58 @@ fn random_tour(
                 .ok_or_else(|| SimError::Setup("no free start pose for the random tour".into()))?,
         };
         last = Some(start);
+        let region = tour_region_cells(nav, (start.x, start.y), r);
+        if region_too_small(nav, region.len()) {
+            continue;
+        }
         let mut path = Vec::new();
         let mut at = (start.x, start.y);
-        let mut stuck = false;
         for _ in 0..goals {
+            // The planner's string pulling may cut corners the 4-connected region does not;
+            // a goal it cannot plan to is drawn again (never seen in the Apartment).
             let mut leg = None;
             for _ in 0..50 {
-                let g = random_free_pose(nav, r, rng)
-                    .ok_or_else(|| SimError::Setup("no free goal for the random tour".into()))?;
-                if let Some(l) = world::people::plan_path(nav, at, (g.x, g.y), r) {
+                let (cx, cy) = region[rng.random_range(0..region.len())];
+                if let Some(l) = world::people::plan_path(nav, at, nav.center(cx, cy), r) {
                     leg = Some(l);
                     break;
                 }
             }
             let Some(leg) = leg else {
-                stuck = true;
-                break;
+                return Err(SimError::Setup(format!(
+                    "no goal of the random tour could be planned to from ({:.2}, {:.2}), start \
+                     ({:.2}, {:.2})",
+                    at.0, at.1, start.x, start.y
+                )));
             };
             at = *leg.last().unwrap_or(&at);
             path.extend(leg);
         }
-        if !stuck {
-            return Ok((start, path));
-        }
+        return Ok((start, path));
     }
     let at = last.map_or(String::new(), |p| {
         format!(", the last at ({:.2}, {:.2})", p.x, p.y)
     });
     Err(SimError::Setup(format!(
-        "no reachable goal for the random tour from {draws} start pose(s){at}"
+        "every one of {draws} start pose(s) of the random tour lies in a pocket of less than \
+         {MIN_REGION_M2} m^2 of free space at clearance {r:.2} m{at}"
     )))
+}
+
+/// The cells of the free region a random tour from `start` can drive at clearance `r`
+/// (empty when the robot does not fit at the start).
+pub fn tour_region_cells(nav: &NavGrid, start: (f64, f64), r: f64) -> Vec<(usize, usize)> {
+    nav.cell(start.0, start.1)
+        .map_or_else(Vec::new, |(cx, cy)| nav.region(cx, cy, r))
+}
+
+/// The smallest free region a random tour is drawn in, m^2: a smaller one is a pocket behind
+/// furniture, not somewhere to drive.
+pub const MIN_REGION_M2: f64 = 1.0;
+
+/// Whether a region of `cells` cells of `nav` is below [`MIN_REGION_M2`].
+pub fn region_too_small(nav: &NavGrid, cells: usize) -> bool {
+    (cells as f64) * nav.resolution * nav.resolution < MIN_REGION_M2
 }
 
 /// Start poses drawn for a random tour before giving up.
@@ -137,6 +161,7 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
     let mut lidar_rng = Xoshiro256PlusPlus::seed_from_u64(seed("lidar"));
     let mut kidnap_rng = Xoshiro256PlusPlus::seed_from_u64(seed("kidnap"));
     let mut init_rng = Xoshiro256PlusPlus::seed_from_u64(seed("init"));
+    let mut glitch_rng = Xoshiro256PlusPlus::seed_from_u64(seed("glitch"));
 
     let mut world = World::new(
         &p.map,
@@ -162,11 +187,23 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
     let reach = p.model.footprint.reach();
     let clearance = reach + PLACEMENT_MARGIN_M;
     let nav = world.nav_grid();
+    // A given start, moved within its jitter (a stream of its own, drawn only when there is a
+    // jitter, so that other scenarios' streams are unchanged).
+    let given_start = s.start.as_ref().map(|sp| {
+        let sp = &sp.value;
+        let (x, y, yaw) = if sp.jitter_xy_m > 0.0 || sp.jitter_yaw_deg > 0.0 {
+            let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed("start"));
+            sp.jittered([rng.random(), rng.random(), rng.random()])
+        } else {
+            (sp.x, sp.y, sp.yaw_deg.to_radians())
+        };
+        Pose2::new(x, y, yaw)
+    });
     // The route and the start pose.
     let (start, path) = if let Some(w) = &s.route.waypoints {
         let pts: Vec<(f64, f64)> = w.value.iter().map(|p| (p[0], p[1])).collect();
-        let start = match &s.start {
-            Some(sp) => Pose2::new(sp.value.x, sp.value.y, sp.value.yaw_deg.to_radians()),
+        let start = match given_start {
+            Some(p) => p,
             None => Pose2::new(
                 pts[0].0,
                 pts[0].1,
@@ -180,11 +217,7 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
             .random_tour
             .expect("validated: waypoints or random_tour");
         let r = tour.clearance_m.max(reach);
-        let fixed = s
-            .start
-            .as_ref()
-            .map(|sp| Pose2::new(sp.value.x, sp.value.y, sp.value.yaw_deg.to_radians()));
-        let (start, path) = random_tour(&nav, r, tour.goals, fixed, &mut route_rng)?;
+        let (start, path) = random_tour(&nav, r, tour.goals, given_start, &mut route_rng)?;
         (start, path)
     };
 
@@ -283,6 +316,8 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
     let mut ticks = Vec::with_capacity((total / scan_every + 1) as usize);
     let mut pending: Vec<LogEvent> = Vec::new();
     let mut kidnap_t = None;
+    // Scans before this time are glitched (see `EventSpec::lidar_glitch`).
+    let mut glitch_until = f64::NEG_INFINITY;
     for k in 0..total {
         let t = k as f64 * dt;
         while next_event < events.len() && events[next_event].at_s.value <= t + 1e-9 {
@@ -316,6 +351,12 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
                 world.remove_person(id)?;
                 pending.push(LogEvent::PersonLeft { name: n.clone() });
             }
+            if let Some(g) = &e.lidar_glitch {
+                glitch_until = glitch_until.max(e.at_s.value + g.duration_s);
+                pending.push(LogEvent::LidarGlitch {
+                    duration_s: g.duration_s,
+                });
+            }
         }
         if let Some(kt) = kidnap_at
             && kidnap_t.is_none()
@@ -334,7 +375,9 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
             }
             let to = to.ok_or_else(|| {
                 SimError::Setup(format!(
-                    "no free kidnap target {min_kidnap} m away after 2000 draws"
+                    "no free kidnap target {min_kidnap} m away from ({:.2}, {:.2}) after 2000 \
+                     draws (start ({:.2}, {:.2}))",
+                    from.x, from.y, start.x, start.y
                 ))
             })?;
             robot.teleport(&mut world, to)?;
@@ -354,13 +397,19 @@ pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog,
         }
         if k % scan_every == 0 {
             let (sensor_pose, inverted) = robot.laser_pose(&world)?;
-            let scan = world.scan(
+            let mut scan = world.scan(
                 sensor_pose,
                 inverted,
                 &s.lidar,
                 Some(robot.body()),
                 &mut lidar_rng,
             )?;
+            if t < glitch_until - 1e-6 {
+                let (lo, hi) = (scan.range_min, scan.range_max);
+                for r in &mut scan.ranges {
+                    *r = (lo + (hi - lo) * glitch_rng.random::<f64>()) as f32;
+                }
+            }
             ticks.push(Tick {
                 t,
                 odom_pose: lpose(robot.odom_pose()),

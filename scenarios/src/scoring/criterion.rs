@@ -94,6 +94,7 @@ pub(crate) mod tests {
             corrected: true,
             particle_count: 100,
             region_mass: None,
+            telemetry: Default::default(),
         }
     }
 

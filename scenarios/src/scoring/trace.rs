@@ -31,6 +31,27 @@ pub struct StepRecord {
     /// Belief mass inside each of the scenario's mode regions (e.g. rooms A and C for the twin
     /// rooms), in region order; `None` when the localizer gave no particles.
     pub region_mass: Option<Vec<f64>>,
+    /// What the filter reported about itself at this step (what the chapter's exercises ask
+    /// a user to watch); empty for localizers that have no such notion.
+    #[serde(default)]
+    pub telemetry: FilterTelemetry,
+}
+
+/// A particle filter's view of itself at one step, copied from its diagnostics: the figures
+/// behind Augmented MCL's injection (Table 8.3's `w_fast`, `w_slow`), the weights' effective
+/// sample size, and the beams `test_range_measurement` rejected.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct FilterTelemetry {
+    /// Effective sample size 1 / sum(w^2) of the normalized weights before resampling.
+    pub ess: Option<f64>,
+    /// Short-term average of the measurement likelihood (`w_fast`).
+    pub w_fast: Option<f64>,
+    /// Long-term average of the measurement likelihood (`w_slow`).
+    pub w_slow: Option<f64>,
+    /// Particles injected at this step.
+    pub injected: usize,
+    /// Beams rejected as unexpected obstacles at this step.
+    pub rejected_beams: usize,
 }
 
 impl StepRecord {
@@ -48,6 +69,7 @@ impl StepRecord {
             corrected: false,
             particle_count: 0,
             region_mass: None,
+            telemetry: FilterTelemetry::default(),
         }
     }
 
@@ -60,6 +82,29 @@ impl StepRecord {
     pub fn heading_error(&self) -> Option<f64> {
         self.estimate.map(|e| e.heading_error(&self.true_pose))
     }
+}
+
+/// A digest of what a run saw and did: per step the time, the true pose, the estimate, its
+/// mass and the lost signal, as bits (not the update times, which are the machine's). Two runs
+/// with the same digest are the same experiment repeated, not two samples: aggregates count
+/// them once, so that no confidence interval is taken over copies.
+pub fn trace_digest(steps: &[StepRecord]) -> String {
+    use crate::seed::{FNV_OFFSET, fnv1a, splitmix64};
+    let mut h = FNV_OFFSET;
+    let mut put = |v: f64| h = fnv1a(h, &v.to_bits().to_le_bytes());
+    for s in steps {
+        put(s.t);
+        for p in [Some(s.true_pose), s.estimate].into_iter().flatten() {
+            put(p.x);
+            put(p.y);
+            put(p.theta);
+        }
+        put(if s.estimate.is_some() { 1.0 } else { 0.0 });
+        put(s.mass);
+        put(s.p_inject.unwrap_or(-1.0));
+        put(f64::from(u8::from(s.lost_signal)));
+    }
+    format!("{:016x}", splitmix64(h))
 }
 
 /// Duration of step `i` of a trace in seconds: the time until the next step (the last step

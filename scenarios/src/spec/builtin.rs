@@ -33,6 +33,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("events", include_str!("../../scenarios/events.yaml")),
     ("slip", include_str!("../../scenarios/slip.yaml")),
     ("long_run", include_str!("../../scenarios/long_run.yaml")),
+    (
+        "blind_detector",
+        include_str!("../../scenarios/blind_detector.yaml"),
+    ),
 ];
 
 /// One built-in scenario by name (its file sweeps not yet expanded).

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use super::error::{At, SpecError, invalid};
 use super::localizer_spec::{take_nav2_notes, with_params_base};
+use super::locate::locate;
 use super::scenario::ScenarioSpec;
 use super::types::{LocalizerEntry, MapSource};
 use super::validate::validate_values;
@@ -28,6 +29,20 @@ impl LoadedScenario {
     /// The localizers (never empty after loading).
     pub fn localizers(&self) -> &[LocalizerEntry] {
         self.spec.localizers.as_deref().unwrap_or(&[])
+    }
+
+    /// What its built-in localizers' legitimate but surprising values mean, one line each
+    /// (`recovery_alpha_fast == recovery_alpha_slow`: a blind detector), for the CLI to print.
+    pub fn localizer_notes(&self) -> Vec<String> {
+        self.localizers()
+            .iter()
+            .filter_map(|l| l.spec.as_ref().map(|s| (l, s.notes())))
+            .flat_map(|(l, notes)| {
+                notes
+                    .into_iter()
+                    .map(move |n| format!("{}: localizer {}: {n}", self.spec.name, l.name))
+            })
+            .collect()
     }
 }
 
@@ -123,13 +138,18 @@ pub fn load_file(path: &Path) -> Result<LoadedScenario, SpecError> {
 /// [`load_file`], also returning the notes of the Nav2 parameter files its localizers read
 /// (parameters accepted without effect here, and why), for the caller to print.
 pub fn load_file_noted(path: &Path) -> Result<(LoadedScenario, Vec<String>), SpecError> {
+    let text = std::fs::read_to_string(path).map_err(|error| SpecError::Io {
+        file: path.to_path_buf(),
+        error,
+    })?;
+    let source = path.display().to_string();
     let _ = take_nav2_notes();
-    let spec = with_params_base(path.parent(), || ScenarioSpec::from_yaml_file(path));
+    let spec = with_params_base(path.parent(), || {
+        ScenarioSpec::from_yaml_str(&text, &source)
+    });
     let notes = take_nav2_notes();
-    Ok((
-        finish(spec?, &path.display().to_string(), path.parent())?,
-        notes,
-    ))
+    let loaded = finish(spec?, &source, path.parent()).map_err(|e| located(e, &text))?;
+    Ok((loaded, notes))
 }
 
 /// Loads a scenario from text (`source` names it; relative paths resolve against `base`).
@@ -140,7 +160,39 @@ pub fn load_str(
 ) -> Result<LoadedScenario, SpecError> {
     let spec = with_params_base(base, || ScenarioSpec::from_yaml_str(text, source))?;
     let _ = take_nav2_notes();
-    finish(spec, source, base)
+    finish(spec, source, base).map_err(|e| located(e, text))
+}
+
+/// Points a validation error that knows its field but not its line at the field's value in
+/// `text` (validation runs on the parsed scenario, whose values lost their locations).
+fn located(e: SpecError, text: &str) -> SpecError {
+    match e {
+        SpecError::Invalid {
+            file,
+            line: 0,
+            field,
+            expected,
+            found,
+            ..
+        } => {
+            let l = locate(text, &field);
+            let at = l.map(|l| At::from(l.at)).unwrap_or_default();
+            SpecError::Invalid {
+                file,
+                line: at.line,
+                column: at.column,
+                field,
+                expected,
+                found: match l {
+                    Some(l) if !l.exact => format!(
+                        "{found} (not in this file: a default or a value read from elsewhere)"
+                    ),
+                    _ => found,
+                },
+            }
+        }
+        other => other,
+    }
 }
 
 #[cfg(test)]

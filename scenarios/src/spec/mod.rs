@@ -4,6 +4,7 @@ pub mod builtin;
 pub mod error;
 pub mod load;
 pub mod localizer_spec;
+pub mod locate;
 pub mod nav2_file;
 pub mod scenario;
 pub mod sweep;

@@ -18,6 +18,27 @@ pub struct PoseSpec {
     /// Heading, degrees.
     #[serde(default)]
     pub yaw_deg: f64,
+    /// Each trial starts at a position drawn uniformly within this distance of `(x, y)`,
+    /// metres (seeded by `route`; 0: every trial starts exactly here). A fixed start with
+    /// a fixed route makes trials that differ by sensor noise only, which are not
+    /// independent samples of the task.
+    #[serde(default)]
+    pub jitter_xy_m: f64,
+    /// Each trial's heading is drawn uniformly within this many degrees of `yaw_deg`.
+    #[serde(default)]
+    pub jitter_yaw_deg: f64,
+}
+
+impl PoseSpec {
+    /// The pose of one trial, `(x, y, yaw in radians)`: the given pose moved within the
+    /// jitter by three uniform draws in `[0, 1)`: the radius (by its square root, so uniform
+    /// over the disc), the direction and the heading.
+    pub fn jittered(&self, u: [f64; 3]) -> (f64, f64, f64) {
+        let r = self.jitter_xy_m * u[0].sqrt();
+        let a = std::f64::consts::TAU * u[1];
+        let yaw = self.yaw_deg + self.jitter_yaw_deg * (2.0 * u[2] - 1.0);
+        (self.x + r * a.cos(), self.y + r * a.sin(), yaw.to_radians())
+    }
 }
 
 /// Which world the robot lives in.
@@ -258,8 +279,8 @@ fn default_walk() -> f64 {
     1.0
 }
 
-/// Something that happens at a time. Exactly one of `door`, `person_appears` and
-/// `person_leaves` is given.
+/// Something that happens at a time. Exactly one of `door`, `person_appears`,
+/// `person_leaves` and `lidar_glitch` is given.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EventSpec {
@@ -277,6 +298,20 @@ pub struct EventSpec {
     /// A person (by name) leaves.
     #[serde(default)]
     pub person_leaves: Option<String>,
+    /// The LiDAR returns garbage for a while: every range of every scan in
+    /// `[at_s, at_s + duration_s)` is drawn uniformly in `[range_min, range_max]` (a seeded
+    /// stream of its own, so the other scans are those of the run without the glitch). The
+    /// chapter's "single glitched reading": Augmented MCL's `w_avg` collapses for one step.
+    #[serde(default)]
+    pub lidar_glitch: Option<GlitchSpec>,
+}
+
+/// How long a LiDAR glitch lasts.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GlitchSpec {
+    /// Duration, seconds (> 0; one scan at 10 Hz is 0.1).
+    pub duration_s: f64,
 }
 
 /// The crowd: people on seeded random tours between free goals.

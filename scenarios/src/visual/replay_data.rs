@@ -27,6 +27,7 @@ fn event_kind(e: &LogEvent) -> &'static str {
         LogEvent::Door { .. } => "door",
         LogEvent::PersonAppeared { .. } => "person_appeared",
         LogEvent::PersonLeft { .. } => "person_left",
+        LogEvent::LidarGlitch { .. } => "lidar_glitch",
     }
 }
 

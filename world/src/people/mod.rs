@@ -7,6 +7,7 @@ mod landmarks;
 mod navgrid;
 mod person;
 mod planner;
+mod region;
 mod social_force;
 mod spec;
 mod tables;

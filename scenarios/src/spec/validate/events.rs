@@ -27,13 +27,14 @@ pub(super) fn validate_events(s: &ScenarioSpec, file: &str) -> Result<(), SpecEr
             e.door.is_some(),
             e.person_appears.is_some(),
             e.person_leaves.is_some(),
+            e.lidar_glitch.is_some(),
         ];
         if actions.iter().filter(|&&a| a).count() != 1 {
             return Err(invalid(
                 file,
                 at(&e.at_s),
                 &format!("events[{i}]"),
-                "exactly one of `door`, `person_appears`, `person_leaves`",
+                "exactly one of `door`, `person_appears`, `person_leaves`, `lidar_glitch`",
                 format!("{} of them", actions.iter().filter(|&&a| a).count()),
             ));
         }
@@ -72,6 +73,14 @@ pub(super) fn validate_events(s: &ScenarioSpec, file: &str) -> Result<(), SpecEr
                 ));
             }
             people.push(&p.name);
+        }
+        if let Some(g) = &e.lidar_glitch {
+            positive(
+                file,
+                at(&e.at_s),
+                &f("lidar_glitch.duration_s"),
+                g.duration_s,
+            )?;
         }
         if let Some(n) = &e.person_leaves {
             let Some(pos) = people.iter().position(|p| p == n) else {

@@ -27,14 +27,24 @@ pub fn validate_geometry(
     world: &dyn FreeSpace,
     robot_radius: f64,
 ) -> Result<(), SpecError> {
+    // Every start the jitter can draw must fit: the robot's radius plus the jitter.
+    let jitter = s.start.as_ref().map_or(0.0, |p| p.value.jitter_xy_m);
     if let Some(p) = &s.start
-        && !world.is_free(p.value.x, p.value.y, robot_radius)
+        && !world.is_free(p.value.x, p.value.y, robot_radius + jitter)
     {
         return Err(invalid(
             file,
             at(p),
             "start",
-            format!("a pose with {robot_radius:.2} m of free space around it"),
+            format!(
+                "a pose with {:.2} m of free space around it (the robot's radius{})",
+                robot_radius + jitter,
+                if jitter > 0.0 {
+                    " plus jitter_xy_m"
+                } else {
+                    ""
+                }
+            ),
             format!(
                 "({}, {}) inside or touching an obstacle",
                 p.value.x, p.value.y
@@ -61,6 +71,15 @@ pub fn validate_geometry(
             .collect();
         if let Some(p) = &s.start {
             segs.insert(0, ([p.value.x, p.value.y], pts[0], usize::MAX));
+            // From the edge of the jitter disc too (16 directions): the drive to the first
+            // waypoint starts anywhere in it.
+            if jitter > 0.0 {
+                for k in 0..16 {
+                    let a = std::f64::consts::TAU * f64::from(k) / 16.0;
+                    let from = [p.value.x + jitter * a.cos(), p.value.y + jitter * a.sin()];
+                    segs.insert(0, (from, pts[0], usize::MAX));
+                }
+            }
         }
         for (a, b, i) in segs {
             if let Some(hit) = first_blocked(world, a, b, robot_radius) {

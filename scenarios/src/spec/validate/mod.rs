@@ -5,6 +5,7 @@
 mod common;
 mod events;
 mod geometry;
+mod localizer_entries;
 mod route;
 mod task;
 #[cfg(test)]

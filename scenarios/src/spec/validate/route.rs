@@ -97,5 +97,21 @@ pub(super) fn validate_route(s: &ScenarioSpec, file: &str) -> Result<(), SpecErr
             format!("{:?}", p.value),
         ));
     }
+    if let Some(p) = &s.start {
+        for (key, v, max) in [
+            ("start.jitter_xy_m", p.value.jitter_xy_m, 10.0),
+            ("start.jitter_yaw_deg", p.value.jitter_yaw_deg, 180.0),
+        ] {
+            if !(v.is_finite() && (0.0..=max).contains(&v)) {
+                return Err(invalid(
+                    file,
+                    at(p),
+                    key,
+                    format!("a jitter in [0, {max}]"),
+                    v.to_string(),
+                ));
+            }
+        }
+    }
     Ok(())
 }

@@ -1,6 +1,7 @@
 //! [`validate_values`]: the pass that needs nothing but the file.
 
 use super::events::validate_events;
+use super::localizer_entries::validate_localizers;
 use super::route::validate_route;
 use super::task::validate_task;
 use crate::spec::error::{At, SpecError, invalid};
@@ -101,70 +102,6 @@ pub fn validate_values(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
         c.max_heading_error_deg,
     )?;
     positive(file, none, "criterion.hold_s", c.hold_s)?;
-    if let Some(ls) = &s.localizers {
-        if ls.is_empty() {
-            return Err(invalid(
-                file,
-                none,
-                "localizers",
-                "at least one localizer",
-                "[]",
-            ));
-        }
-        for (i, l) in ls.iter().enumerate() {
-            if !is_valid_label(&l.name) {
-                return Err(invalid(
-                    file,
-                    none,
-                    &format!("localizers[{i}].name"),
-                    "a label of letters, digits, `_`, `-`, `.`",
-                    format!("{:?}", l.name),
-                ));
-            }
-            if l.source().is_none() {
-                return Err(invalid(
-                    file,
-                    none,
-                    &format!("localizers[{i}]"),
-                    "exactly one of `spec` (a built-in localizer) and `external` (a process)",
-                    if l.spec.is_some() { "both" } else { "neither" },
-                ));
-            }
-            if let Some(x) = &l.external {
-                if x.command.is_empty() || x.command[0].is_empty() {
-                    return Err(invalid(
-                        file,
-                        none,
-                        &format!("localizers[{i}].external.command"),
-                        "a program and its arguments, e.g. [python3, my_loc.py]",
-                        format!("{:?}", x.command),
-                    ));
-                }
-                for (key, v) in [
-                    ("timeout_s", x.timeout_s),
-                    ("startup_timeout_s", x.startup_timeout_s),
-                ] {
-                    if !(v.is_finite() && v > 0.0 && v <= 86_400.0) {
-                        return Err(invalid(
-                            file,
-                            none,
-                            &format!("localizers[{i}].external.{key}"),
-                            "a time limit in (0, 86400] seconds",
-                            v.to_string(),
-                        ));
-                    }
-                }
-            }
-            if ls[..i].iter().any(|o| o.name == l.name) {
-                return Err(invalid(
-                    file,
-                    none,
-                    &format!("localizers[{i}].name"),
-                    "a name no other localizer of this scenario uses",
-                    format!("{:?} twice", l.name),
-                ));
-            }
-        }
-    }
+    validate_localizers(s, file)?;
     Ok(())
 }

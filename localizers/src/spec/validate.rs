@@ -1,0 +1,150 @@
+//! [`LocalizerSpec::validate`]: every check [`super::build`] makes that needs no map, so a
+//! scenario file can be refused before anything is simulated, and
+//! [`LocalizerSpec::notes`]: legitimate values whose consequence a user should hear about.
+//!
+//! `build` runs `validate` first, so the two cannot disagree about a value.
+
+use super::{
+    Aggregation, AmclConfig, BeamModelParams, BeamSkipParams, ClusterParams, FilterConfig,
+    InjectorKind, KldParams, LaserModelType, LikelihoodFieldParams, LocalizerSpec,
+    OdometryMotionParams, RangeTestParams, RobotModelType, Shared,
+};
+use crate::core::error::LocalizerError;
+use crate::mixture::MixtureParams;
+use crate::models::beam_model::check_mixture_sum;
+use crate::pf::SurpriseDetector;
+
+impl LocalizerSpec {
+    /// Refuses every value `build` would refuse whatever the map: ranges, orderings
+    /// (`min_particles <= max_particles`, `recovery_alpha_slow <= recovery_alpha_fast`),
+    /// finiteness and combinations (beam skipping only with `likelihood_field_prob`). The error
+    /// names the parameter as the spec spells it (`kappa`, `from_sensor.cell_m`, ...).
+    pub fn validate(&self) -> Result<(), LocalizerError> {
+        match self {
+            LocalizerSpec::Grid(c) => c.validate(),
+            LocalizerSpec::Mcl(c) => check_shared(&shared_of!(c)),
+            LocalizerSpec::Amcl(c) => {
+                check_shared(&shared_of!(c))?;
+                check_recovery(c)
+            }
+            LocalizerSpec::Nav2Amcl(n) => {
+                let c = &AmclConfig::from(n.clone());
+                check_shared(&shared_of!(c))?;
+                // Nav2's gains 0 / 0 (its defaults) switch recovery off; nothing to check.
+                if c.recovery_alpha_fast == 0.0 && c.recovery_alpha_slow == 0.0 {
+                    return Ok(());
+                }
+                check_recovery(c)
+            }
+            LocalizerSpec::MixtureMcl(c) => {
+                check_shared(&shared_of!(c))?;
+                if c.robot_model_type != RobotModelType::Differential {
+                    return Err(LocalizerError::InvalidParameter {
+                        name: "robot_model_type".into(),
+                        expected: "differential (Mixture-MCL weights with the differential \
+                                   model's density)"
+                            .into(),
+                        got: format!("{:?}", c.robot_model_type),
+                    });
+                }
+                // The blocks one by one, so that an error names its block.
+                c.kde.validate().map_err(|e| prefix(e, "kde"))?;
+                c.from_sensor
+                    .validate()
+                    .map_err(|e| prefix(e, "from_sensor"))?;
+                MixtureParams {
+                    phi: c.phi,
+                    kidnap_prior: c.kidnap_prior,
+                    ..MixtureParams::default()
+                }
+                .validate()
+            }
+        }
+    }
+
+    /// One line per value that is valid but makes the localizer behave in a way its name does
+    /// not suggest: `recovery_alpha_fast == recovery_alpha_slow` (the chapter's exercise of a
+    /// blind detector: `w_fast` equals `w_slow` at every step, so `p_inject` is 0 and nothing
+    /// is ever injected).
+    pub fn notes(&self) -> Vec<String> {
+        let c = match self {
+            LocalizerSpec::Amcl(c) => c.clone(),
+            LocalizerSpec::Nav2Amcl(n) => AmclConfig::from(n.clone()),
+            _ => return Vec::new(),
+        };
+        let off = c.recovery_alpha_fast == 0.0 && c.recovery_alpha_slow == 0.0;
+        if c.recovery_alpha_fast == c.recovery_alpha_slow && !off {
+            vec![format!(
+                "recovery_alpha_fast = recovery_alpha_slow = {}: w_fast equals w_slow at every \
+                 step, so p_inject is 0 and the detector is blind by construction (no particle \
+                 is ever injected)",
+                c.recovery_alpha_fast
+            )]
+        } else {
+            Vec::new()
+        }
+    }
+}
+
+/// The checks of the particle filter's shared part: the filter, the measurement model and
+/// the combinations between them.
+pub(super) fn check_shared(s: &Shared<'_>) -> Result<(), LocalizerError> {
+    s.filter.validate()?;
+    if s.lf.beam_skip.is_some() && s.model != LaserModelType::LikelihoodFieldProb {
+        // Nav2 has beam skipping in `likelihood_field_model_prob.cpp` only.
+        return Err(LocalizerError::InvalidParameter {
+            name: "do_beamskip".into(),
+            expected: "laser_model_type likelihood_field_prob (the only model Nav2 skips beams in)"
+                .into(),
+            got: format!("true with laser_model_type {:?}", s.model),
+        });
+    }
+    // The four-way mixture must be a distribution wherever it is a likelihood: the proper
+    // likelihood field, the beam model, and the range test's p(short | z).
+    if s.model != LaserModelType::LikelihoodField || s.filter.range_test.is_some() {
+        check_mixture_sum(&s.four)?;
+    }
+    if s.model == LaserModelType::Beam || s.filter.range_test.is_some() {
+        s.beam.validate()?;
+    }
+    s.lf.validate()
+}
+
+/// Augmented MCL's detector and injector. Equal gains are accepted (see
+/// [`LocalizerSpec::notes`]); a long-term gain above the short-term one is refused.
+fn check_recovery(c: &AmclConfig) -> Result<(), LocalizerError> {
+    if c.recovery_alpha_fast != c.recovery_alpha_slow {
+        SurpriseDetector::validated(c.recovery_alpha_fast, c.recovery_alpha_slow)?;
+    } else if !(c.recovery_alpha_fast.is_finite() && c.recovery_alpha_fast > 0.0)
+        || c.recovery_alpha_fast > 1.0
+    {
+        return Err(LocalizerError::InvalidParameter {
+            name: "recovery_alpha_fast".into(),
+            expected: "a gain in (0, 1]".into(),
+            got: c.recovery_alpha_fast.to_string(),
+        });
+    }
+    if c.injector == InjectorKind::FromSensor {
+        c.from_sensor
+            .validate()
+            .map_err(|e| prefix(e, "from_sensor"))?;
+    }
+    Ok(())
+}
+
+/// Spells a nested parameter as the spec does (`kappa` of the sensor proposal ->
+/// `from_sensor.kappa`).
+fn prefix(e: LocalizerError, block: &str) -> LocalizerError {
+    match e {
+        LocalizerError::InvalidParameter {
+            name,
+            expected,
+            got,
+        } => LocalizerError::InvalidParameter {
+            name: format!("{block}.{name}"),
+            expected,
+            got,
+        },
+        other => other,
+    }
+}
