@@ -11,10 +11,10 @@ mod signals;
 use anyhow::{Result, bail};
 use clap::Parser;
 use scenarios::report::{Tolerances, compare};
-use scenarios::spec::{builtin_suite, expand_file_sweeps, load_file_noted};
+use scenarios::spec::{builtin_all, builtin_suite, expand_file_sweeps, load_file_noted};
 
 use cli::{Cli, Command, MapCommand, RobotCommand, RunArgs};
-use run::{read_summary, run_scenarios};
+use run::{read_summaries_to_compare, run_scenarios};
 
 /// Runs the command; errors are printed as one clear message (no backtrace) and exit 2,
 /// `compare` regressions exit 1, a run stopped by SIGTERM / SIGINT 143 / 130.
@@ -35,7 +35,15 @@ fn main() -> std::process::ExitCode {
 fn real_main() -> Result<()> {
     let cli = Cli::parse();
     match cli.command.unwrap_or(Command::Suite(RunArgs::default())) {
-        Command::Suite(a) => run_scenarios(builtin_suite().map_err(anyhow::Error::msg)?, &a),
+        // `--only` also chooses from the sets beside the default suite (`chapter`).
+        Command::Suite(a) => {
+            let all = if a.only.is_empty() {
+                builtin_suite()
+            } else {
+                builtin_all()
+            };
+            run_scenarios(all.map_err(anyhow::Error::msg)?, &a)
+        }
         Command::Run { files, args } => {
             let mut all = Vec::new();
             let mut notes = Vec::new();
@@ -55,8 +63,7 @@ fn real_main() -> Result<()> {
             cost_tolerance,
             html,
         } => {
-            let b = read_summary(&baseline)?;
-            let n = read_summary(&new)?;
+            let (b, n) = read_summaries_to_compare(&baseline, &new)?;
             let c = compare(
                 &b,
                 &n,

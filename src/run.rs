@@ -173,8 +173,8 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
     Ok(())
 }
 
-/// Reads `summary.json` from a results directory or from the file itself.
-pub(crate) fn read_summary(p: &Path) -> Result<Summary> {
+/// The text of `summary.json` in a results directory, or of the file itself.
+fn summary_text(p: &Path) -> Result<(std::path::PathBuf, String)> {
     let file = if p.is_dir() {
         p.join("summary.json")
     } else {
@@ -182,7 +182,33 @@ pub(crate) fn read_summary(p: &Path) -> Result<Summary> {
     };
     let text = std::fs::read_to_string(&file)
         .with_context(|| format!("{}: cannot read", file.display()))?;
-    Summary::from_json(&text, &file.display().to_string()).map_err(anyhow::Error::msg)
+    Ok((file, text))
+}
+
+/// Reads the two summaries `compare` is given, refusing two schema versions first: their
+/// fields mean different things (the scores of one version are not the other's), so a
+/// comparison across them would flag or hide changes the localizer did not make.
+pub(crate) fn read_summaries_to_compare(base: &Path, new: &Path) -> Result<(Summary, Summary)> {
+    let (bf, bt) = summary_text(base)?;
+    let (nf, nt) = summary_text(new)?;
+    if let (Ok(b), Ok(n)) = (
+        Summary::schema_version_of(&bt),
+        Summary::schema_version_of(&nt),
+    ) && b != n
+    {
+        bail!(
+            "cannot compare {} (schema_version {b}) with {} (schema_version {n}): the scores of \
+             two schema versions are not comparable; re-run the baseline with this locbench \
+             (schema_version {})",
+            bf.display(),
+            nf.display(),
+            scenarios::report::SCHEMA_VERSION
+        );
+    }
+    Ok((
+        Summary::from_json(&bt, &bf.display().to_string()).map_err(anyhow::Error::msg)?,
+        Summary::from_json(&nt, &nf.display().to_string()).map_err(anyhow::Error::msg)?,
+    ))
 }
 
 /// Copies the directory tree `from` into `to` (for `merge`: the parts' per-run files).

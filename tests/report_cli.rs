@@ -140,6 +140,39 @@ fn a_comparison_page_marks_the_regressed_pair() {
     );
 }
 
+/// `compare` refuses a baseline of another schema version, naming both versions, before it
+/// reads any score (schema 2 changed what `runs` counts and added fields; comparing across
+/// would flag or hide changes no localizer made). It used to report only "not supported".
+#[test]
+fn compare_refuses_two_schema_versions_naming_both() {
+    let d = tmp("compare-versions");
+    let file = d.join("tiny.yaml");
+    std::fs::write(&file, TINY).unwrap();
+    let new = d.join("new");
+    let out = locbench(
+        &["run", "--quiet", "--replay", "none", "--no-report", "--out"],
+        &[&new, &file],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(new.join("summary.json")).unwrap()).unwrap();
+    s["schema_version"] = serde_json::json!(1);
+    let old = d.join("old.json");
+    std::fs::write(&old, s.to_string()).unwrap();
+    let out = locbench(&["compare"], &[&old, &new]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("(schema_version 1) with") && err.contains("(schema_version 2)"),
+        "{err}"
+    );
+    assert!(err.contains("re-run the baseline"), "{err}");
+}
+
 /// A trial whose world cannot be simulated (a kidnap target 40 m away in a 12 m x 9 m
 /// apartment) is the harness's failure: named on stderr with its trial, seed and reason, in
 /// no localizer's denominator, and the run exits 2 unless `--allow-sim-failures`.

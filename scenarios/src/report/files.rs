@@ -123,6 +123,34 @@ mod tests {
         );
     }
 
+    /// Guards the columns the chapter's exercises watch: the CSV had p_inject but not the
+    /// averages behind it, the ESS, the injected particles or the rejected beams.
+    #[test]
+    fn the_series_carries_the_filter_s_own_figures() {
+        use crate::scoring::FilterTelemetry;
+        let s = StepRecord {
+            telemetry: FilterTelemetry {
+                ess: Some(812.5),
+                w_fast: Some(3.25e-7),
+                w_slow: Some(4.5e-7),
+                injected: 17,
+                rejected_beams: 9,
+            },
+            ..StepRecord::without_estimate(0.1, Pose2::new(1.0, 2.0, 0.0))
+        };
+        let csv = timeseries_csv(&[s], &LocalizedCriterion::default(), &[]);
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |name: &str| row[header.iter().position(|h| *h == name).unwrap()];
+        assert_eq!(col("ess"), "812.500000");
+        assert_eq!(col("w_fast"), "3.250000e-7");
+        assert_eq!(col("w_slow"), "4.500000e-7");
+        assert_eq!(col("injected"), "17");
+        assert_eq!(col("rejected_beams"), "9");
+        assert_eq!(header.last(), Some(&"events"));
+    }
+
     #[test]
     fn tum_quaternion_of_a_quarter_turn() {
         let s =

@@ -224,7 +224,7 @@ pub fn scorecard(s: &Summary) -> String {
             "time s",
             "steps",
             "wrong mode",
-            "bimodal s",
+            "bimodal s / steps",
             "fail",
         ],
         |a| {
@@ -237,9 +237,11 @@ pub fn scorecard(s: &Summary) -> String {
                     .as_ref()
                     .map_or("-".into(), |s| median(s, 0)),
                 count(a.wrong_mode.as_ref()),
-                a.bimodal_s
-                    .as_ref()
-                    .map_or("-".into(), |s| num(s.median, 1)),
+                match (&a.bimodal_s, &a.bimodal_steps) {
+                    (Some(t), Some(n)) => format!("{} / {}", num(t.median, 1), num(n.median, 0)),
+                    (Some(t), None) => num(t.median, 1),
+                    _ => "-".into(),
+                },
                 a.failures.to_string(),
             ]
         },

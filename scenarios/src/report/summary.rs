@@ -3,7 +3,7 @@
 //! know. Field units are in the names (`_s`, `_m`, `_deg`, `_ms`).
 //!
 //! Schema 1:
-//! - `schema_version` (1), `locbench_version`, `master_seed`, `git_revision` ("unknown" when
+//! - `schema_version` (2), `locbench_version`, `master_seed`, `git_revision` ("unknown" when
 //!   not in a git checkout), `partition` (e.g. `hash:1/4`, or null for a whole run),
 //!   `interrupted` (only present, as `true`, when a signal stopped the run early);
 //! - `runs`: [`RunResult`]s sorted by key;
@@ -16,7 +16,7 @@ use crate::scoring::{Rate, Spread, quantile};
 use crate::spec::TaskKind;
 
 /// The schema version this build writes and reads.
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// Per-(scenario, localizer) statistics across seeds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -64,6 +64,9 @@ pub struct Aggregate {
     pub wrong_mode: Option<Rate>,
     /// Global with regions: time two modes each held >= 20% of the mass, seconds.
     pub bimodal_s: Option<Spread>,
+    /// Global with regions: filter corrections with two modes of >= 20% each.
+    #[serde(default)]
+    pub bimodal_steps: Option<Spread>,
     /// Kidnapped: recovery time across seeds (censored = never within the horizon), seconds.
     pub recovery_time_s: Option<Spread>,
     /// Kidnapped: filter steps to recover.
@@ -205,6 +208,12 @@ pub fn aggregate(all: &[&RunResult]) -> Aggregate {
             .then(|| Rate::new(count(&|r| r.global.is_some_and(|g| g.wrong_mode)), n)),
         bimodal_s: (global && has_bimodal)
             .then(|| spread(runs.iter().map(|r| r.global.and_then(|g| g.bimodal_s)))),
+        bimodal_steps: (global && has_bimodal).then(|| {
+            spread(
+                runs.iter()
+                    .map(|r| r.global.and_then(|g| g.bimodal_steps).map(f64::from)),
+            )
+        }),
         recovery_time_s: kid.then(|| {
             spread(
                 runs.iter()
@@ -298,18 +307,25 @@ impl Summary {
         s
     }
 
-    /// Parses a `summary.json`, refusing other schema versions.
-    pub fn from_json(text: &str, file: &str) -> Result<Summary, String> {
+    /// The `schema_version` of a `summary.json`'s text, without reading the rest.
+    pub fn schema_version_of(text: &str) -> Result<u32, String> {
         #[derive(Deserialize)]
         struct Version {
             schema_version: u32,
         }
-        let v: Version = serde_json::from_str(text)
+        serde_json::from_str::<Version>(text)
+            .map(|v| v.schema_version)
+            .map_err(|e| e.to_string())
+    }
+
+    /// Parses a `summary.json`, refusing other schema versions.
+    pub fn from_json(text: &str, file: &str) -> Result<Summary, String> {
+        let version = Summary::schema_version_of(text)
             .map_err(|e| format!("{file}: not a locbench summary: {e}"))?;
-        if v.schema_version != SCHEMA_VERSION {
+        if version != SCHEMA_VERSION {
             return Err(format!(
-                "{file}: schema_version {} is not supported (this locbench reads {SCHEMA_VERSION})",
-                v.schema_version
+                "{file}: schema_version {version} is not supported (this locbench reads \
+                 {SCHEMA_VERSION})"
             ));
         }
         serde_json::from_str(text).map_err(|e| format!("{file}: malformed summary: {e}"))

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::criterion::{LocalizedCriterion, first_held};
-use super::trace::{StepRecord, step_duration};
+use super::trace::{StepRecord, corrections_between, step_duration};
 
 /// Global-localization scores of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -14,7 +14,8 @@ pub struct GlobalScore {
     /// Time from the first filter step to the start of the held localized run, seconds
     /// (`None`: never converged within the horizon, censored).
     pub time_to_converge_s: Option<f64>,
-    /// Filter updates up to and including the first step of the held run.
+    /// Filter corrections up to and including the first step of the held run (see
+    /// [`corrections_between`]).
     pub steps_to_converge: Option<u32>,
     /// A confident (mass >= `confident_mass`) but wrong estimate held for `hold_s`.
     pub wrong_mode: bool,
@@ -23,6 +24,10 @@ pub struct GlobalScore {
     /// Total time during which at least two mode regions each held >= `mode_mass` of the
     /// belief, seconds (`None` when the scenario has no regions or no particles were given).
     pub bimodal_s: Option<f64>,
+    /// The filter corrections at which two mode regions each held >= `mode_mass`: the
+    /// chapter's "two clusters coexist for a dozen steps" in its own unit.
+    #[serde(default)]
+    pub bimodal_steps: Option<u32>,
 }
 
 /// Scores a global-localization trace.
@@ -33,10 +38,11 @@ pub fn score_global(steps: &[StepRecord], c: &LocalizedCriterion) -> GlobalScore
     GlobalScore {
         success: conv.is_some(),
         time_to_converge_s: conv.map(|i| steps[i].t - t0),
-        steps_to_converge: conv.map(|i| i as u32 + 1),
+        steps_to_converge: conv.map(|i| corrections_between(steps, 0, i)),
         wrong_mode: wrong.is_some(),
         wrong_mode_onset_s: wrong.map(|i| steps[i].t - t0),
         bimodal_s: bimodal_duration(steps, c.mode_mass),
+        bimodal_steps: bimodal_corrections(steps, c.mode_mass),
     }
 }
 
@@ -54,6 +60,22 @@ pub fn bimodal_duration(steps: &[StepRecord], mode_mass: f64) -> Option<f64> {
         }
     }
     any.then_some(total)
+}
+
+/// The correcting steps at which at least two regions each held >= `mode_mass`; `None` when
+/// no step carries region masses.
+pub fn bimodal_corrections(steps: &[StepRecord], mode_mass: f64) -> Option<u32> {
+    let with: Vec<&Vec<f64>> = steps
+        .iter()
+        .filter(|s| s.corrected)
+        .filter_map(|s| s.region_mass.as_ref())
+        .collect();
+    let any = steps.iter().any(|s| s.region_mass.is_some());
+    any.then(|| {
+        with.iter()
+            .filter(|m| m.iter().filter(|&&x| x >= mode_mass).count() >= 2)
+            .count() as u32
+    })
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::criterion::{LocalizedCriterion, first_held};
-use super::trace::{StepRecord, step_duration};
+use super::trace::{StepRecord, corrections_between, step_duration};
 
 /// Kidnapped-robot scores of one run. A run that never recovered within the horizon is
 /// censored (`recovered == false`, times `None`), never dropped.
@@ -20,7 +20,8 @@ pub struct KidnapScore {
     pub detected: bool,
     /// Time from the kidnap to that rise, seconds.
     pub detection_latency_s: Option<f64>,
-    /// Filter steps from the kidnap to that rise (1 = the first scan after).
+    /// Filter corrections from the kidnap through that rise (1 = the first correction after;
+    /// see [`corrections_between`]).
     pub detection_steps: Option<u32>,
     /// Rises of the signal before the kidnap while localized: false alarms.
     #[serde(default)]
@@ -32,7 +33,8 @@ pub struct KidnapScore {
     pub recovered: bool,
     /// Time from the kidnap to the start of the held localized run, seconds.
     pub recovery_time_s: Option<f64>,
-    /// Filter steps from the kidnap to the start of the held run (1 = the first scan after).
+    /// Filter corrections from the kidnap through the start of the held run (1 = the first
+    /// correction after).
     pub recovery_steps: Option<u32>,
     /// The latest recovery time this run could have shown, seconds: from the kidnap to the
     /// last scan, less the hold. A censored run says "recovery > horizon", no more; runs
@@ -93,12 +95,12 @@ pub fn score_kidnap(steps: &[StepRecord], kidnap_t: f64, c: &LocalizedCriterion)
         localized_before,
         detected: detect.is_some(),
         detection_latency_s: detect.map(|i| steps[i].t - kidnap_t),
-        detection_steps: detect.map(|i| (i - k + 1) as u32),
+        detection_steps: detect.map(|i| corrections_between(steps, k, i)),
         false_alarms,
         localized_before_s,
         recovered: rec.is_some(),
         recovery_time_s: rec.map(|i| steps[i].t - kidnap_t),
-        recovery_steps: rec.map(|i| (i - k + 1) as u32),
+        recovery_steps: rec.map(|i| corrections_between(steps, k, i)),
         recovery_horizon_s: steps
             .last()
             .map_or(0.0, |l| (l.t - kidnap_t - c.hold_s).max(0.0)),
@@ -122,6 +124,21 @@ mod tests {
                 s
             })
             .collect()
+    }
+
+    /// Guards the one meaning of "steps": corrections, not scans. With the filter correcting
+    /// at every fifth scan (an update gate), recovery 15 scans after the kidnap is 3 steps; it
+    /// used to be reported as 16.
+    #[test]
+    fn steps_count_corrections_not_scans() {
+        let mut t = trace(Some(4.5));
+        for (i, s) in t.iter_mut().enumerate() {
+            s.corrected = i % 5 == 0;
+        }
+        let s = score_kidnap(&t, 3.0, &LocalizedCriterion::default());
+        // Kidnap at scan 30 (a correction), recovered from scan 45: corrections 30, 35, 40, 45.
+        assert_eq!(s.recovery_time_s.map(|x| (x * 10.0).round()), Some(15.0));
+        assert_eq!(s.recovery_steps, Some(4));
     }
 
     #[test]

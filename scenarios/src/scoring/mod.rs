@@ -13,5 +13,5 @@ pub use criterion::{LocalizedCriterion, first_held};
 pub use global::{GlobalScore, bimodal_duration, score_global};
 pub use kidnapped::{KidnapScore, score_kidnap};
 pub use stats::{Rate, Spread, Z_95, quantile, wilson_interval};
-pub use trace::{FilterTelemetry, StepRecord, step_duration, trace_digest};
+pub use trace::{FilterTelemetry, StepRecord, corrections_between, step_duration, trace_digest};
 pub use tracking::{TRACKING_SUCCESS_SHARE, TrackingScore, score_tracking};

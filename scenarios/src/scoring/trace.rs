@@ -107,6 +107,16 @@ pub fn trace_digest(steps: &[StepRecord]) -> String {
     format!("{:016x}", splitmix64(h))
 }
 
+/// Filter steps from step `from` through step `to` (inclusive): the corrections that ran
+/// there (`corrected`), the one meaning of "steps" in every score. A filter gated by
+/// `update_min_d` corrects at a fraction of the scans, so a count of scans would credit it
+/// with steps it never took (the chapter's "about 5 steps" counts measurement updates).
+pub fn corrections_between(steps: &[StepRecord], from: usize, to: usize) -> u32 {
+    steps
+        .get(from..=to)
+        .map_or(0, |s| s.iter().filter(|s| s.corrected).count() as u32)
+}
+
 /// Duration of step `i` of a trace in seconds: the time until the next step (the last step
 /// lasts as long as the one before it, or 0 for a one-step trace). Used for "time lost".
 pub fn step_duration(steps: &[StepRecord], i: usize) -> f64 {

@@ -39,22 +39,54 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ),
 ];
 
-/// One built-in scenario by name (its file sweeps not yet expanded).
+/// The `chapter` set: the reference chapter's measured claims under its conditions
+/// (`locbench suite --only chapter`), not part of the default suite.
+pub const CHAPTER: &[(&str, &str)] = &[
+    (
+        "chapter_kidnap",
+        include_str!("../../scenarios/chapter_kidnap.yaml"),
+    ),
+    (
+        "chapter_grid",
+        include_str!("../../scenarios/chapter_grid.yaml"),
+    ),
+    (
+        "chapter_twins",
+        include_str!("../../scenarios/chapter_twins.yaml"),
+    ),
+];
+
+/// One built-in scenario by name, of the suite or of a set (its file sweeps not yet
+/// expanded).
 pub fn builtin(name: &str) -> Option<Result<LoadedScenario, SpecError>> {
     BUILTIN
         .iter()
+        .chain(CHAPTER)
         .find(|(n, _)| *n == name)
         .map(|(n, text)| load_str(text, &format!("<builtin:{n}>"), None))
 }
 
-/// Every built-in scenario with its sweeps expanded: the suite `locbench` runs.
-pub fn builtin_suite() -> Result<Vec<LoadedScenario>, String> {
+fn expanded(files: &[(&str, &str)]) -> Result<Vec<LoadedScenario>, String> {
     let mut out = Vec::new();
-    for (n, text) in BUILTIN {
+    for (n, text) in files {
         let sc = load_str(text, &format!("<builtin:{n}>"), None).map_err(|e| e.to_string())?;
         out.extend(expand_file_sweeps(sc)?);
     }
     Ok(out)
+}
+
+/// Every built-in scenario of the default suite with its sweeps expanded: the suite
+/// `locbench` runs.
+pub fn builtin_suite() -> Result<Vec<LoadedScenario>, String> {
+    expanded(BUILTIN)
+}
+
+/// The default suite and the sets beside it (`chapter`), sweeps expanded: what `--only`
+/// chooses from.
+pub fn builtin_all() -> Result<Vec<LoadedScenario>, String> {
+    let mut all = expanded(BUILTIN)?;
+    all.extend(expanded(CHAPTER)?);
+    Ok(all)
 }
 
 #[cfg(test)]
@@ -67,13 +99,35 @@ mod tests {
             let sc = builtin(n).unwrap().unwrap_or_else(|e| panic!("{n}: {e}"));
             assert_eq!(&sc.spec.name, n);
         }
+        for (n, _) in CHAPTER {
+            let sc = builtin(n).unwrap().unwrap_or_else(|e| panic!("{n}: {e}"));
+            assert_eq!(&sc.spec.name, n);
+        }
         let suite = builtin_suite().unwrap();
         // crowd expands to four variants.
         assert_eq!(suite.len(), BUILTIN.len() + 3);
-        assert!(
-            suite
+        assert!(suite.iter().all(|s| !s.spec.name.starts_with("chapter")));
+        // The chapter set: the kidnaps, the grid at four cell sizes, MCL at four tempering
+        // exponents (localizer sweeps: one scenario, four labels).
+        let chapter: Vec<LoadedScenario> = builtin_all()
+            .unwrap()
+            .into_iter()
+            .filter(|s| s.spec.name.starts_with("chapter"))
+            .collect();
+        assert_eq!(chapter.len(), 3);
+        let labels = |i: usize| -> Vec<String> {
+            chapter[i]
+                .localizers()
                 .iter()
-                .any(|s| s.spec.name == "crowd[crowd.people=20]")
+                .map(|l| l.name.clone())
+                .collect()
+        };
+        assert_eq!(labels(0), ["mcl", "amcl"]);
+        assert_eq!(labels(1).len(), 4, "{:?}", labels(1));
+        assert!(
+            labels(2).contains(&"mcl[kappa=30]".to_string()),
+            "{:?}",
+            labels(2)
         );
     }
 }

@@ -12,7 +12,7 @@ pub mod types;
 pub mod validate;
 pub mod yaml_tree;
 
-pub use builtin::{BUILTIN, builtin, builtin_suite};
+pub use builtin::{BUILTIN, CHAPTER, builtin, builtin_all, builtin_suite};
 pub use error::{At, SpecError};
 pub use load::{LoadedScenario, default_localizers, load_file, load_file_noted, load_str};
 pub use nav2_file::{Nav2FileError, Nav2Params, parse_nav2_params, read_nav2_params};
