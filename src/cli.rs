@@ -31,12 +31,18 @@ pub(crate) enum Command {
         baseline: PathBuf,
         /// New: a summary.json or a results directory.
         new: PathBuf,
-        /// Allowed relative increase of the position RMSE.
-        #[arg(long, default_value_t = 0.2)]
-        rmse_tolerance: f64,
-        /// Allowed relative increase of convergence and recovery times.
-        #[arg(long, default_value_t = 0.5)]
-        time_tolerance: f64,
+        /// Tolerances from a YAML file (`rmse_share`, `rmse_floor_m`, `time_share`,
+        /// `time_floor_s`, `false_alarm_share`, `false_alarm_floor_per_min`, `cost_share`,
+        /// `alpha`); the flags below override it.
+        #[arg(long, value_name = "FILE.yaml")]
+        tolerances: Option<PathBuf>,
+        /// Allowed relative increase of the position RMSE (default 0.2).
+        #[arg(long)]
+        rmse_tolerance: Option<f64>,
+        /// Allowed relative increase of convergence, recovery and detection times (default
+        /// 0.5).
+        #[arg(long)]
+        time_tolerance: Option<f64>,
         /// Allowed relative increase of the update time (not compared unless given).
         #[arg(long)]
         cost_tolerance: Option<f64>,

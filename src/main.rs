@@ -58,21 +58,23 @@ fn real_main() -> Result<()> {
         Command::Compare {
             baseline,
             new,
+            tolerances,
             rmse_tolerance,
             time_tolerance,
             cost_tolerance,
             html,
         } => {
+            let mut t = match &tolerances {
+                Some(f) => Tolerances::from_yaml_file(f)?,
+                None => Tolerances::default(),
+            };
+            t.rmse_share = rmse_tolerance.unwrap_or(t.rmse_share);
+            t.time_share = time_tolerance.unwrap_or(t.time_share);
+            t.cost_share = cost_tolerance.or(t.cost_share);
+            t.validate()
+                .map_err(|e| anyhow::anyhow!("tolerances: {e}"))?;
             let (b, n) = read_summaries_to_compare(&baseline, &new)?;
-            let c = compare(
-                &b,
-                &n,
-                &Tolerances {
-                    rmse_share: rmse_tolerance,
-                    time_share: time_tolerance,
-                    cost_share: cost_tolerance,
-                },
-            );
+            let c = compare(&b, &n, &t);
             print!("{}", c.render());
             if let Some(file) = &html {
                 scenarios::visual::report::write_compare_page(&b, &n, &c, file)?;

@@ -6,9 +6,7 @@ use anyhow::{Context, Result, bail};
 use scenarios::external::ExternalSpec;
 use scenarios::report::{Summary, scorecard};
 use scenarios::runner::{ProgressReporter, Reporter, Reporters, RunOptions, Silent, prepare, run};
-use scenarios::spec::{
-    LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set, validate_values,
-};
+use scenarios::spec::{LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set};
 use scenarios::suite::add_localizers;
 use scenarios::visual::report::{ReportOptions, write_report};
 use scenarios::visual::{ReplayMode, ReplayWriter};
@@ -73,7 +71,7 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
     // --nav2-params and --localizer-cmd have had their say, then the geometry.
     let mut notes = Vec::new();
     for s in &scenarios {
-        validate_values(&s.spec, &s.source)?;
+        s.validate()?;
         notes.extend(s.localizer_notes());
     }
     crate::nav2::print_notes(&notes);

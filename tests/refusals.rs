@@ -202,3 +202,28 @@ fn equal_recovery_gains_run_with_a_note() {
         "{err}"
     );
 }
+
+/// The pre-run check accepts what it must: the built-in crowd scenario's sweep variants,
+/// whose labelled names (`crowd[crowd.people=5]`) a scenario file's `name` may not have. The
+/// first version of the check refused them, and with them `locbench` itself.
+#[test]
+fn sweep_variants_pass_the_pre_run_check() {
+    let o = Command::new(env!("CARGO_BIN_EXE_locbench"))
+        .args([
+            "suite",
+            "--only",
+            "crowd",
+            "--trials",
+            "1",
+            "--no-write",
+            "-q",
+        ])
+        .output()
+        .expect("runs the binary");
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}

@@ -124,6 +124,12 @@ fn a_comparison_page_marks_the_regressed_pair() {
         serde_json::from_str(&std::fs::read_to_string(base.join("summary.json")).unwrap()).unwrap();
     let m = &mut s["aggregates"][0]["rmse_position_m"]["median"];
     *m = serde_json::json!(m.as_f64().unwrap() * 3.0 + 0.05);
+    // ... and every run's, which the paired comparison reads.
+    for r in s["runs"].as_array_mut().unwrap() {
+        let trial = r["key"]["trial"].as_f64().unwrap();
+        let m = &mut r["tracking"]["rmse_position_m"];
+        *m = serde_json::json!(m.as_f64().unwrap() * 3.0 + 0.05 + 0.001 * trial);
+    }
     let cand = d.join("cand.json");
     std::fs::write(&cand, s.to_string()).unwrap();
     let page = d.join("compare.html");
@@ -171,6 +177,96 @@ fn compare_refuses_two_schema_versions_naming_both() {
         "{err}"
     );
     assert!(err.contains("re-run the baseline"), "{err}");
+}
+
+/// The gate, as the CI job uses it. A degraded MCL (60 particles instead of 500, motion noise
+/// alphas 2.0) on the same seeds is flagged from the paired trials; a re-run is not, and
+/// neither is a re-run with another master seed. Before the paired comparison the gate compared
+/// medians with a 20% tolerance: a degradation that made the true error 3-4x worse moved the
+/// reported RMSE 6-9% and was not flagged. Also: `--tolerances FILE` is read (a tolerance wide
+/// enough passes the degraded filter) and a bad key in it is refused by name.
+#[test]
+fn the_gate_flags_a_degraded_filter_from_paired_trials_and_passes_a_rerun() {
+    const BASE: &str = r#"
+name: gate
+trials: 8
+duration_s: 20
+lidar: {noise: {sigma_hit: 0.01, p_rand: 0.01, p_max: 0.01}}
+route:
+  waypoints: [[2.0, 3.0], [3.75, 3.2], [3.75, 4.75], [6.0, 4.75], [6.0, 7.0]]
+  max_speed_mps: 0.5
+task: {type: tracking, initial_sigma_xy_m: 0.1, initial_sigma_yaw_deg: 5}
+localizers:
+  - {name: mcl, spec: {type: mcl, max_particles: 500}}
+"#;
+    let d = tmp("gate");
+    let base = d.join("base.yaml");
+    let worse = d.join("worse.yaml");
+    std::fs::write(&base, BASE).unwrap();
+    std::fs::write(
+        &worse,
+        BASE.replace(
+            "{type: mcl, max_particles: 500}",
+            "{type: mcl, max_particles: 60, alpha1: 2.0, alpha2: 2.0, alpha3: 2.0, alpha4: 2.0}",
+        ),
+    )
+    .unwrap();
+    let run = |file: &Path, out: &str, seed: &str| {
+        let o = locbench(
+            &[
+                "run",
+                "-q",
+                "--replay",
+                "none",
+                "--no-report",
+                "--seed",
+                seed,
+                "--out",
+            ],
+            &[&d.join(out), file],
+        );
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        d.join(out)
+    };
+    let (b, again, other, w) = (
+        run(&base, "b", "1"),
+        run(&base, "again", "1"),
+        run(&base, "other", "2"),
+        run(&worse, "w", "1"),
+    );
+    let compare = |x: &Path, y: &Path, extra: &[&Path]| {
+        let mut args: Vec<&Path> = extra.to_vec();
+        args.extend([x, y]);
+        let o = locbench(&["compare"], &args);
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stdout).into_owned() + &String::from_utf8_lossy(&o.stderr),
+        )
+    };
+    let (code, out) = compare(&b, &w, &[]);
+    assert_eq!(code, Some(1), "{out}");
+    assert!(out.contains("1 of them trial by trial"), "{out}");
+    assert!(
+        out.contains("WORSE:  gate / mcl: rmse_position_m +")
+            && out.contains("over 8 paired trials"),
+        "{out}"
+    );
+    for y in [&again, &other] {
+        let (code, out) = compare(&b, y, &[]);
+        assert_eq!(code, Some(0), "{out}");
+    }
+    let wide = d.join("wide.yaml");
+    std::fs::write(&wide, "rmse_share: 100.0\nrmse_floor_m: 1.0\n").unwrap();
+    let (code, out) = compare(&b, &w, &[Path::new("--tolerances"), &wide]);
+    assert_eq!(code, Some(0), "{out}");
+    let bad = d.join("bad.yaml");
+    std::fs::write(&bad, "rmse_shar: 0.1\n").unwrap();
+    let (code, out) = compare(&b, &w, &[Path::new("--tolerances"), &bad]);
+    assert_eq!(code, Some(2), "{out}");
+    assert!(
+        out.contains("bad.yaml") && out.contains("rmse_shar"),
+        "{out}"
+    );
 }
 
 /// A trial whose world cannot be simulated (a kidnap target 40 m away in a 12 m x 9 m

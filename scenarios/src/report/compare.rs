@@ -1,36 +1,126 @@
 //! `locbench compare BASELINE NEW`: what got better or worse, and whether anything regressed
 //! beyond its tolerance (the CI gate).
 //!
-//! Rules, per (scenario, localizer) present in the baseline:
-//! - missing in NEW: regression;
+//! Every (scenario, localizer) of the baseline must be in NEW (missing: a regression). Where
+//! both hold at least two trials that were simulated, they are compared trial by trial
+//! (`compare_paired`: McNemar's exact test for success and wrong mode, the 95% interval of
+//! the mean paired difference for RMSE, times, detection latency, false alarms and cost);
+//! otherwise by their aggregates:
 //! - success rate: regression when NEW's Wilson 95% interval lies entirely below BASELINE's;
 //! - more failed (diverged/NaN) runs: regression;
 //! - position RMSE (median across seeds): regression when worse by more than
-//!   `rmse_share` (default 20%) and by more than 1 cm;
+//!   `rmse_share` (default 20%) and by more than `rmse_floor_m`;
 //! - time to converge / to recover (median): regression when worse by more than `time_share`
-//!   (default 50%) and by more than 1 s, or when it became censored (never);
+//!   (default 50%) and by more than `time_floor_s`, or when it became censored (never);
 //! - wall-clock cost is ignored unless `cost_share` is set (machines differ).
 
-use super::summary::{Aggregate, Summary};
+use std::path::Path;
 
-/// Tolerances of a comparison.
-#[derive(Debug, Clone, Copy, PartialEq)]
+use serde::Deserialize;
+
+use super::compare_paired::compare_runs;
+use super::summary::{Aggregate, Summary};
+use crate::runner::result::RunResult;
+
+/// Tolerances of a comparison (`--tolerances FILE`: a YAML mapping of these keys, every one
+/// optional).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct Tolerances {
     /// Allowed relative increase of the position RMSE.
     pub rmse_share: f64,
-    /// Allowed relative increase of convergence / recovery times.
+    /// ... and never less than this, metres.
+    pub rmse_floor_m: f64,
+    /// Allowed relative increase of convergence, recovery and detection times.
     pub time_share: f64,
+    /// ... and never less than this, seconds.
+    pub time_floor_s: f64,
+    /// Allowed relative increase of the false alarms per minute localized.
+    pub false_alarm_share: f64,
+    /// ... and never less than this, per minute.
+    pub false_alarm_floor_per_min: f64,
     /// Allowed relative increase of the median update time (`None`: not compared).
     pub cost_share: Option<f64>,
+    /// Significance of the paired tests (McNemar's p below it flags a change).
+    pub alpha: f64,
 }
 
 impl Default for Tolerances {
     fn default() -> Self {
         Self {
             rmse_share: 0.2,
+            rmse_floor_m: 0.01,
             time_share: 0.5,
+            time_floor_s: 1.0,
+            false_alarm_share: 0.5,
+            false_alarm_floor_per_min: 0.5,
             cost_share: None,
+            alpha: 0.05,
         }
+    }
+}
+
+/// A tolerances file that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum TolerancesError {
+    /// It could not be read.
+    #[error("{file}: cannot read: {error}")]
+    Io {
+        /// The file.
+        file: String,
+        /// Why.
+        error: std::io::Error,
+    },
+    /// It does not parse (unknown key, wrong type), or a value is out of range.
+    #[error("{file}: {message}")]
+    Invalid {
+        /// The file.
+        file: String,
+        /// What is wrong, with the line where the parser knows it.
+        message: String,
+    },
+}
+
+impl Tolerances {
+    /// Reads a tolerances file; keys it lacks keep their defaults.
+    pub fn from_yaml_file(path: &Path) -> Result<Tolerances, TolerancesError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|error| TolerancesError::Io {
+            file: file.clone(),
+            error,
+        })?;
+        let t: Tolerances =
+            serde_saphyr::from_str(&text).map_err(|e| TolerancesError::Invalid {
+                file: file.clone(),
+                message: e.to_string(),
+            })?;
+        t.validate()
+            .map_err(|message| TolerancesError::Invalid { file, message })?;
+        Ok(t)
+    }
+
+    /// Refuses negative or non-finite tolerances and an `alpha` outside (0, 1).
+    pub fn validate(&self) -> Result<(), String> {
+        for (k, v) in [
+            ("rmse_share", self.rmse_share),
+            ("rmse_floor_m", self.rmse_floor_m),
+            ("time_share", self.time_share),
+            ("time_floor_s", self.time_floor_s),
+            ("false_alarm_share", self.false_alarm_share),
+            ("false_alarm_floor_per_min", self.false_alarm_floor_per_min),
+            ("cost_share", self.cost_share.unwrap_or(0.0)),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("`{k}`: expected a finite value >= 0, found {v}"));
+            }
+        }
+        if !(self.alpha > 0.0 && self.alpha < 1.0) {
+            return Err(format!(
+                "`alpha`: expected a significance in (0, 1), found {}",
+                self.alpha
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -43,12 +133,17 @@ pub struct Comparison {
     pub improvements: Vec<String>,
     /// Pairs compared.
     pub compared: usize,
+    /// Of them, pairs compared trial by trial (the rest by their aggregates).
+    pub paired: usize,
 }
 
 impl Comparison {
     /// The report as text.
     pub fn render(&self) -> String {
-        let mut s = format!("compared {} (scenario, localizer) pairs\n", self.compared);
+        let mut s = format!(
+            "compared {} (scenario, localizer) pairs, {} of them trial by trial\n",
+            self.compared, self.paired
+        );
         for r in &self.improvements {
             s.push_str(&format!("  better: {r}\n"));
         }
@@ -139,7 +234,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
         b.rmse_position_m.median,
         n.rmse_position_m.median,
         t.rmse_share,
-        0.01,
+        t.rmse_floor_m,
     );
     if let (Some(bs), Some(ns)) = (&b.converge_time_s, &n.converge_time_s) {
         metric(
@@ -149,7 +244,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
             bs.median,
             ns.median,
             t.time_share,
-            1.0,
+            t.time_floor_s,
         );
     }
     if let (Some(bs), Some(ns)) = (&b.recovery_time_s, &n.recovery_time_s) {
@@ -160,7 +255,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
             bs.median,
             ns.median,
             t.time_share,
-            1.0,
+            t.time_floor_s,
         );
     }
     if let Some(share) = t.cost_share {
@@ -176,6 +271,14 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
     }
 }
 
+/// The runs of one (scenario, localizer).
+fn runs_of<'a>(s: &'a Summary, a: &Aggregate) -> Vec<&'a RunResult> {
+    s.runs
+        .iter()
+        .filter(|r| r.key.scenario == a.scenario && r.key.localizer == a.localizer)
+        .collect()
+}
+
 /// Compares NEW against BASELINE.
 pub fn compare(baseline: &Summary, new: &Summary, t: &Tolerances) -> Comparison {
     let mut c = Comparison::default();
@@ -186,7 +289,12 @@ pub fn compare(baseline: &Summary, new: &Summary, t: &Tolerances) -> Comparison 
                 .push(format!("{} / {}: missing in NEW", b.scenario, b.localizer)),
             Some(n) => {
                 c.compared += 1;
-                compare_pair(&mut c, b, n, t);
+                let id = format!("{} / {}", b.scenario, b.localizer);
+                if compare_runs(&mut c, &id, &runs_of(baseline, b), &runs_of(new, n), t) {
+                    c.paired += 1;
+                } else {
+                    compare_pair(&mut c, b, n, t);
+                }
             }
         }
     }

@@ -115,6 +115,12 @@ mod tests {
             .filter(|s| s.spec.name.starts_with("chapter"))
             .collect();
         assert_eq!(chapter.len(), 3);
+        // What the CLI checks again before running, sweep variants' labelled names included
+        // (the check once refused `crowd[crowd.people=0]` and with it the default suite).
+        for sc in builtin_all().unwrap() {
+            sc.validate()
+                .unwrap_or_else(|e| panic!("{}: {e}", sc.spec.name));
+        }
         let labels = |i: usize| -> Vec<String> {
             chapter[i]
                 .localizers()

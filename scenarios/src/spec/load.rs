@@ -31,6 +31,15 @@ impl LoadedScenario {
         self.spec.localizers.as_deref().unwrap_or(&[])
     }
 
+    /// Checks its values again (after `--set`, `--nav2-params` or another change made after
+    /// loading). A sweep variant's name carries its label (`crowd[crowd.people=5]`), which
+    /// run keys allow and a file's `name` does not: the check reads the scenario's own name.
+    pub fn validate(&self) -> Result<(), SpecError> {
+        let mut check = self.spec.clone();
+        check.name = self.seed_name.clone();
+        validate_values(&check, &self.source)
+    }
+
     /// What its built-in localizers' legitimate but surprising values mean, one line each
     /// (`recovery_alpha_fast == recovery_alpha_slow`: a blind detector), for the CLI to print.
     pub fn localizer_notes(&self) -> Vec<String> {

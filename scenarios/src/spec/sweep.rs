@@ -12,7 +12,6 @@ use serde_json::Value;
 
 use super::load::LoadedScenario;
 use super::types::LocalizerEntry;
-use super::validate::validate_values;
 
 /// One `key=v1,v2,...`.
 #[derive(Debug, Clone, PartialEq)]
@@ -154,15 +153,13 @@ pub fn apply_set(
                         )
                     })?;
                 spec.name = append_label(&sc.spec.name, &format!("{}={}", set.key, show(v)));
-                let mut check = spec.clone();
-                // The label characters are fine in run keys; validate the rest of the values.
-                check.name = sc.seed_name.clone();
-                validate_values(&check, &sc.source).map_err(|e| e.to_string())?;
-                out.push(LoadedScenario {
+                let variant = LoadedScenario {
                     source: sc.source.clone(),
                     seed_name: sc.seed_name.clone(),
                     spec,
-                });
+                };
+                variant.validate().map_err(|e| e.to_string())?;
+                out.push(variant);
             }
         }
     }
