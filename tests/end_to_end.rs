@@ -256,7 +256,8 @@ fn write_summary(path: &Path, s: &Summary) {
 fn compare_exits_non_zero_on_a_regression() {
     let dir = tmp("compare");
     std::fs::create_dir_all(&dir).unwrap();
-    let p = prepared(&[SHORT]);
+    // Three trials: enough for the paired RMSE interval.
+    let p = prepared(&[&SHORT.replace("trials: 2", "trials: 3")]);
     let base = run(&p, &opts(4), &Silent).unwrap();
     // A "new" version whose amcl diverges in every run and tracks 3x worse.
     let mut runs = base.runs.clone();
@@ -277,7 +278,10 @@ fn compare_exits_non_zero_on_a_regression() {
     let out = locbench(&["compare", b.to_str().unwrap(), n.to_str().unwrap()]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(1), "{text}");
-    assert!(text.contains("short / amcl: failed runs 0 -> 2"), "{text}");
-    assert!(text.contains("rmse_position_m"), "{text}");
+    assert!(
+        text.contains("short / amcl: failed (diverged / NaN / crashed) runs 0 -> 3 of 3 paired"),
+        "{text}"
+    );
+    assert!(text.contains("short / amcl: rmse_position_m +"), "{text}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

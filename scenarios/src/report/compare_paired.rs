@@ -1,5 +1,6 @@
 //! The paired rules of `compare`: a (scenario, localizer) present in both summaries with at
-//! least two trials simulated in both is compared trial by trial ([`super::paired`]).
+//! least [`MIN_PAIRS`] trials simulated in both is compared trial by trial
+//! ([`super::paired`]); with fewer, by its aggregates.
 //!
 //! - success, wrong mode: McNemar's exact test on the discordant trials; a regression when
 //!   more trials were lost than won and p < `alpha`;
@@ -9,11 +10,20 @@
 //!   baseline's mean, or its floor if larger), an improvement when it lies below minus it.
 //!
 //! Times compare the trials where both sides had one (a recovery that became "never" is the
-//! success test's business).
+//! success test's business), and only with at least [`MIN_QUANTITY_PAIRS`] such trials.
 
 use super::compare::{Comparison, Tolerances};
 use super::paired::{mcnemar_p, mean_diff};
 use crate::runner::result::RunResult;
+
+/// Paired trials needed before a pair is compared trial by trial (with fewer the aggregate
+/// rules decide).
+pub const MIN_PAIRS: usize = 2;
+
+/// Paired trials a measured quantity needs on both sides before its interval is trusted: a
+/// t-interval over two differences that happen to agree is narrow (two convergence times
+/// 11 s later on another seed's worlds were flagged).
+pub const MIN_QUANTITY_PAIRS: usize = 3;
 
 /// One measured quantity of a run, and how far it may worsen.
 struct Quantity {
@@ -82,7 +92,7 @@ fn quantities(t: &Tolerances) -> Vec<Quantity> {
 }
 
 /// Compares one (scenario, localizer) trial by trial; `false` (nothing recorded) when fewer
-/// than two trials were simulated on both sides, for the aggregate rules to decide.
+/// than [`MIN_PAIRS`] trials were simulated on both sides, for the aggregate rules to decide.
 pub(super) fn compare_runs(
     c: &mut Comparison,
     id: &str,
@@ -99,7 +109,7 @@ pub(super) fn compare_runs(
                 .map(|n| (*b, *n))
         })
         .collect();
-    if pairs.len() < 2 {
+    if pairs.len() < MIN_PAIRS {
         return false;
     }
     let n = pairs.len();
@@ -137,6 +147,9 @@ pub(super) fn compare_runs(
             .filter_map(|(b, n)| Some(((q.get)(b)?, (q.get)(n)?)))
             .filter(|(b, n)| b.is_finite() && n.is_finite())
             .collect();
+        if both.len() < MIN_QUANTITY_PAIRS {
+            continue;
+        }
         let diffs: Vec<f64> = both.iter().map(|(b, n)| n - b).collect();
         let Some(m) = mean_diff(&diffs) else { continue };
         let base_mean = both.iter().map(|p| p.0).sum::<f64>() / both.len() as f64;

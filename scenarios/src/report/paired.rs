@@ -24,14 +24,18 @@ pub struct MeanDiff {
     pub hi: f64,
 }
 
-/// The two-sided 97.5% quantile of Student's t with `df` degrees of freedom: exact for
-/// 1 and 2, otherwise the Cornish-Fisher expansion about the normal quantile (error below
-/// 0.002 from df = 3 on).
+/// The two-sided 95% critical value of Student's t (its 97.5% quantile) with `df` degrees
+/// of freedom: the published table to 30, above it the Cornish-Fisher expansion about the
+/// normal quantile (2.0423 at 30, as the table; the error falls with df).
 pub fn t_975(df: usize) -> f64 {
+    const TABLE: [f64; 30] = [
+        12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646, 2.3060, 2.2622, 2.2281, 2.2010,
+        2.1788, 2.1604, 2.1448, 2.1314, 2.1199, 2.1098, 2.1009, 2.0930, 2.0860, 2.0796, 2.0739,
+        2.0687, 2.0639, 2.0595, 2.0555, 2.0518, 2.0484, 2.0452, 2.0423,
+    ];
     match df {
         0 => f64::INFINITY,
-        1 => 12.706_204_736,
-        2 => 4.302_652_730,
+        1..=30 => TABLE[df - 1],
         _ => {
             let z = 1.959_963_985_f64;
             let d = df as f64;
@@ -97,7 +101,9 @@ mod tests {
             (9, 2.262),
             (11, 2.201),
             (29, 2.045),
+            (31, 2.040),
             (49, 2.010),
+            (120, 1.980),
         ] {
             assert!(
                 (t_975(df) - t).abs() < 0.002,
