@@ -108,7 +108,8 @@ fn missing_run_files_are_listed_on_the_page_and_the_rest_is_drawn() {
 fn a_comparison_page_marks_the_regressed_pair() {
     let d = tmp("compare");
     let file = d.join("tiny.yaml");
-    std::fs::write(&file, TINY).unwrap();
+    // Three trials: enough for the paired RMSE interval.
+    std::fs::write(&file, TINY.replace("trials: 2", "trials: 3")).unwrap();
     let base = d.join("base");
     let out = locbench(
         &["run", "--quiet", "--replay", "none", "--no-report", "--out"],
