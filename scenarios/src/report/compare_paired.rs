@@ -173,9 +173,7 @@ mod tests {
     use localizers::Pose2;
 
     use super::*;
-    use crate::runner::result::RunKey;
-    use crate::scoring::{LocalizedCriterion, StepRecord};
-    use crate::spec::TaskKind;
+    use crate::scoring::StepRecord;
 
     /// A 5 s tracking run of trial `trial`, `off` metres from the truth throughout.
     fn run(trial: u32, off: f64) -> RunResult {
@@ -190,23 +188,7 @@ mod tests {
                 }
             })
             .collect();
-        let key = RunKey {
-            scenario: "s".into(),
-            trial,
-            localizer: "l".into(),
-        };
-        let c = LocalizedCriterion::default();
-        RunResult::score(
-            key,
-            TaskKind::Tracking,
-            "mcl",
-            "d".into(),
-            &steps,
-            None,
-            None,
-            None,
-            &c,
-        )
+        RunResult::tracking_for_test(trial, &steps)
     }
 
     fn compare_sets(base: &[RunResult], new: &[RunResult]) -> Comparison {

@@ -47,9 +47,7 @@ pub fn merge(parts: &[Summary]) -> Result<Summary, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::runner::result::RunKey;
-    use crate::scoring::{LocalizedCriterion, StepRecord};
-    use crate::spec::TaskKind;
+    use crate::scoring::StepRecord;
     use localizers::Pose2;
 
     fn run(trial: u32, err: f64) -> RunResult {
@@ -68,22 +66,7 @@ mod tests {
                 telemetry: Default::default(),
             })
             .collect();
-        let key = RunKey {
-            scenario: "s".into(),
-            trial,
-            localizer: "l".into(),
-        };
-        RunResult::score(
-            key,
-            TaskKind::Tracking,
-            "mcl",
-            "d".into(),
-            &steps,
-            None,
-            None,
-            None,
-            &LocalizedCriterion::default(),
-        )
+        RunResult::tracking_for_test(trial, &steps)
     }
 
     fn summary(runs: Vec<RunResult>, seed: u64) -> Summary {

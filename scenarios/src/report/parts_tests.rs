@@ -1,31 +1,15 @@
 //! Finding and checking the parts of a partitioned run.
 
 use super::*;
-use crate::runner::result::{RunKey, RunResult};
-use crate::scoring::{LocalizedCriterion, StepRecord};
-use crate::spec::TaskKind;
+use crate::runner::result::RunResult;
+use crate::scoring::StepRecord;
 use localizers::Pose2;
 
 fn run(trial: u32) -> RunResult {
     let steps: Vec<StepRecord> = (0..10)
         .map(|i| StepRecord::without_estimate(i as f64 * 0.1, Pose2::new(0.0, 0.0, 0.0)))
         .collect();
-    let key = RunKey {
-        scenario: "s".into(),
-        trial,
-        localizer: "l".into(),
-    };
-    RunResult::score(
-        key,
-        TaskKind::Tracking,
-        "mcl",
-        "d".into(),
-        &steps,
-        None,
-        None,
-        None,
-        &LocalizedCriterion::default(),
-    )
+    RunResult::tracking_for_test(trial, &steps)
 }
 
 /// Part `m` of `n` holding trial `m` (so the parts hold distinct runs).

@@ -387,10 +387,9 @@ mod tests {
     /// for step is now counted once and shown as repeated.
     #[test]
     fn a_repeated_trial_is_counted_once() {
-        use crate::runner::result::{RunKey, RunResult};
-        use crate::scoring::{LocalizedCriterion, StepRecord};
+        use crate::runner::result::RunResult;
+        use crate::scoring::StepRecord;
         use localizers::Pose2;
-        let c = LocalizedCriterion::default();
         let steps: Vec<StepRecord> = (0..50)
             .map(|i| StepRecord {
                 estimate: Some(Pose2::new(1.0, 2.0, 0.0)),
@@ -400,24 +399,7 @@ mod tests {
             .collect();
         let mut other = steps.clone();
         other[7].estimate = Some(Pose2::new(1.0 + 1e-12, 2.0, 0.0));
-        let run = |trial, steps: &[StepRecord]| {
-            let key = RunKey {
-                scenario: "g".into(),
-                trial,
-                localizer: "grid".into(),
-            };
-            RunResult::score(
-                key,
-                TaskKind::Tracking,
-                "grid",
-                "d".into(),
-                steps,
-                None,
-                None,
-                None,
-                &c,
-            )
-        };
+        let run = RunResult::tracking_for_test;
         let runs = vec![
             run(0, &steps),
             run(1, &steps),
@@ -425,7 +407,7 @@ mod tests {
             run(3, &other),
         ];
         let s = Summary::from_runs(runs, 7, "g".into(), None);
-        let a = s.aggregate("g", "grid").unwrap();
+        let a = s.aggregate("s", "l").unwrap();
         assert_eq!((a.runs, a.repeated_trials), (2, 2));
         assert_eq!((a.success.successes, a.success.trials), (2, 2));
         assert!(scorecard(&s).contains("2 (+2 repeated)"));

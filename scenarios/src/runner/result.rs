@@ -150,6 +150,29 @@ impl RunResult {
         }
     }
 
+    /// A tracking run `s/<trial>/l` of localizer kind `mcl` scored from `steps` with the
+    /// default criterion: the record the report modules' tests build their summaries from.
+    #[cfg(test)]
+    pub(crate) fn tracking_for_test(trial: u32, steps: &[StepRecord]) -> RunResult {
+        let key = RunKey {
+            scenario: "s".into(),
+            trial,
+            localizer: "l".into(),
+        };
+        let c = LocalizedCriterion::default();
+        RunResult::score(
+            key,
+            TaskKind::Tracking,
+            "mcl",
+            "d".into(),
+            steps,
+            None,
+            None,
+            None,
+            &c,
+        )
+    }
+
     /// A copy with the wall-clock fields cleared: what determinism tests compare.
     pub fn without_timing(&self) -> RunResult {
         let mut r = self.clone();
