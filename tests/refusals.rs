@@ -184,6 +184,14 @@ fn world_blocks_without_a_location_of_their_own_are_located() {
         "odometry.ticks_per_rev",
         "at least 1",
     );
+    // The drive's checks ran at every trial's spawn: each simulation failed instead.
+    refused(
+        "drive",
+        "robot: {drive: {max_acceleration: -1.0}}\n",
+        "max_acceleration",
+        "robot.drive.max_acceleration",
+        "a drive this robot accepts",
+    );
 }
 
 #[test]

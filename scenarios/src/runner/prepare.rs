@@ -51,8 +51,13 @@ impl FreeSpace for WorldFree<'_> {
 }
 
 /// Loads the map and robot of a scenario and checks its poses and routes against the world,
-/// so a scenario that cannot run is refused before anything runs.
+/// so a scenario that cannot run is refused before anything runs; an error is located in the
+/// scenario's text where it names a field.
 pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
+    prepare_unlocated(sc).map_err(|e| sc.locate_error(e))
+}
+
+fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
     let file = sc.source.as_str();
     let s = &sc.spec;
     let mut map = match &s.map {
@@ -90,6 +95,20 @@ pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
         wheel_separation_factor: s.odometry.wheel_separation_factor,
         ticks_per_rev: s.odometry.ticks_per_rev,
     };
+    // The drive's own checks, which every trial's spawn would otherwise fail on.
+    if let Err(e) = drive.resolve(&model) {
+        let field = match &e {
+            robots::RobotError::InvalidConfig { field, .. } => format!("robot.drive.{field}"),
+            _ => "robot.drive".into(),
+        };
+        return Err(invalid(
+            file,
+            At::default(),
+            &field,
+            "a drive this robot accepts",
+            e.to_string(),
+        ));
+    }
     let mut w = World::new(&map, WorldConfig::default())
         .map_err(|e| invalid(file, At::default(), "map", "a valid world", e.to_string()))?;
     for (id, st) in &s.doors {

@@ -23,6 +23,10 @@ pub struct LoadedScenario {
     pub seed_name: String,
     /// The scenario; `localizers` is always `Some`.
     pub spec: ScenarioSpec,
+    /// The file's text, when it came from one: later checks (`prepare`) locate their errors
+    /// in it ([`LoadedScenario::locate_error`]).
+    #[serde(skip)]
+    pub text: Option<std::sync::Arc<str>>,
 }
 
 impl LoadedScenario {
@@ -31,13 +35,23 @@ impl LoadedScenario {
         self.spec.localizers.as_deref().unwrap_or(&[])
     }
 
+    /// Points an error of a later check that names its field but not its line at the
+    /// field's value in the scenario's text (unchanged when there is no text or no such
+    /// field).
+    pub fn locate_error(&self, e: SpecError) -> SpecError {
+        match &self.text {
+            Some(t) => located(e, t),
+            None => e,
+        }
+    }
+
     /// Checks its values again (after `--set`, `--nav2-params` or another change made after
     /// loading). A sweep variant's name carries its label (`crowd[crowd.people=5]`), which
     /// run keys allow and a file's `name` does not: the check reads the scenario's own name.
     pub fn validate(&self) -> Result<(), SpecError> {
         let mut check = self.spec.clone();
         check.name = self.seed_name.clone();
-        validate_values(&check, &self.source)
+        validate_values(&check, &self.source).map_err(|e| self.locate_error(e))
     }
 
     /// What its built-in localizers' legitimate but surprising values mean, one line each
@@ -135,6 +149,7 @@ pub fn finish(
         source: source.to_string(),
         seed_name: spec.name.clone(),
         spec,
+        text: None,
     })
 }
 
@@ -157,7 +172,8 @@ pub fn load_file_noted(path: &Path) -> Result<(LoadedScenario, Vec<String>), Spe
         ScenarioSpec::from_yaml_str(&text, &source)
     });
     let notes = take_nav2_notes();
-    let loaded = finish(spec?, &source, path.parent()).map_err(|e| located(e, &text))?;
+    let mut loaded = finish(spec?, &source, path.parent()).map_err(|e| located(e, &text))?;
+    loaded.text = Some(text.into());
     Ok((loaded, notes))
 }
 
@@ -169,7 +185,9 @@ pub fn load_str(
 ) -> Result<LoadedScenario, SpecError> {
     let spec = with_params_base(base, || ScenarioSpec::from_yaml_str(text, source))?;
     let _ = take_nav2_notes();
-    finish(spec, source, base).map_err(|e| located(e, text))
+    let mut loaded = finish(spec, source, base).map_err(|e| located(e, text))?;
+    loaded.text = Some(text.into());
+    Ok(loaded)
 }
 
 /// Points a validation error that knows its field but not its line at the field's value in

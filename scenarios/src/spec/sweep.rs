@@ -157,6 +157,7 @@ pub fn apply_set(
                     source: sc.source.clone(),
                     seed_name: sc.seed_name.clone(),
                     spec,
+                    text: sc.text.clone(),
                 };
                 variant.validate().map_err(|e| e.to_string())?;
                 out.push(variant);
