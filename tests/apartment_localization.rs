@@ -88,7 +88,8 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
         n(sensor)
     );
     // Measured when written: mcl 6/50, amcl 46/50, amcl_from_sensor 47/50; since the random
-    // tour no longer fails two of these trials: 6, 47 and 49 of 50.
+    // tour no longer fails two of these trials: 6, 47 and 49 of 50; since its goals are drawn
+    // in the start's own free region (other tours): 5, 43 and 50 of 50.
     assert!(n(mcl) <= 12, "mcl recovered {:?}", mcl.success);
     // "Usually": a clear majority (at least 76%) for both injectors; 38 also excludes the
     // earlier resampler's 33.
@@ -105,12 +106,18 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
         n(mcl)
     );
     // The injection signal as a detector: it fires while tracking well (measured when written:
-    // 3.7 and 4.0 false alarms per minute localized), so it often is already on at the kidnap
-    // and a rise from 2 s of quiet after it is counted in only about half the runs (21 and
-    // 27 of 50; every run counted "detected" before false alarms were scored). Plain MCL has
-    // no detector at all.
+    // 3.7 and 4.0 false alarms per minute localized; with today's tours 3.7 and 3.8), so it
+    // often is already on at the kidnap and a rise from 2 s of quiet after it is counted in
+    // only about half the runs (21 and 27 of 50, today 26 and 33; every run counted
+    // "detected" before false alarms were scored). Plain MCL has no detector at all.
     for a in [uniform, sensor] {
         let detected = a.detected.expect("detection rate");
+        eprintln!(
+            "{}: detected {}/50, {:.2} false alarms per minute",
+            a.localizer,
+            detected.successes,
+            a.false_alarms_per_min.unwrap_or(f64::NAN)
+        );
         assert!((10..=40).contains(&detected.successes), "{detected:?}");
         let fa = a.false_alarms_per_min.expect("false-alarm rate");
         assert!(fa > 1.0, "false alarms per minute {fa}");
@@ -125,7 +132,8 @@ fn plain_mcl_rarely_recovers_from_a_kidnap_while_augmented_mcl_usually_does() {
 /// the usual gains inject while localized (false alarms) and the blind filter does not; on
 /// the kidnap the usual gains recover and the blind filter, which can never inject, mostly
 /// does not. Measured when written (12 trials, master seed 1): amcl 12/12 recovered, 3.2
-/// false alarms per minute; amcl_blind 2/12, no detection, no false alarm.
+/// false alarms per minute; amcl_blind 2/12, no detection, no false alarm; with the random
+/// tour's goals drawn in the start's region (other tours): 11/12 and 3.7, against 0/12.
 #[test]
 fn a_blind_detector_never_injects_on_a_glitch_or_a_kidnap() {
     let sc = scenarios::spec::builtin("blind_detector")
