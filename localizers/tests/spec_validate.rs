@@ -72,6 +72,22 @@ const CASES: &[(&str, Option<&str>)] = &[
         r#"{"type": "grid", "xy_resolution": -0.2}"#,
         Some("xy_resolution"),
     ),
+    // The sensor proposal needs a range of its own; the measurement model takes <= 0 as
+    // "the scan's".
+    (
+        r#"{"type": "mixture_mcl", "laser_max_range": -1.0}"#,
+        Some("laser_max_range"),
+    ),
+    (
+        r#"{"type": "amcl", "injector": "from_sensor", "laser_max_range": 0.0}"#,
+        Some("laser_max_range"),
+    ),
+    (r#"{"type": "amcl", "laser_max_range": -1.0}"#, None),
+    // The beam model ignores the likelihood field's parameters.
+    (
+        r#"{"type": "mcl", "laser_model_type": "beam", "laser_likelihood_max_dist": 0.0}"#,
+        None,
+    ),
 ];
 
 #[test]

@@ -52,6 +52,7 @@ impl LocalizerSpec {
                 c.from_sensor
                     .validate()
                     .map_err(|e| prefix(e, "from_sensor"))?;
+                check_proposal_range(c.laser_max_range)?;
                 MixtureParams {
                     phi: c.phi,
                     kidnap_prior: c.kidnap_prior,
@@ -107,7 +108,12 @@ pub(super) fn check_shared(s: &Shared<'_>) -> Result<(), LocalizerError> {
     if s.model == LaserModelType::Beam || s.filter.range_test.is_some() {
         s.beam.validate()?;
     }
-    s.lf.validate()
+    // The likelihood field's own parameters matter only to the likelihood-field models.
+    if s.model == LaserModelType::Beam {
+        Ok(())
+    } else {
+        s.lf.validate()
+    }
 }
 
 /// Augmented MCL's detector and injector. Equal gains are accepted (see
@@ -128,8 +134,23 @@ fn check_recovery(c: &AmclConfig) -> Result<(), LocalizerError> {
         c.from_sensor
             .validate()
             .map_err(|e| prefix(e, "from_sensor"))?;
+        check_proposal_range(c.laser_max_range)?;
     }
     Ok(())
+}
+
+/// The sensor proposal needs the sensor's maximum range itself (its uniform `z_rand`
+/// density), not "the scan's own" that a value <= 0 means to the measurement model.
+fn check_proposal_range(laser_max_range: f64) -> Result<(), LocalizerError> {
+    if laser_max_range.is_finite() && laser_max_range > 0.0 {
+        Ok(())
+    } else {
+        Err(LocalizerError::InvalidParameter {
+            name: "laser_max_range".into(),
+            expected: "a finite range > 0 m (the sensor proposal needs it)".into(),
+            got: laser_max_range.to_string(),
+        })
+    }
 }
 
 /// Spells a nested parameter as the spec does (`kappa` of the sensor proposal ->

@@ -62,16 +62,20 @@ pub fn estimates_at_ticks(
 
 /// The scorers' records of an external trajectory: no mode mass (an estimate counts as
 /// confident, mass 1), no injection or lost signal (so never "detected"), no particles, and
-/// no update times (they were measured elsewhere, if at all).
+/// no update times (they were measured elsewhere, if at all); a tick with a new estimate is
+/// a correction.
 pub fn steps(trial: &TrialRecord, source: &EstimateSource) -> Vec<StepRecord> {
     trial
         .ticks
         .iter()
         .zip(estimates_at_ticks(trial, source))
-        .map(|(tick, (est, _))| {
+        .map(|(tick, (est, fresh))| {
             let mut s = StepRecord::without_estimate(tick.t, tick.true_pose);
             s.estimate = est;
             s.mass = if est.is_some() { 1.0 } else { 0.0 };
+            // A new estimate since the last tick is the localizer's update: the step that
+            // steps count.
+            s.corrected = fresh;
             s
         })
         .collect()

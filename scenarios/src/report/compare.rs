@@ -135,6 +135,9 @@ pub struct Comparison {
     pub compared: usize,
     /// Of them, pairs compared trial by trial (the rest by their aggregates).
     pub paired: usize,
+    /// Changes for the worse that too few trials cannot decide (not a regression, but not to
+    /// be missed: give the scenario more trials).
+    pub undecided: Vec<String>,
 }
 
 impl Comparison {
@@ -146,6 +149,9 @@ impl Comparison {
         );
         for r in &self.improvements {
             s.push_str(&format!("  better: {r}\n"));
+        }
+        for r in &self.undecided {
+            s.push_str(&format!("  UNDECIDED: {r}\n"));
         }
         for r in &self.regressions {
             s.push_str(&format!("  WORSE:  {r}\n"));

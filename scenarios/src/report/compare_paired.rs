@@ -100,9 +100,13 @@ pub(super) fn compare_runs(
     new: &[&RunResult],
     t: &Tolerances,
 ) -> bool {
+    // A baseline trial that repeats an earlier one step for step is not another sample (the
+    // aggregates count it once; so do the tests).
+    let mut seen = std::collections::HashSet::new();
     let pairs: Vec<(&RunResult, &RunResult)> = base
         .iter()
         .filter(|b| b.simulation_failure.is_none())
+        .filter(|b| b.trace_digest.as_ref().is_none_or(|d| seen.insert(d)))
         .filter_map(|b| {
             new.iter()
                 .find(|n| n.key.trial == b.key.trial && n.simulation_failure.is_none())
@@ -124,6 +128,12 @@ pub(super) fn compare_runs(
             c.regressions.push(text);
         } else if p < t.alpha && won > lost {
             c.improvements.push(text);
+        } else if lost > won && mcnemar_p(lost + won, 0) >= t.alpha {
+            // Even all of them lost could not reach alpha: too few trials to decide.
+            c.undecided.push(format!(
+                "{text}: too few trials to decide at alpha {}",
+                t.alpha
+            ));
         }
     };
     yes_no("success", RunResult::success);
@@ -147,13 +157,27 @@ pub(super) fn compare_runs(
             .filter_map(|(b, n)| Some(((q.get)(b)?, (q.get)(n)?)))
             .filter(|(b, n)| b.is_finite() && n.is_finite())
             .collect();
+        let Some(base_mean) =
+            (!both.is_empty()).then(|| both.iter().map(|p| p.0).sum::<f64>() / both.len() as f64)
+        else {
+            continue;
+        };
+        let tol = (q.share * base_mean.abs()).max(q.floor);
+        let diffs: Vec<f64> = both.iter().map(|(b, n)| n - b).collect();
         if both.len() < MIN_QUANTITY_PAIRS {
+            let mean = diffs.iter().sum::<f64>() / diffs.len() as f64;
+            if mean > tol {
+                c.undecided.push(format!(
+                    "{id}: {} {mean:+.3} {} over only {} paired trial(s) (tolerance {tol:.3}): too \
+                     few trials to decide",
+                    q.what,
+                    q.unit,
+                    both.len()
+                ));
+            }
             continue;
         }
-        let diffs: Vec<f64> = both.iter().map(|(b, n)| n - b).collect();
         let Some(m) = mean_diff(&diffs) else { continue };
-        let base_mean = both.iter().map(|p| p.0).sum::<f64>() / both.len() as f64;
-        let tol = (q.share * base_mean.abs()).max(q.floor);
         let text = format!(
             "{id}: {} {:+.3} {} [{:+.3}, {:+.3}] over {} paired trials (baseline mean {:.3}, \
              tolerance {tol:.3})",
@@ -226,6 +250,25 @@ mod tests {
         let c = compare_sets(&base, &two);
         assert!(
             !c.regressions.iter().any(|r| r.contains("success")),
+            "{c:?}"
+        );
+    }
+
+    /// Four trials all lost cannot reach p < 0.05 (2 / 2^4 = 0.125): said to be undecided,
+    /// not passed in silence.
+    #[test]
+    fn too_few_trials_to_decide_are_said_to_be() {
+        let base: Vec<RunResult> = (0..4).map(|t| run(t, 0.05)).collect();
+        let lost: Vec<RunResult> = (0..4).map(|t| run(t, 1.0)).collect();
+        let c = compare_sets(&base, &lost);
+        assert!(
+            !c.regressions.iter().any(|r| r.contains("success")),
+            "{c:?}"
+        );
+        assert!(
+            c.undecided
+                .iter()
+                .any(|r| r.contains("success lost in 4") && r.contains("too few")),
             "{c:?}"
         );
     }

@@ -119,11 +119,28 @@ fn random_tour(
     )))
 }
 
-/// The cells of the free region a random tour from `start` can drive at clearance `r`
-/// (empty when the robot does not fit at the start).
+/// The cells of the free region a random tour from `start` can drive at clearance `r`: the
+/// region of the start's cell, or, where the tour's clearance does not fit there (it may be
+/// wider than the robot), of the nearest cell within 4 cells where it does, as the planner
+/// snaps its start; empty when there is none.
 pub fn tour_region_cells(nav: &NavGrid, start: (f64, f64), r: f64) -> Vec<(usize, usize)> {
-    nav.cell(start.0, start.1)
-        .map_or_else(Vec::new, |(cx, cy)| nav.region(cx, cy, r))
+    let Some((cx, cy)) = nav.cell(start.0, start.1) else {
+        return Vec::new();
+    };
+    let mut best: Option<(usize, (usize, usize))> = None;
+    for dy in -4i64..=4 {
+        for dx in -4i64..=4 {
+            let (x, y) = (cx as i64 + dx, cy as i64 + dy);
+            if x < 0 || y < 0 || x as usize >= nav.width || y as usize >= nav.height {
+                continue;
+            }
+            let d = (dx * dx + dy * dy) as usize;
+            if nav.passable(x as usize, y as usize, r) && best.is_none_or(|(bd, _)| d < bd) {
+                best = Some((d, (x as usize, y as usize)));
+            }
+        }
+    }
+    best.map_or_else(Vec::new, |(_, (x, y))| nav.region(x, y, r))
 }
 
 /// The smallest free region a random tour is drawn in, m^2: a smaller one is a pocket behind

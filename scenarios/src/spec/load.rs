@@ -202,7 +202,16 @@ fn located(e: SpecError, text: &str) -> SpecError {
             found,
             ..
         } => {
-            let l = locate(text, &field);
+            // `z_hit + z_short + z_max + z_rand`: a sum of parameters, located at its first
+            // term; the others may be defaults, so no note either way.
+            let (path, sum) = match field.split_once(" + ") {
+                Some((first, _)) => (first.to_string(), true),
+                None => (field.clone(), false),
+            };
+            let l = locate(text, &path).map(|mut l| {
+                l.exact |= sum;
+                l
+            });
             let at = l.map(|l| At::from(l.at)).unwrap_or_default();
             SpecError::Invalid {
                 file,

@@ -157,7 +157,8 @@ pub fn apply_set(
                     source: sc.source.clone(),
                     seed_name: sc.seed_name.clone(),
                     spec,
-                    text: sc.text.clone(),
+                    // The variant's value is not the file's: no location to point at.
+                    text: None,
                 };
                 variant.validate().map_err(|e| e.to_string())?;
                 out.push(variant);
