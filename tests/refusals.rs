@@ -117,7 +117,7 @@ fn an_ordering_is_refused_at_the_later_value() {
         "  - name: b\n    spec: {type: amcl, recovery_alpha_fast: 0.001, recovery_alpha_slow: 0.1}\n",
         "recovery_alpha_slow",
         "localizers[1].spec.recovery_alpha_slow",
-        "a gain < recovery_alpha_fast = 0.001",
+        "a gain <= recovery_alpha_fast = 0.001",
     );
 }
 

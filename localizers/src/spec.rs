@@ -531,8 +531,8 @@ pub fn build(
             assemble("mcl", shared_of!(c), NoRecovery, &map, mount, free, seed)
         }
         LocalizerSpec::Amcl(c) => {
-            // Gains checked by `validate` (equal gains are the chapter's blind detector).
-            let detector = SurpriseDetector::new(c.recovery_alpha_fast, c.recovery_alpha_slow);
+            let detector =
+                SurpriseDetector::validated(c.recovery_alpha_fast, c.recovery_alpha_slow)?;
             let injector = make_injector(c, &map, &free)?;
             let recovery = AugmentedRecovery::new(detector, injector);
             assemble("amcl", shared_of!(c), recovery, &map, mount, free, seed)
@@ -551,8 +551,8 @@ pub fn build(
                     seed,
                 );
             }
-            // Gains checked by `validate` (equal gains are the chapter's blind detector).
-            let detector = SurpriseDetector::new(c.recovery_alpha_fast, c.recovery_alpha_slow);
+            let detector =
+                SurpriseDetector::validated(c.recovery_alpha_fast, c.recovery_alpha_slow)?;
             let injector = make_injector(c, &map, &free)?;
             let recovery = AugmentedRecovery::new(detector, injector);
             assemble(

@@ -80,8 +80,10 @@ fn equal_gains_make_the_detector_blind() {
         assert_eq!(d.update(w), 0.0);
         assert_eq!(d.w_fast, d.w_slow);
     }
-    // The filter refuses it when recovery is on, naming the parameter.
-    match SurpriseDetector::validated(0.3, 0.3) {
+    // A filter accepts it (the chapter's exercise); an inverted detector, long-term gain
+    // above the short-term one, is refused, naming the parameter.
+    assert!(SurpriseDetector::validated(0.3, 0.3).is_ok());
+    match SurpriseDetector::validated(0.01, 0.3) {
         Err(LocalizerError::InvalidParameter { name, .. }) => {
             assert_eq!(name, "recovery_alpha_slow")
         }

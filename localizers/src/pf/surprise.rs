@@ -33,7 +33,8 @@ impl SurpriseDetector {
     }
 
     /// A detector for use in a filter: refuses gains outside [0, 1] and
-    /// `recovery_alpha_slow >= recovery_alpha_fast` (the detector would be blind or inverted).
+    /// `recovery_alpha_slow > recovery_alpha_fast` (an inverted detector). Equal gains are
+    /// accepted: the chapter's blind detector (`w_fast == w_slow`, `p_inject` always 0).
     pub fn validated(alpha_fast: f64, alpha_slow: f64) -> Result<Self, LocalizerError> {
         let bad = |name: &str, expected: &str, v: f64| LocalizerError::InvalidParameter {
             name: name.into(),
@@ -46,10 +47,10 @@ impl SurpriseDetector {
         if !(alpha_slow.is_finite() && (0.0..=1.0).contains(&alpha_slow)) {
             return Err(bad("recovery_alpha_slow", "a gain in [0, 1]", alpha_slow));
         }
-        if alpha_slow >= alpha_fast {
+        if alpha_slow > alpha_fast {
             return Err(bad(
                 "recovery_alpha_slow",
-                &format!("a gain < recovery_alpha_fast = {alpha_fast}"),
+                &format!("a gain <= recovery_alpha_fast = {alpha_fast}"),
                 alpha_slow,
             ));
         }

@@ -119,17 +119,7 @@ pub(super) fn check_shared(s: &Shared<'_>) -> Result<(), LocalizerError> {
 /// Augmented MCL's detector and injector. Equal gains are accepted (see
 /// [`LocalizerSpec::notes`]); a long-term gain above the short-term one is refused.
 fn check_recovery(c: &AmclConfig) -> Result<(), LocalizerError> {
-    if c.recovery_alpha_fast != c.recovery_alpha_slow {
-        SurpriseDetector::validated(c.recovery_alpha_fast, c.recovery_alpha_slow)?;
-    } else if !(c.recovery_alpha_fast.is_finite() && c.recovery_alpha_fast > 0.0)
-        || c.recovery_alpha_fast > 1.0
-    {
-        return Err(LocalizerError::InvalidParameter {
-            name: "recovery_alpha_fast".into(),
-            expected: "a gain in (0, 1]".into(),
-            got: c.recovery_alpha_fast.to_string(),
-        });
-    }
+    SurpriseDetector::validated(c.recovery_alpha_fast, c.recovery_alpha_slow)?;
     if c.injector == InjectorKind::FromSensor {
         c.from_sensor
             .validate()

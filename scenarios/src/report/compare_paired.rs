@@ -140,12 +140,8 @@ pub(super) fn compare_runs(
     yes_no("right mode (no held wrong mode)", |r| {
         !r.global.is_some_and(|g| g.wrong_mode)
     });
-    let failed =
-        |rs: &mut dyn Iterator<Item = &RunResult>| rs.filter(|r| r.failure.is_some()).count();
-    let (fb, fnew) = (
-        failed(&mut pairs.iter().map(|p| p.0)),
-        failed(&mut pairs.iter().map(|p| p.1)),
-    );
+    let fb = pairs.iter().filter(|(b, _)| b.failure.is_some()).count();
+    let fnew = pairs.iter().filter(|(_, n)| n.failure.is_some()).count();
     if fnew > fb {
         c.regressions.push(format!(
             "{id}: failed (diverged / NaN / crashed) runs {fb} -> {fnew} of {n} paired trials"

@@ -10,7 +10,7 @@ use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::load::LoadedScenario;
 use crate::spec::validate::{FreeSpace, validate_geometry};
 
-use super::simulate::{MIN_REGION_M2, region_too_small, tour_region_cells};
+use super::simulate::{MIN_REGION_M2, region_area_m2, region_too_small, tour_region_cells};
 
 /// Why a simulation could not run.
 #[derive(Debug, thiserror::Error)]
@@ -141,7 +141,7 @@ fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
                     "({}, {}) in a pocket of {:.2} m^2",
                     start.value.x,
                     start.value.y,
-                    cells as f64 * nav.resolution * nav.resolution
+                    region_area_m2(&nav, cells)
                 ),
             ));
         }

@@ -147,9 +147,14 @@ pub fn tour_region_cells(nav: &NavGrid, start: (f64, f64), r: f64) -> Vec<(usize
 /// furniture, not somewhere to drive.
 pub const MIN_REGION_M2: f64 = 1.0;
 
+/// The area of `cells` cells of `nav`, m^2.
+pub fn region_area_m2(nav: &NavGrid, cells: usize) -> f64 {
+    cells as f64 * nav.resolution * nav.resolution
+}
+
 /// Whether a region of `cells` cells of `nav` is below [`MIN_REGION_M2`].
 pub fn region_too_small(nav: &NavGrid, cells: usize) -> bool {
-    (cells as f64) * nav.resolution * nav.resolution < MIN_REGION_M2
+    region_area_m2(nav, cells) < MIN_REGION_M2
 }
 
 /// Start poses drawn for a random tour before giving up.

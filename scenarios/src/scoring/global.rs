@@ -52,11 +52,9 @@ pub fn bimodal_duration(steps: &[StepRecord], mode_mass: f64) -> Option<f64> {
     let mut any = false;
     let mut total = 0.0;
     for (i, s) in steps.iter().enumerate() {
-        if let Some(m) = &s.region_mass {
-            any = true;
-            if m.iter().filter(|&&x| x >= mode_mass).count() >= 2 {
-                total += step_duration(steps, i);
-            }
+        any |= s.region_mass.is_some();
+        if two_modes(s, mode_mass) {
+            total += step_duration(steps, i);
         }
     }
     any.then_some(total)
@@ -65,17 +63,19 @@ pub fn bimodal_duration(steps: &[StepRecord], mode_mass: f64) -> Option<f64> {
 /// The correcting steps at which at least two regions each held >= `mode_mass`; `None` when
 /// no step carries region masses.
 pub fn bimodal_corrections(steps: &[StepRecord], mode_mass: f64) -> Option<u32> {
-    let with: Vec<&Vec<f64>> = steps
-        .iter()
-        .filter(|s| s.corrected)
-        .filter_map(|s| s.region_mass.as_ref())
-        .collect();
-    let any = steps.iter().any(|s| s.region_mass.is_some());
-    any.then(|| {
-        with.iter()
-            .filter(|m| m.iter().filter(|&&x| x >= mode_mass).count() >= 2)
+    steps.iter().any(|s| s.region_mass.is_some()).then(|| {
+        steps
+            .iter()
+            .filter(|s| s.corrected && two_modes(s, mode_mass))
             .count() as u32
     })
+}
+
+/// Whether at least two regions each held >= `mode_mass` at this step.
+fn two_modes(s: &StepRecord, mode_mass: f64) -> bool {
+    s.region_mass
+        .as_ref()
+        .is_some_and(|m| m.iter().filter(|&&x| x >= mode_mass).count() >= 2)
 }
 
 #[cfg(test)]
