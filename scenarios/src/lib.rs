@@ -5,6 +5,7 @@ pub mod external;
 pub mod imported;
 pub mod log;
 pub mod report;
+pub mod results;
 pub mod rosbag;
 pub mod runner;
 pub mod scene;

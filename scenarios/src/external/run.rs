@@ -5,8 +5,8 @@ use super::localizer::ExternalLocalizer;
 use super::protocol::RunMsg;
 use super::spec::ExternalSpec;
 use crate::log::SensorLog;
+use crate::results::RunKey;
 use crate::runner::evaluate::{Replay, failed_from_start, replay_into};
-use crate::runner::result::RunKey;
 use crate::spec::RegionSpec;
 
 /// Replays `log` into a fresh process of `spec` for the run `key`. Whatever the process does

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use super::sample::{estimates_at_ticks, steps};
 use super::trial::{TRIAL_FILE, TrialError, TrialRecord};
 use crate::report::files::{timeseries_csv, tum, write_atomic};
-use crate::report::summary::Summary;
+use crate::results::Summary;
 use crate::runner::{RunKey, RunResult};
 use crate::seed::stable_hash;
 use crate::trajectory::{TrajectoryError, read_trajectory};

@@ -19,8 +19,8 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::compare_paired::compare_runs;
-use super::summary::{Aggregate, Summary};
-use crate::runner::result::RunResult;
+use crate::results::RunResult;
+use crate::results::{Aggregate, Summary};
 
 /// Tolerances of a comparison (`--tolerances FILE`: a YAML mapping of these keys, every one
 /// optional).

@@ -14,7 +14,7 @@
 
 use super::compare::{Comparison, Tolerances};
 use super::paired::{mcnemar_p, mean_diff};
-use crate::runner::result::RunResult;
+use crate::results::RunResult;
 
 /// Paired trials needed before a pair is compared trial by trial (with fewer the aggregate
 /// rules decide).

@@ -3,8 +3,8 @@
 
 use std::collections::BTreeMap;
 
-use super::summary::Summary;
-use crate::runner::result::RunResult;
+use crate::results::RunResult;
+use crate::results::Summary;
 
 /// Merges part summaries. They must share the master seed; a run present in two parts must be
 /// identical in both (up to wall-clock figures).

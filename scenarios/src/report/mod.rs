@@ -8,10 +8,9 @@ pub mod merge_error;
 pub mod paired;
 pub mod parts;
 pub mod scorecard;
-pub mod summary;
 
+pub use crate::results::{Aggregate, SCHEMA_VERSION, Summary, aggregate};
 pub use compare::{Comparison, Tolerances, TolerancesError, compare};
 pub use merge::merge;
 pub use parts::{MergeError, Part, check_out, find_parts, merge_parts, read_part};
 pub use scorecard::scorecard;
-pub use summary::{Aggregate, SCHEMA_VERSION, Summary, aggregate};

@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 
 use super::merge::merge;
 pub use super::merge_error::{MergeError, Mismatch};
-use super::summary::Summary;
-use crate::runner::{Meta, Partition};
+use crate::results::Summary;
+use crate::results::{Meta, Partition};
 
 /// One part's results directory, read.
 #[derive(Debug, Clone)]
@@ -124,9 +124,9 @@ pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta),
             .partition
             .as_deref()
             .ok_or(MergeError::NotAPart(p.dir.clone()))?;
-        let partition = Partition::parse(partition).map_err(|message| MergeError::BadMeta {
+        let partition = Partition::parse(partition).map_err(|e| MergeError::BadMeta {
             path: p.dir.join("meta.json"),
-            message,
+            message: e.to_string(),
         })?;
         if p.summary.interrupted {
             return Err(MergeError::Interrupted(p.dir.clone()));

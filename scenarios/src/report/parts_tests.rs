@@ -1,7 +1,7 @@
 //! Finding and checking the parts of a partitioned run.
 
 use super::*;
-use crate::runner::result::RunResult;
+use crate::results::RunResult;
 use crate::scoring::StepRecord;
 use localizers::Pose2;
 

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use super::summary::{Aggregate, Summary};
+use crate::results::{Aggregate, Summary};
 use crate::scoring::{Rate, Spread};
 use crate::spec::TaskKind;
 
@@ -387,7 +387,7 @@ mod tests {
     /// for step is now counted once and shown as repeated.
     #[test]
     fn a_repeated_trial_is_counted_once() {
-        use crate::runner::result::RunResult;
+        use crate::results::RunResult;
         use crate::scoring::StepRecord;
         use localizers::Pose2;
         let steps: Vec<StepRecord> = (0..50)
@@ -415,7 +415,7 @@ mod tests {
 
     #[test]
     fn a_failed_simulation_is_in_no_localizer_s_denominator() {
-        use crate::runner::result::{RunKey, RunResult};
+        use crate::results::{RunKey, RunResult};
         use crate::scoring::{LocalizedCriterion, StepRecord};
         use localizers::Pose2;
         let c = LocalizedCriterion::default();
@@ -508,7 +508,7 @@ mod tests {
 
     #[test]
     fn cost_table_takes_peaks_and_shares_over_a_label_s_runs() {
-        use crate::runner::result::{RunKey, RunResult};
+        use crate::results::{RunKey, RunResult};
         use crate::scoring::{LocalizedCriterion, StepRecord};
         use localizers::Pose2;
         // Two runs of `amcl`: 10 scans each, 5 resp. 10 corrected at 1 ms resp. 3 ms, 100

@@ -5,9 +5,9 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::evaluate::{Replay, failed_from_start, replay, replay_with};
-use super::result::RunKey;
 use crate::external::replay_external;
 use crate::log::SensorLog;
+use crate::results::RunKey;
 use crate::spec::{LocalizerEntry, LocalizerSource, RegionSpec};
 use crate::suite::LocalizerContext;
 

@@ -3,8 +3,8 @@
 
 use std::sync::Arc;
 
-use super::result::RunResult;
 use crate::log::SensorLog;
+use crate::results::RunResult;
 use crate::rosbag::TrackStep;
 use crate::scoring::StepRecord;
 use crate::spec::ScenarioSpec;

@@ -12,13 +12,13 @@ use rayon::prelude::*;
 use super::dispatch::replay_entry;
 use super::events::{Reporter, RunnerEvent, TrialOutcome, TrialRun};
 use super::fingerprint::config_fingerprint;
-use super::partition::Partition;
-use super::partition_env::PartitionSource;
 use super::prepare::Prepared;
-use super::result::{RunKey, RunResult};
 use super::simulate::simulate;
 use crate::report::files::{git_revision, timeseries_csv, tum, write_atomic};
-use crate::report::summary::{SCHEMA_VERSION, Summary};
+use crate::results::Partition;
+use crate::results::{Meta, PartitionSource};
+use crate::results::{RunKey, RunResult};
+use crate::results::{SCHEMA_VERSION, Summary};
 use crate::scoring::StepRecord;
 use crate::seed::{derive_seed, stable_hash};
 use crate::spec::LocalizerEntry;
@@ -139,31 +139,6 @@ fn write_run(
     let path = dir.join("result.json");
     let json = serde_json::to_vec_pretty(r).unwrap_or_default();
     write_atomic(&path, &json).map_err(io(&path))
-}
-
-/// The metadata file of a results directory.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Meta {
-    /// Schema version of the directory's JSON files.
-    pub schema_version: u32,
-    /// locbench version.
-    pub locbench_version: String,
-    /// The master seed.
-    pub master_seed: u64,
-    /// Git revision or "unknown".
-    pub git_revision: String,
-    /// Partition, if any.
-    pub partition: Option<String>,
-    /// Where the partition came from: a scheduler's variables or the argument.
-    #[serde(default)]
-    pub partition_source: Option<PartitionSource>,
-    /// Hash of the effective configuration of every scenario of the whole run (not only this
-    /// part's), shared by all parts of one job; empty when written by an older locbench.
-    #[serde(default)]
-    pub config_fingerprint: String,
-    /// For a directory written by `locbench merge`: how many parts it was merged from.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub merged_from_parts: Option<u32>,
 }
 
 /// Runs every trial of every prepared scenario in this partition, on the current rayon pool.

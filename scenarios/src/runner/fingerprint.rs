@@ -8,7 +8,7 @@
 //! different mount points) and the order the files were named in.
 
 use super::prepare::Prepared;
-use crate::report::summary::SCHEMA_VERSION;
+use crate::results::SCHEMA_VERSION;
 use crate::seed::stable_hash;
 
 /// `stable_hash` of the schema version, the master seed and, sorted, each scenario variant's

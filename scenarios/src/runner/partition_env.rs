@@ -25,30 +25,8 @@
 
 use std::collections::BTreeMap;
 
-use serde::{Deserialize, Serialize};
-
-use super::partition::Partition;
 pub use super::partition_env_error::PartitionEnvError;
-
-/// Where a run's partition came from, recorded in `meta.json` (`partition_source`).
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-pub struct PartitionSource {
-    /// `slurm`, `kubernetes`, `aws_batch`, `gitlab`, or `argument` for `--partition hash:M/N`.
-    pub scheme: String,
-    /// The variables it was read from, with their values (and `--partition-count` when
-    /// given), so a part can be traced back to its array task.
-    pub variables: BTreeMap<String, String>,
-}
-
-impl PartitionSource {
-    /// The source of a partition given explicitly as `hash:M/N`.
-    pub fn argument() -> PartitionSource {
-        PartitionSource {
-            scheme: "argument".into(),
-            variables: BTreeMap::new(),
-        }
-    }
-}
+use crate::results::{Partition, PartitionSource};
 
 /// The index variable of each scheme, in the order they are looked for.
 const INDEX_VARIABLES: [(&str, &str); 4] = [

@@ -3,9 +3,9 @@
 //! `SLURM_ARRAY_TASK_COUNT` or the span to `SLURM_ARRAY_TASK_MAX` (see
 //! [`super::partition_env`] for the sources).
 
-use super::partition::Partition;
 use super::partition_env::{Reader, agree, part};
 use super::partition_env_error::PartitionEnvError;
+use crate::results::Partition;
 
 /// Part M of N of a Slurm array task; arrays that are not an evenly spaced range are refused.
 pub(super) fn slurm(r: &mut Reader, given: Option<u32>) -> Result<Partition, PartitionEnvError> {

@@ -12,6 +12,7 @@ pub mod types;
 pub mod validate;
 pub mod yaml_tree;
 
+pub use crate::results::TaskKind;
 pub use builtin::{BUILTIN, CHAPTER, builtin, builtin_all, builtin_suite};
 pub use error::{At, SpecError};
 pub use load::{LoadedScenario, default_localizers, load_file, load_file_noted, load_str};

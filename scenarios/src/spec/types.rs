@@ -7,6 +7,8 @@ use std::path::PathBuf;
 use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
 
+use crate::results::TaskKind;
+
 /// A planar pose in a scenario file: metres and degrees (counter-clockwise, REP-103).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -167,18 +169,6 @@ fn default_accel() -> Spanned<f64> {
 }
 fn default_omega() -> Spanned<f64> {
     spanned(1.5)
-}
-
-/// What the localizer is asked to do.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TaskKind {
-    /// Start with a known pose and covariance.
-    Tracking,
-    /// Start uniform over free space.
-    Global,
-    /// Tracking, then a teleport the localizer is not told about.
-    Kidnapped,
 }
 
 /// How a global run's initial belief is seeded.

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use localizers::{Localizer, LocalizerError, OccupancyGrid, SensorMount};
 
-use crate::runner::result::RunKey;
+use crate::results::RunKey;
 
 /// What a custom localizer's factory is given for one run: the map and mount a localizer may
 /// see, its seed, and which run it is (never the truth, the doors or the people).

@@ -1,8 +1,9 @@
 //! The task section: tracking, global (with twin-pair seeding) or kidnapped.
 
+use crate::results::TaskKind;
 use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::scenario::ScenarioSpec;
-use crate::spec::types::{Seeding, TaskKind};
+use crate::spec::types::Seeding;
 
 use super::common::at;
 

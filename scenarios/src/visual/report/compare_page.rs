@@ -10,7 +10,7 @@ use super::figures::success_bars_of;
 use super::page::{STYLE, esc};
 use crate::report::compare::Comparison;
 use crate::report::files::write_atomic;
-use crate::report::summary::{Aggregate, Summary};
+use crate::results::{Aggregate, Summary};
 use crate::visual::charts::{Chart, render_svg_body, svg_font_face};
 
 fn cell(a: Option<&Aggregate>, f: impl Fn(&Aggregate) -> String) -> String {

@@ -3,7 +3,7 @@
 //! censored), error over time per trial with its events, and update-time distributions.
 
 use super::load::ResultsDir;
-use crate::report::summary::Summary;
+use crate::results::Summary;
 use crate::spec::TaskKind;
 use crate::visual::charts::{
     Bar, BarGroup, CostPlot, CostRow, ErrorPlot, ErrorSeries, EventMarker, SuccessBars,

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use super::error::ReportError;
-use crate::report::summary::{SCHEMA_VERSION, Summary};
+use crate::results::{SCHEMA_VERSION, Summary};
 use crate::runner::{RunKey, run_dir, trial_dir};
 use crate::visual::REPLAY_FILE;
 

@@ -6,7 +6,7 @@
 use std::fmt::Write;
 
 use super::load::ResultsDir;
-use crate::report::summary::Aggregate;
+use crate::results::Aggregate;
 use crate::scoring::Spread;
 
 /// HTML-escapes text (element content and attribute values).

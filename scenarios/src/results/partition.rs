@@ -3,7 +3,15 @@
 //! `stable_hash(scenario, trial) % N == M - 1`; all its localizers run in the same part, so
 //! each log is simulated once. The parts of a sweep are disjoint and cover it.
 
-use super::result::RunKey;
+use super::key::RunKey;
+
+/// A `--partition` value that is not `hash:M/N` with 1 <= M <= N.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("--partition {given:?}: expected hash:M/N with 1 <= M <= N (e.g. hash:1/4), or env")]
+pub struct PartitionParseError {
+    /// The value given.
+    pub given: String,
+}
 
 /// One share of a partitioned run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -16,9 +24,9 @@ pub struct Partition {
 
 impl Partition {
     /// Parses `hash:M/N` with 1 <= M <= N.
-    pub fn parse(s: &str) -> Result<Partition, String> {
-        let bad = || {
-            format!("--partition {s:?}: expected hash:M/N with 1 <= M <= N (e.g. hash:1/4), or env")
+    pub fn parse(s: &str) -> Result<Partition, PartitionParseError> {
+        let bad = || PartitionParseError {
+            given: s.to_string(),
         };
         let rest = s.strip_prefix("hash:").ok_or_else(bad)?;
         let (m, n) = rest.split_once('/').ok_or_else(bad)?;

@@ -1,0 +1,20 @@
+//! What a run produces, as data: run keys, each run's result, the summary and its aggregates,
+//! the metadata of a results directory, and the schema version. This module needs neither
+//! the runner nor the world (only the pure scoring types), so reporters, `compare`, `merge`
+//! and outside tools read results through it alone.
+
+mod aggregate;
+mod key;
+mod meta;
+mod partition;
+mod run;
+mod summary;
+mod task;
+
+pub use aggregate::{Aggregate, aggregate};
+pub use key::RunKey;
+pub use meta::{Meta, PartitionSource};
+pub use partition::{Partition, PartitionParseError};
+pub use run::RunResult;
+pub use summary::{SCHEMA_VERSION, Summary};
+pub use task::TaskKind;

@@ -1,0 +1,137 @@
+//! `summary.json`: every run's scores plus the per-(scenario, localizer) aggregates across
+//! seeds. The schema is versioned (`schema_version`); a reader refuses a version it does not
+//! know. Field units are in the names (`_s`, `_m`, `_deg`, `_ms`).
+//!
+//! Schema 1:
+//! - `schema_version` (2), `locbench_version`, `master_seed`, `git_revision` ("unknown" when
+//!   not in a git checkout), `partition` (e.g. `hash:1/4`, or null for a whole run),
+//!   `interrupted` (only present, as `true`, when a signal stopped the run early);
+//! - `runs`: [`RunResult`]s sorted by key;
+//! - `aggregates`: [`Aggregate`]s sorted by (scenario, localizer order of first appearance).
+
+use serde::{Deserialize, Serialize};
+
+use super::aggregate::{Aggregate, aggregate};
+use super::run::RunResult;
+
+/// The schema version this build writes and reads.
+pub const SCHEMA_VERSION: u32 = 2;
+
+/// The whole `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Schema version ([`SCHEMA_VERSION`]).
+    pub schema_version: u32,
+    /// Version of locbench that wrote it.
+    pub locbench_version: String,
+    /// The master seed every stream is derived from.
+    pub master_seed: u64,
+    /// `git rev-parse HEAD` of the checkout, or "unknown".
+    pub git_revision: String,
+    /// The partition this summary covers (`hash:M/N`), `None` for a whole or merged run.
+    pub partition: Option<String>,
+    /// True when the run was stopped (SIGTERM, SIGINT) before every simulation ran: the
+    /// summary holds only the runs that finished, and `--resume` completes it. Absent (false)
+    /// in a complete summary.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub interrupted: bool,
+    /// Every run, sorted by key.
+    pub runs: Vec<RunResult>,
+    /// Aggregates across seeds.
+    pub aggregates: Vec<Aggregate>,
+}
+
+impl Summary {
+    /// Builds a summary from runs in any order: runs are sorted by key and aggregated per
+    /// (scenario, localizer), so the same set of runs always gives the same summary.
+    pub fn from_runs(
+        mut runs: Vec<RunResult>,
+        master_seed: u64,
+        git_revision: String,
+        partition: Option<String>,
+    ) -> Summary {
+        runs.sort_by(|a, b| a.key.cmp(&b.key));
+        let mut groups: Vec<(String, String)> = runs
+            .iter()
+            .map(|r| (r.key.scenario.clone(), r.key.localizer.clone()))
+            .collect();
+        groups.sort();
+        groups.dedup();
+        let aggregates = groups
+            .iter()
+            .map(|(s, l)| {
+                let rs: Vec<&RunResult> = runs
+                    .iter()
+                    .filter(|r| &r.key.scenario == s && &r.key.localizer == l)
+                    .collect();
+                aggregate(&rs)
+            })
+            .collect();
+        Summary {
+            schema_version: SCHEMA_VERSION,
+            locbench_version: env!("CARGO_PKG_VERSION").to_string(),
+            master_seed,
+            git_revision,
+            partition,
+            interrupted: false,
+            runs,
+            aggregates,
+        }
+    }
+
+    /// The summary with every wall-clock figure cleared: two runs of the same configuration
+    /// compare equal on this view whatever the machine, thread count or partitioning.
+    pub fn without_timing(&self) -> Summary {
+        let runs = self.runs.iter().map(RunResult::without_timing).collect();
+        let mut s = Summary::from_runs(runs, self.master_seed, self.git_revision.clone(), None);
+        s.locbench_version = self.locbench_version.clone();
+        s
+    }
+
+    /// The `schema_version` of a `summary.json`'s text, without reading the rest.
+    pub fn schema_version_of(text: &str) -> Result<u32, String> {
+        #[derive(Deserialize)]
+        struct Version {
+            schema_version: u32,
+        }
+        serde_json::from_str::<Version>(text)
+            .map(|v| v.schema_version)
+            .map_err(|e| e.to_string())
+    }
+
+    /// Parses a `summary.json`, refusing other schema versions.
+    pub fn from_json(text: &str, file: &str) -> Result<Summary, String> {
+        let version = Summary::schema_version_of(text)
+            .map_err(|e| format!("{file}: not a locbench summary: {e}"))?;
+        if version != SCHEMA_VERSION {
+            return Err(format!(
+                "{file}: schema_version {version} is not supported (this locbench reads \
+                 {SCHEMA_VERSION})"
+            ));
+        }
+        serde_json::from_str(text).map_err(|e| format!("{file}: malformed summary: {e}"))
+    }
+
+    /// The trials whose world could not be simulated, once each, in run order:
+    /// (scenario, trial, why).
+    pub fn simulation_failures(&self) -> Vec<(&str, u32, &str)> {
+        let mut out: Vec<(&str, u32, &str)> = Vec::new();
+        for r in &self.runs {
+            if let Some(why) = &r.simulation_failure
+                && !out
+                    .iter()
+                    .any(|(sc, t, _)| *sc == r.key.scenario && *t == r.key.trial)
+            {
+                out.push((&r.key.scenario, r.key.trial, why));
+            }
+        }
+        out
+    }
+
+    /// The aggregate of `(scenario, localizer)`, if present.
+    pub fn aggregate(&self, scenario: &str, localizer: &str) -> Option<&Aggregate> {
+        self.aggregates
+            .iter()
+            .find(|a| a.scenario == scenario && a.localizer == localizer)
+    }
+}
