@@ -5,7 +5,8 @@
 use std::collections::BTreeMap;
 
 use anyhow::{Result, bail};
-use scenarios::runner::{Partition, PartitionSource, from_env};
+use scenarios::results::{Partition, PartitionSource};
+use scenarios::runner::from_env;
 
 /// The partition to run and where it came from; `None` for the whole run.
 pub(crate) fn resolve(

@@ -3,9 +3,11 @@
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
+use scenarios::events::{Reporter, Reporters, Silent};
 use scenarios::external::ExternalSpec;
-use scenarios::report::{Summary, scorecard};
-use scenarios::runner::{ProgressReporter, Reporter, Reporters, RunOptions, Silent, prepare, run};
+use scenarios::report::{ProgressReporter, ResultsDir, ResultsDirOptions, Summary, scorecard};
+use scenarios::rosbag::MAX_PUBLISHED_PARTICLES;
+use scenarios::runner::{RunOptions, prepare, run};
 use scenarios::spec::{LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set};
 use scenarios::suite::add_localizers;
 use scenarios::visual::report::{ReportOptions, write_report};
@@ -80,20 +82,34 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         .map(prepare)
         .collect::<Result<Vec<_>, _>>()?;
     let stop = crate::signals::Stop::install()?;
-    let opts = RunOptions {
+    let results = (!a.no_write).then(|| {
+        ResultsDir::new(
+            &a.out,
+            ResultsDirOptions {
+                write_series: !a.no_series,
+                write_logs: a.write_logs,
+                write_mcap: a.mcap,
+            },
+        )
+    });
+    let mut opts = RunOptions {
         master_seed: a.seed,
         partition,
         partition_source,
         cancel: Some(stop.cancel.clone()),
-        out_dir: (!a.no_write).then(|| a.out.clone()),
-        resume: a.resume,
-        write_series: !a.no_series,
+        finished: match &results {
+            Some(dir) if a.resume => dir.finished_runs(),
+            _ => Vec::new(),
+        },
         git_revision: None,
-        write_logs: a.write_logs,
-        write_mcap: a.mcap,
-        record_particles: (!a.no_write && a.replay != ReplayMode::None)
-            .then_some(a.replay_particles),
+        record_particles: None,
     };
+    if results.is_some() && a.replay != ReplayMode::None {
+        opts.record_at_least(a.replay_particles);
+    }
+    if results.is_some() && a.mcap {
+        opts.record_at_least(MAX_PUBLISHED_PARTICLES);
+    }
     let mut pool = rayon::ThreadPoolBuilder::new();
     if let Some(j) = a.jobs {
         pool = pool.num_threads(j.max(1));
@@ -107,9 +123,17 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         &progress
     };
     let replays = ReplayWriter::new(&a.out, a.replay, a.replay_particles);
-    let reporter = Reporters(vec![bar, &replays]);
+    let mut reporters: Vec<&dyn Reporter> = vec![bar];
+    if let Some(dir) = &results {
+        // The directory first: a replay page links files it has written.
+        reporters.push(dir);
+        reporters.push(&replays);
+    }
     let started = std::time::Instant::now();
-    let summary = pool.install(|| run(&prepared, &opts, &reporter))?;
+    let summary = pool.install(|| run(&prepared, &opts, &Reporters(reporters)));
+    if let Some(dir) = results {
+        dir.finish()?;
+    }
     let (pages, errors) = replays.finish();
     if let Some(e) = errors.first() {
         anyhow::bail!(
@@ -117,12 +141,11 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
             errors.len()
         );
     }
+    let out_dir = (!a.no_write).then(|| a.out.clone());
     if summary.interrupted {
-        return Err(stop
-            .interrupted(summary.runs.len(), opts.out_dir.clone())
-            .into());
+        return Err(stop.interrupted(summary.runs.len(), out_dir).into());
     }
-    let report = match (&opts.out_dir, a.no_report) {
+    let report = match (&out_dir, a.no_report) {
         (Some(out), false) => {
             let o = ReportOptions {
                 png: a.png,

@@ -4,8 +4,9 @@
 //! so the counts are exact for this code; the bounds leave a margin around the counts measured
 //! when the test was written (stated per test).
 
+use scenarios::events::Silent;
 use scenarios::report::Summary;
-use scenarios::runner::{RunOptions, Silent, prepare, run};
+use scenarios::runner::{RunOptions, prepare, run};
 use scenarios::spec::load_str;
 
 fn run_text(text: &str) -> Summary {
@@ -16,7 +17,7 @@ fn run_text(text: &str) -> Summary {
         git_revision: Some("test".into()),
         ..RunOptions::default()
     };
-    run(&[p], &opts, &Silent).expect("runs")
+    run(&[p], &opts, &Silent)
 }
 
 /// The built-in tracking loop (living room, corridor, room B, kitchen) for 30 s, 6 seeds.
@@ -145,7 +146,7 @@ fn a_blind_detector_never_injects_on_a_glitch_or_a_kidnap() {
         git_revision: Some("test".into()),
         ..RunOptions::default()
     };
-    let s = run(&[p], &opts, &Silent).expect("runs");
+    let s = run(&[p], &opts, &Silent);
     let amcl = s.aggregate("blind_detector", "amcl").expect("amcl");
     let blind = s.aggregate("blind_detector", "amcl_blind").expect("blind");
     eprintln!(

@@ -6,10 +6,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::Mutex;
 
-use scenarios::report::{Summary, merge};
-use scenarios::runner::{
-    Partition, Prepared, Reporter, RunOptions, RunnerEvent, Silent, prepare, run,
-};
+use scenarios::events::{Reporter, Reporters, RunnerEvent, Silent};
+use scenarios::report::{ResultsDir, ResultsDirOptions, Summary, merge};
+use scenarios::results::Partition;
+use scenarios::runner::{Prepared, RunOptions, prepare, run};
 use scenarios::spec::{LoadedScenario, load_str};
 
 /// A short tracking loop in the living room and corridor, two localizers.
@@ -74,7 +74,7 @@ fn tmp(name: &str) -> PathBuf {
 #[test]
 fn a_short_tracking_run_scores_localized() {
     let p = prepared(&[SHORT]);
-    let s = run(&p, &opts(3), &Silent).expect("runs");
+    let s = run(&p, &opts(3), &Silent);
     assert_eq!(s.runs.len(), 4, "2 trials x 2 localizers");
     let amcl = s.aggregate("short", "amcl").expect("aggregate");
     assert_eq!(amcl.failures, 0);
@@ -96,11 +96,11 @@ fn a_short_tracking_run_scores_localized() {
 #[test]
 fn results_are_bit_identical_for_one_and_two_threads() {
     let p = prepared(&[SHORT, KIDNAP]);
-    let one = pool(1).install(|| run(&p, &opts(11), &Silent)).unwrap();
-    let two = pool(2).install(|| run(&p, &opts(11), &Silent)).unwrap();
+    let one = pool(1).install(|| run(&p, &opts(11), &Silent));
+    let two = pool(2).install(|| run(&p, &opts(11), &Silent));
     assert_eq!(one.without_timing(), two.without_timing());
     // A different master seed gives different worlds (the kidnap target, the noise).
-    let other = pool(2).install(|| run(&p, &opts(12), &Silent)).unwrap();
+    let other = pool(2).install(|| run(&p, &opts(12), &Silent));
     assert_ne!(one.without_timing().runs, other.without_timing().runs);
     // The kidnapped scenario was scored as such.
     let k = one.aggregate("short_kidnap", "amcl").unwrap();
@@ -110,12 +110,12 @@ fn results_are_bit_identical_for_one_and_two_threads() {
 #[test]
 fn partitions_merge_into_the_whole_run() {
     let p = prepared(&[SHORT, KIDNAP]);
-    let whole = run(&p, &opts(5), &Silent).unwrap();
+    let whole = run(&p, &opts(5), &Silent);
     let parts: Vec<Summary> = (1..=3)
         .map(|m| {
             let mut o = opts(5);
             o.partition = Some(Partition { index: m, count: 3 });
-            run(&p, &o, &Silent).unwrap()
+            run(&p, &o, &Silent)
         })
         .collect();
     let n: usize = parts.iter().map(|s| s.runs.len()).sum();
@@ -140,9 +140,13 @@ fn resume_reuses_finished_runs_and_writes_the_results_directory() {
     let dir = tmp("resume");
     let p = prepared(&[SHORT]);
     let mut o = opts(9);
-    o.out_dir = Some(dir.clone());
-    o.write_series = true;
-    let first = run(&p, &o, &Silent).unwrap();
+    let with_series = ResultsDirOptions {
+        write_series: true,
+        ..ResultsDirOptions::default()
+    };
+    let files = ResultsDir::new(&dir, with_series);
+    let first = run(&p, &o, &files);
+    files.finish().unwrap();
     let run_dir = dir.join("runs/short/0/amcl");
     for f in ["result.json", "timeseries.csv", "truth.tum", "estimate.tum"] {
         assert!(run_dir.join(f).is_file(), "{f}");
@@ -159,9 +163,11 @@ fn resume_reuses_finished_runs_and_writes_the_results_directory() {
     }
     // Interrupted: one run's result is lost. Resume redoes exactly that one.
     std::fs::remove_file(dir.join("runs/short/1/mcl/result.json")).unwrap();
-    o.resume = true;
+    let files = ResultsDir::new(&dir, with_series);
+    o.finished = files.finished_runs();
     let count = Count(Mutex::new((0, 0)));
-    let second = run(&p, &o, &count).unwrap();
+    let second = run(&p, &o, &Reporters(vec![&count, &files]));
+    files.finish().unwrap();
     assert_eq!(
         *count.0.lock().unwrap(),
         (3, 1),
@@ -258,7 +264,7 @@ fn compare_exits_non_zero_on_a_regression() {
     std::fs::create_dir_all(&dir).unwrap();
     // Three trials: enough for the paired RMSE interval.
     let p = prepared(&[&SHORT.replace("trials: 2", "trials: 3")]);
-    let base = run(&p, &opts(4), &Silent).unwrap();
+    let base = run(&p, &opts(4), &Silent);
     // A "new" version whose amcl diverges in every run and tracks 3x worse.
     let mut runs = base.runs.clone();
     for r in runs.iter_mut().filter(|r| r.key.localizer == "amcl") {

@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use scenarios::report::Summary;
-use scenarios::runner::{Meta, SCHEDULER_VARIABLES};
+use scenarios::results::Meta;
+use scenarios::runner::SCHEDULER_VARIABLES;
 
 /// Six short trials (so a hash split of two parts gives each part some), one localizer.
 const SCENARIO: &str = r#"

@@ -7,13 +7,13 @@ use std::process::Command;
 use localizers::Pose2;
 use scenarios::imported::TrialRecord;
 use scenarios::report::Summary;
+use scenarios::results::RunResult;
 use scenarios::rosbag::encode::BagFile;
 use scenarios::rosbag::messages::{
     Covariance6, Header, Pose, PoseWithCovariance, PoseWithCovarianceStamped, Quaternion,
     TfMessage, Time, Transform, TransformStamped, Vector3,
 };
 use scenarios::rosbag::metadata::Durability;
-use scenarios::runner::RunResult;
 
 /// 5 s of tracking, one localizer.
 const TINY: &str = r#"

@@ -10,7 +10,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use scenarios::runner::{Prepared, RunOptions, Silent, prepare, replay, run, simulate};
+use scenarios::events::Silent;
+use scenarios::runner::{Prepared, RunOptions, prepare, replay, run, simulate};
 use scenarios::spec::{LoadedScenario, builtin};
 
 /// Simulated seconds per log.
@@ -54,7 +55,7 @@ fn cpu_seconds() -> Option<f64> {
 }
 
 fn whole_run(p: &[Prepared]) -> usize {
-    run(p, &options(), &Silent).unwrap().runs.len()
+    run(p, &options(), &Silent).runs.len()
 }
 
 /// The built-in spec of a localizer entry (the bench's scenario has only built-in ones).

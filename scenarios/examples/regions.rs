@@ -10,7 +10,7 @@ fn main() {
     let p = scenarios::runner::prepare(&sc).expect("prepare");
     let log = scenarios::runner::simulate(&p, 1, 0).expect("simulate");
     let e = &sc.localizers()[0];
-    let key = scenarios::runner::RunKey {
+    let key = scenarios::results::RunKey {
         scenario: sc.spec.name.clone(),
         trial: 0,
         localizer: e.name.clone(),

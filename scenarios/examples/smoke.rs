@@ -16,7 +16,7 @@ fn main() {
     );
     for e in sc.localizers() {
         let t0 = std::time::Instant::now();
-        let key = scenarios::runner::RunKey {
+        let key = scenarios::results::RunKey {
             scenario: sc.spec.name.clone(),
             trial: 0,
             localizer: e.name.clone(),

@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 use localizers::nav2::Nav2Note;
 use localizers::pf::PfZKind;
 use localizers::{LaserModelType, LocalizerSpec, Nav2AmclConfig, RobotModelType};
-use scenarios::runner::{RunOptions, Silent, prepare, run};
+use scenarios::events::Silent;
+use scenarios::runner::{RunOptions, prepare, run};
 use scenarios::spec::{load_file, load_file_noted, parse_nav2_params, read_nav2_params};
 
 fn fixture(name: &str) -> Option<PathBuf> {
@@ -316,7 +317,7 @@ fn nav2s_own_params_file_tracks_a_short_loop_end_to_end() {
         git_revision: Some("test".into()),
         ..RunOptions::default()
     };
-    let s = run(&[p], &opts, &Silent).unwrap();
+    let s = run(&[p], &opts, &Silent);
     assert_eq!(s.runs.len(), 2);
     // Tracks: every run localized (0.3 m, 10 deg) at >= 90% of its 80 scans, RMSE < 0.3 m.
     for r in &s.runs {

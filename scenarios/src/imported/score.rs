@@ -11,7 +11,7 @@ use super::sample::{estimates_at_ticks, steps};
 use super::trial::{TRIAL_FILE, TrialError, TrialRecord};
 use crate::report::files::{timeseries_csv, tum, write_atomic};
 use crate::results::Summary;
-use crate::runner::{RunKey, RunResult};
+use crate::results::{RunKey, RunResult};
 use crate::seed::stable_hash;
 use crate::trajectory::{TrajectoryError, read_trajectory};
 
@@ -102,7 +102,7 @@ pub fn find_trial(dir: &Path) -> Result<PathBuf, ScoreError> {
 /// Accepts the characters a scenario's localizer label may have.
 fn check_name(name: &str, trial_dir: &Path) -> Result<(), ScoreError> {
     let ok = !name.is_empty()
-        && name != crate::runner::BAG_DIR
+        && name != crate::report::BAG_DIR
         && name
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || "_-.[]=,".contains(c));

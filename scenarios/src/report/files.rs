@@ -100,28 +100,10 @@ pub fn timeseries_csv(steps: &[StepRecord], c: &LocalizedCriterion, events: &[St
     out
 }
 
-/// The git revision locbench was built from (`-dirty` when tracked files differed from it),
-/// or "unknown" when it was built outside a git checkout; recorded by the build script.
-pub fn git_revision() -> String {
-    env!("LOCBENCH_GIT_REVISION").to_string()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use localizers::Pose2;
-
-    #[test]
-    fn the_revision_is_the_commit_built_from() {
-        // Built from this checkout: a 40-hex-digit commit, dirty or not. (It used to be read
-        // from the current directory at run time: "unknown", or another repository's.)
-        let r = git_revision();
-        let hash = r.strip_suffix("-dirty").unwrap_or(&r);
-        assert!(
-            r == "unknown" || (hash.len() == 40 && hash.chars().all(|c| c.is_ascii_hexdigit())),
-            "{r}"
-        );
-    }
 
     /// Guards the columns the chapter's exercises watch: the CSV had p_inject but not the
     /// averages behind it, the ESS, the injected particles or the rejected beams.

@@ -7,10 +7,16 @@ pub mod merge;
 pub mod merge_error;
 pub mod paired;
 pub mod parts;
+mod progress;
+mod results_dir;
 pub mod scorecard;
 
 pub use crate::results::{Aggregate, SCHEMA_VERSION, Summary, aggregate};
 pub use compare::{Comparison, Tolerances, TolerancesError, compare};
 pub use merge::merge;
 pub use parts::{MergeError, Part, check_out, find_parts, merge_parts, read_part};
+pub use progress::ProgressReporter;
+pub use results_dir::{
+    BAG_DIR, ResultsDir, ResultsDirError, ResultsDirOptions, run_dir, trial_dir, write_bag,
+};
 pub use scorecard::scorecard;

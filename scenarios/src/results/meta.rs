@@ -49,3 +49,26 @@ pub struct Meta {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub merged_from_parts: Option<u32>,
 }
+
+/// The git revision locbench was built from (`-dirty` when tracked files differed from it),
+/// or "unknown" when it was built outside a git checkout; recorded by the build script.
+pub fn git_revision() -> String {
+    env!("LOCBENCH_GIT_REVISION").to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_revision_is_the_commit_built_from() {
+        // Built from this checkout: a 40-hex-digit commit, dirty or not. (It used to be read
+        // from the current directory at run time: "unknown", or another repository's.)
+        let r = git_revision();
+        let hash = r.strip_suffix("-dirty").unwrap_or(&r);
+        assert!(
+            r == "unknown" || (hash.len() == 40 && hash.chars().all(|c| c.is_ascii_hexdigit())),
+            "{r}"
+        );
+    }
+}

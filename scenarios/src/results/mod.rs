@@ -13,7 +13,7 @@ mod task;
 
 pub use aggregate::{Aggregate, aggregate};
 pub use key::RunKey;
-pub use meta::{Meta, PartitionSource};
+pub use meta::{Meta, PartitionSource, git_revision};
 pub use partition::{Partition, PartitionParseError};
 pub use run::RunResult;
 pub use summary::{SCHEMA_VERSION, Summary};

@@ -19,9 +19,11 @@ use std::path::{Path, PathBuf};
 use localizers::{Localizer, LocalizerError};
 
 use super::custom::{CustomLocalizer, LocalizerContext};
+use crate::events::{Reporter, Reporters, Silent};
 use crate::external::ExternalSpec;
-use crate::report::Summary;
-use crate::runner::{Reporter, RunError, RunOptions, Silent, prepare, run};
+use crate::report::{ResultsDir, ResultsDirError, ResultsDirOptions};
+use crate::results::Summary;
+use crate::runner::{RunOptions, prepare, run};
 use crate::spec::{
     LoadedScenario, LocalizerEntry, SpecError, builtin_suite, expand_file_sweeps, is_valid_label,
     load_file,
@@ -49,7 +51,7 @@ pub enum SuiteError {
     NoScenario(Vec<String>),
     /// Writing the results directory failed.
     #[error(transparent)]
-    Run(#[from] RunError),
+    Results(#[from] ResultsDirError),
 }
 
 /// A set of scenarios and localizers to run, built step by step.
@@ -58,6 +60,7 @@ pub struct Suite {
     added: Vec<LocalizerEntry>,
     replace: bool,
     options: RunOptions,
+    out_dir: Option<PathBuf>,
     error: Option<SuiteError>,
 }
 
@@ -89,9 +92,9 @@ impl Suite {
             replace: false,
             options: RunOptions {
                 master_seed: 1,
-                write_series: true,
                 ..RunOptions::default()
             },
+            out_dir: None,
             error: None,
         }
     }
@@ -122,9 +125,10 @@ impl Suite {
         self
     }
 
-    /// Writes the results directory there (default: results stay in memory).
+    /// Writes the results directory there, with every run's time series and TUM trajectories
+    /// (default: results stay in memory).
     pub fn out_dir(mut self, dir: impl Into<PathBuf>) -> Self {
-        self.options.out_dir = Some(dir.into());
+        self.out_dir = Some(dir.into());
         self
     }
 
@@ -206,7 +210,8 @@ impl Suite {
         self.run_with(&Silent)
     }
 
-    /// Runs everything, reporting to `reporter` (e.g. a [`crate::runner::ProgressReporter`]).
+    /// Runs everything, reporting to `reporter` (e.g. a [`crate::report::ProgressReporter`]), and
+    /// writes the results directory if one was asked for.
     pub fn run_with(mut self, reporter: &dyn Reporter) -> Result<Summary, SuiteError> {
         if let Some(e) = self.error.take() {
             return Err(e);
@@ -216,7 +221,19 @@ impl Suite {
             .iter()
             .map(prepare)
             .collect::<Result<Vec<_>, _>>()?;
-        Ok(run(&prepared, &self.options, reporter)?)
+        let Some(out) = &self.out_dir else {
+            return Ok(run(&prepared, &self.options, reporter));
+        };
+        let dir = ResultsDir::new(
+            out,
+            ResultsDirOptions {
+                write_series: true,
+                ..ResultsDirOptions::default()
+            },
+        );
+        let summary = run(&prepared, &self.options, &Reporters(vec![reporter, &dir]));
+        dir.finish()?;
+        Ok(summary)
     }
 }
 

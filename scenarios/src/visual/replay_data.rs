@@ -5,9 +5,9 @@
 use serde_json::{Value, json};
 
 use super::blob::{Blob, NO_ESTIMATE, NO_RETURN, cm, mrad};
-use crate::log::LogEvent;
+use crate::events::TrialOutcome;
+use crate::log::{LogEvent, SensorLog};
 use crate::rosbag::track::thin;
-use crate::runner::TrialOutcome;
 
 /// The version of the replay data format.
 pub const REPLAY_FORMAT_VERSION: u32 = 1;
@@ -43,8 +43,11 @@ fn range_cm(r: f32, range_max: f64) -> u16 {
 
 /// Builds the replay of a finished trial, keeping at most `particles_per_frame` particles of
 /// each localizer per frame.
-pub fn replay_data(trial: &TrialOutcome, particles_per_frame: usize) -> ReplayData {
-    let log = &trial.log;
+pub fn replay_data(
+    trial: &TrialOutcome,
+    log: &SensorLog,
+    particles_per_frame: usize,
+) -> ReplayData {
     let spec = &trial.scenario;
     let n = log.ticks.len();
     let mut blob = Blob::new();

@@ -6,8 +6,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use super::replay_data::{ReplayData, replay_data};
+use crate::events::{Reporter, RunnerEvent, TrialOutcome};
+use crate::log::SensorLog;
 use crate::report::files::write_atomic;
-use crate::runner::{Reporter, RunnerEvent, TrialOutcome, trial_dir};
+use crate::report::trial_dir;
 
 /// The page template; the two placeholders below are each in it exactly once.
 const TEMPLATE: &str = include_str!("replay.html");
@@ -99,10 +101,10 @@ impl ReplayWriter {
     }
 
     /// Writes the page of one trial; returns its path.
-    pub fn write(&self, trial: &TrialOutcome) -> std::io::Result<PathBuf> {
-        let dir = trial_dir(&self.out, &trial.log.scenario, trial.log.trial);
+    pub fn write(&self, trial: &TrialOutcome, log: &SensorLog) -> std::io::Result<PathBuf> {
+        let dir = trial_dir(&self.out, &trial.scenario.name, trial.trial);
         let path = dir.join(REPLAY_FILE);
-        let page = replay_html(&replay_data(trial, self.particles));
+        let page = replay_html(&replay_data(trial, log, self.particles));
         write_atomic(&path, page.as_bytes())?;
         Ok(path)
     }
@@ -121,14 +123,14 @@ impl Reporter for ReplayWriter {
         let RunnerEvent::TrialFinished { trial } = event else {
             return;
         };
-        if !self.wants(trial) {
+        let dir = trial_dir(&self.out, &trial.scenario.name, trial.trial);
+        let (true, Ok(log)) = (self.wants(trial), &trial.log) else {
             // A page left by an earlier run into this directory (another seed, another
             // configuration) must not be linked beside these scores.
-            let dir = trial_dir(&self.out, &trial.log.scenario, trial.log.trial);
             let _ = std::fs::remove_file(dir.join(REPLAY_FILE));
             return;
-        }
-        match self.write(trial) {
+        };
+        match self.write(trial, log) {
             Ok(p) => {
                 if let Ok(mut w) = self.written.lock() {
                     w.push(p);
@@ -136,7 +138,6 @@ impl Reporter for ReplayWriter {
             }
             Err(e) => {
                 if let Ok(mut errs) = self.errors.lock() {
-                    let dir = trial_dir(&self.out, &trial.log.scenario, trial.log.trial);
                     errs.push(format!("{}: {e}", dir.join(REPLAY_FILE).display()));
                 }
             }

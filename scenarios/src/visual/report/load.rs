@@ -5,8 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use super::error::ReportError;
+use crate::report::{run_dir, trial_dir};
+use crate::results::RunKey;
 use crate::results::{SCHEMA_VERSION, Summary};
-use crate::runner::{RunKey, run_dir, trial_dir};
 use crate::visual::REPLAY_FILE;
 
 /// One run's time series, as `timeseries.csv` has it.
