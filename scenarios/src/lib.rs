@@ -1,6 +1,7 @@
 //! The harness of locbench: scenario files, the runner that simulates each (scenario, seed)
 //! once and feeds the identical sensor log to every localizer, the scoring, and the reports.
 
+pub mod bridge;
 pub mod events;
 pub mod external;
 pub mod imported;

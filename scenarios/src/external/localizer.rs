@@ -73,7 +73,7 @@ impl ExternalLocalizer {
             NEXT.fetch_add(1, Ordering::Relaxed)
         ));
         let map_dir = TempMapDir(dir.clone());
-        let (yaml, image) = crate::runner::prepare::write_localizer_map(map, &dir, "map")
+        let (yaml, image) = crate::bridge::write_localizer_map(map, &dir, "map")
             .map_err(|e| ExternalError::MapFiles(e.to_string()).to_string())?;
         let process = LocalizerProcess::spawn(spec)
             .map_err(|e| format!("external localizer `{}`: {e}", run.localizer))?;

@@ -13,7 +13,7 @@ use super::dispatch::replay_entry;
 use super::fingerprint::config_fingerprint;
 use super::plan::{Job, Plan};
 use super::prepare::Prepared;
-use super::simulate::simulate;
+use super::simulation::simulate;
 use crate::events::{Reporter, RunnerEvent, TrialOutcome, TrialRun};
 use crate::results::{
     Meta, Partition, PartitionSource, RunKey, RunResult, SCHEMA_VERSION, Summary, git_revision,

@@ -14,7 +14,7 @@ mod plan;
 pub mod prepare;
 pub mod rejoin;
 pub mod seeding;
-pub mod simulate;
+pub mod simulation;
 
 pub use dispatch::replay_entry;
 pub use evaluate::{Replay, region_masses, replay, replay_into, replay_with};
@@ -22,4 +22,4 @@ pub use execute::{RunOptions, config_digest, run};
 pub use fingerprint::config_fingerprint;
 pub use partition_env::{PartitionEnvError, SCHEDULER_VARIABLES, from_env};
 pub use prepare::{Prepared, SimError, prepare};
-pub use simulate::simulate;
+pub use simulation::simulate;

@@ -1,7 +1,5 @@
-//! Loading once per scenario what every trial shares ([`prepare`]), and the one conversion
-//! of the world's rasterized map into the grid a localizer is given.
+//! Loading once per scenario what every trial shares ([`prepare`]).
 
-use localizers::{CellState, OccupancyGrid};
 use robots::{DriveConfig, RobotModel, UrdfOptions};
 use world::{MapSpec, World, WorldConfig};
 
@@ -10,7 +8,7 @@ use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::load::LoadedScenario;
 use crate::spec::validate::{FreeSpace, validate_geometry};
 
-use super::simulate::{MIN_REGION_M2, region_area_m2, region_too_small, tour_region_cells};
+use super::simulation::{MIN_REGION_M2, region_area_m2, region_too_small, tour_region_cells};
 
 /// Why a simulation could not run.
 #[derive(Debug, thiserror::Error)]
@@ -24,6 +22,9 @@ pub enum SimError {
     /// No valid placement or plan was found.
     #[error("{0}")]
     Setup(String),
+    /// The world's map could not be given to the localizers.
+    #[error(transparent)]
+    Bridge(#[from] crate::bridge::BridgeError),
 }
 
 /// What every trial of a scenario shares: the map and the robot, loaded and checked once.
@@ -152,60 +153,4 @@ fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
         model,
         drive,
     })
-}
-
-/// Converts the world's rasterized grid to the localizers' grid (0 free, 100 occupied,
-/// -1 unknown; anything else by map_server's 0.65 / 0.196 thresholds on a 0..100 scale).
-pub fn to_localizer_grid(g: &world::OccupancyGrid) -> Result<OccupancyGrid, SimError> {
-    if g.origin.yaw.abs() > 1e-12 {
-        return Err(SimError::Setup(
-            "a rasterized grid with a yawed origin".into(),
-        ));
-    }
-    let cells = g
-        .data
-        .iter()
-        .map(|&v| match v {
-            v if v < 0 => CellState::Unknown,
-            v if v >= 65 => CellState::Occupied,
-            v if v <= 19 => CellState::Free,
-            _ => CellState::Unknown,
-        })
-        .collect();
-    OccupancyGrid::new(
-        g.width,
-        g.height,
-        g.resolution,
-        g.origin.x,
-        g.origin.y,
-        cells,
-    )
-    .map_err(|e| SimError::Setup(format!("localizer map: {e}")))
-}
-
-/// Writes the localizers' grid as ROS `map_server` files `dir/name.yaml` + `dir/name.pgm`
-/// (the inverse of [`to_localizer_grid`]: free 254, occupied 0, unknown 205), for localizers
-/// that read ROS maps (external processes).
-pub fn write_localizer_map(
-    g: &OccupancyGrid,
-    dir: &std::path::Path,
-    name: &str,
-) -> Result<(std::path::PathBuf, std::path::PathBuf), world::WorldError> {
-    let data = g
-        .cells()
-        .iter()
-        .map(|c| match c {
-            CellState::Free => world::grid::FREE,
-            CellState::Occupied => world::grid::OCCUPIED,
-            CellState::Unknown => world::grid::UNKNOWN,
-        })
-        .collect();
-    let wg = world::OccupancyGrid {
-        width: g.width(),
-        height: g.height(),
-        resolution: g.resolution(),
-        origin: world::Pose2::new(g.origin().x, g.origin().y, 0.0),
-        data,
-    };
-    world::ros_map::export(&wg, dir, name)
 }
