@@ -1,6 +1,8 @@
 //! The belief a localizer starts from: its own uniform initialization or seeded pairs of
 //! particles for a global run, a Gaussian around a noisy copy of the start for tracking.
 
+use std::sync::Arc;
+
 use localizers::{Initialization, OccupancyGrid, Pose2};
 use rand::RngExt;
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -8,6 +10,15 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use crate::log::StartBelief;
 use crate::runner::seeding::{mirrored_pairs, translated_pairs};
 use crate::spec::{Seeding, TaskKind, TaskSpec};
+
+/// What the localizers of a trial are given before its first tick: the map they know and the
+/// belief they start from.
+pub(super) struct Given {
+    /// The localizers' map.
+    pub map: Arc<OccupancyGrid>,
+    /// The initial belief.
+    pub belief: StartBelief,
+}
 
 /// A standard normal draw.
 fn gaussian(rng: &mut Xoshiro256PlusPlus) -> f64 {

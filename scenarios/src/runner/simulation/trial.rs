@@ -10,11 +10,11 @@ use robots::{Driver, FollowerConfig, Robot};
 use world::people::{Behaviour, CrowdSpec as WorldCrowd, PersonId, PersonSpec};
 use world::{Pose2, World, WorldConfig};
 
-use super::belief::initial_belief;
+use super::belief::{Given, initial_belief};
 use super::route::{follower_config, looped, plan_route};
 use super::tour::random_free_pose;
 use crate::bridge;
-use crate::log::{LogEvent, SensorLog, StartBelief, Tick};
+use crate::log::{LogEvent, SensorLog, Tick};
 use crate::runner::detour::{
     BLOCKED_HORIZON_M, DETOUR_AFTER_BACK_OFFS, detour_route, path_blocked_ahead,
 };
@@ -93,8 +93,7 @@ struct Simulation<'a> {
     pending: Vec<LogEvent>,
     ticks: Vec<Tick>,
     scene: Scene,
-    map: Arc<localizers::OccupancyGrid>,
-    start_belief: StartBelief,
+    given: Given,
 }
 
 impl<'a> Simulation<'a> {
@@ -145,7 +144,7 @@ impl<'a> Simulation<'a> {
         let route = looped(s, path);
         let follower = follower_config(s);
         let driver = Driver::new(route.clone(), follower.clone(), CONTROL_HZ)?;
-        let start_belief = initial_belief(&s.task, bridge::pose(start), &map, &mut stream("init"));
+        let belief = initial_belief(&s.task, bridge::pose(start), &map, &mut stream("init"));
         let mut kidnap = stream("kidnap");
         let kidnap_at = kidnap_time(&p.scenario, &mut kidnap);
         let mut events: Vec<_> = s.events.iter().collect();
@@ -174,8 +173,7 @@ impl<'a> Simulation<'a> {
             pending: Vec::new(),
             ticks: Vec::new(),
             scene,
-            map,
-            start_belief,
+            given: Given { map, belief },
         })
     }
 
@@ -346,8 +344,8 @@ impl<'a> Simulation<'a> {
             scenario: self.spec.name.clone(),
             trial,
             mount: bridge::sensor_mount(&p.model.laser_mount),
-            map: self.map,
-            start: self.start_belief,
+            map: self.given.map,
+            start: self.given.belief,
             kidnap_t: self.kidnap_t,
             ticks: self.ticks,
             physics_steps,
