@@ -5,7 +5,9 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use scenarios::events::{Reporter, Reporters, Silent};
 use scenarios::external::ExternalSpec;
-use scenarios::report::{ProgressReporter, ResultsDir, ResultsDirOptions, Summary, scorecard};
+use scenarios::report::{
+    ProgressReporter, ResultsDir, ResultsDirOptions, ScorecardPrinter, Summary,
+};
 use scenarios::rosbag::MAX_PUBLISHED_PARTICLES;
 use scenarios::runner::{RunOptions, prepare, run};
 use scenarios::spec::{LoadedScenario, LocalizerEntry, apply_set, is_valid_label, parse_set};
@@ -129,6 +131,10 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         reporters.push(dir);
         reporters.push(&replays);
     }
+    let printer = ScorecardPrinter::new();
+    if !a.quiet {
+        reporters.push(&printer);
+    }
     let started = std::time::Instant::now();
     let summary = pool.install(|| run(&prepared, &opts, &Reporters(reporters)));
     if let Some(dir) = results {
@@ -156,7 +162,6 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         _ => None,
     };
     if !a.quiet {
-        print!("{}", scorecard(&summary));
         println!(
             "{} runs in {:.1} s (master seed {}, git {}){}",
             summary.runs.len(),

@@ -19,4 +19,4 @@ pub use progress::ProgressReporter;
 pub use results_dir::{
     BAG_DIR, ResultsDir, ResultsDirError, ResultsDirOptions, run_dir, trial_dir, write_bag,
 };
-pub use scorecard::scorecard;
+pub use scorecard::{ScorecardPrinter, scorecard};

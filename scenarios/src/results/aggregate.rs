@@ -3,9 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::cost::CostFigures;
 use super::run::RunResult;
 use super::task::TaskKind;
-use crate::scoring::{LocalizedCriterion, Rate, Spread, quantile};
+use crate::scoring::{LocalizedCriterion, Rate, Spread};
 
 /// Per-(scenario, localizer) statistics across seeds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -92,12 +93,20 @@ pub struct Aggregate {
     pub memory_bytes: Option<u64>,
 }
 
+/// The spread of values where a missing one is censored (a time never reached).
 fn spread(v: impl Iterator<Item = Option<f64>>) -> Spread {
     Spread::of(&v.collect::<Vec<_>>())
 }
 
+/// The spread of the values present (a run with no estimate has no RMSE: it is left out, not
+/// censored).
+fn present(v: impl Iterator<Item = Option<f64>>) -> Spread {
+    Spread::of(&v.flatten().map(Some).collect::<Vec<_>>())
+}
+
 /// Aggregates the runs of one (scenario, localizer). Runs whose simulation failed are counted
-/// apart and left out of every figure.
+/// apart and left out of every figure; a run that repeats an earlier trial step for step is
+/// not another sample and is counted once.
 pub fn aggregate(all: &[&RunResult]) -> Aggregate {
     let first = all[0];
     let simulated: Vec<&RunResult> = all
@@ -105,7 +114,6 @@ pub fn aggregate(all: &[&RunResult]) -> Aggregate {
         .copied()
         .filter(|r| r.simulation_failure.is_none())
         .collect();
-    // A run that repeats an earlier trial step for step is not another sample.
     let mut seen = std::collections::HashSet::new();
     let runs: Vec<&RunResult> = simulated
         .iter()
@@ -113,114 +121,103 @@ pub fn aggregate(all: &[&RunResult]) -> Aggregate {
         .filter(|r| r.trace_digest.as_ref().is_none_or(|d| seen.insert(d)))
         .collect();
     let n = runs.len() as u32;
-    let count = |f: &dyn Fn(&RunResult) -> bool| runs.iter().filter(|r| f(r)).count() as u32;
-    let task = first.task;
-    let global = task == TaskKind::Global;
-    let kid = task == TaskKind::Kidnapped;
-    let medians: Vec<f64> = runs
-        .iter()
-        .filter_map(|r| r.cost.ms_per_update_median)
-        .collect();
-    let p95s = runs
-        .iter()
-        .filter_map(|r| r.cost.ms_per_update_p95)
-        .reduce(f64::max);
-    let has_bimodal = runs
-        .iter()
-        .any(|r| r.global.is_some_and(|g| g.bimodal_s.is_some()));
-    Aggregate {
+    let cost = CostFigures::over(&runs);
+    let mut a = Aggregate {
         scenario: first.key.scenario.clone(),
         localizer: first.key.localizer.clone(),
-        task,
+        task: first.task,
         runs: n,
         simulation_failures: (all.len() - simulated.len()) as u32,
         repeated_trials: (simulated.len() - runs.len()) as u32,
         criterion: all.iter().find_map(|r| r.criterion),
-        failures: count(&|r| r.failure.is_some()),
-        success: Rate::new(count(&|r| r.success()), n),
-        rmse_position_m: Spread::of(
-            &runs
-                .iter()
-                .filter_map(|r| r.tracking.rmse_position_m.map(Some))
-                .collect::<Vec<_>>(),
-        ),
-        rmse_heading_deg: Spread::of(
-            &runs
-                .iter()
-                .filter_map(|r| r.tracking.rmse_heading_deg.map(Some))
-                .collect::<Vec<_>>(),
-        ),
-        rmse_position_corrected_m: Spread::of(
-            &runs
-                .iter()
-                .filter_map(|r| r.tracking.rmse_position_corrected_m.map(Some))
-                .collect::<Vec<_>>(),
+        failures: count(&runs, |r| r.failure.is_some()),
+        success: Rate::new(count(&runs, RunResult::success), n),
+        rmse_position_m: present(runs.iter().map(|r| r.tracking.rmse_position_m)),
+        rmse_heading_deg: present(runs.iter().map(|r| r.tracking.rmse_heading_deg)),
+        rmse_position_corrected_m: present(
+            runs.iter().map(|r| r.tracking.rmse_position_corrected_m),
         ),
         time_lost_s: spread(runs.iter().map(|r| Some(r.tracking.time_lost_s))),
-        converge_time_s: global.then(|| {
-            spread(
-                runs.iter()
-                    .map(|r| r.global.and_then(|g| g.time_to_converge_s)),
-            )
-        }),
-        converge_steps: global.then(|| {
-            spread(
-                runs.iter()
-                    .map(|r| r.global.and_then(|g| g.steps_to_converge).map(f64::from)),
-            )
-        }),
-        wrong_mode: global
-            .then(|| Rate::new(count(&|r| r.global.is_some_and(|g| g.wrong_mode)), n)),
-        bimodal_s: (global && has_bimodal)
-            .then(|| spread(runs.iter().map(|r| r.global.and_then(|g| g.bimodal_s)))),
-        bimodal_steps: (global && has_bimodal).then(|| {
-            spread(
-                runs.iter()
-                    .map(|r| r.global.and_then(|g| g.bimodal_steps).map(f64::from)),
-            )
-        }),
-        recovery_time_s: kid.then(|| {
-            spread(
-                runs.iter()
-                    .map(|r| r.kidnap.and_then(|k| k.recovery_time_s)),
-            )
-        }),
-        recovery_steps: kid.then(|| {
-            spread(
-                runs.iter()
-                    .map(|r| r.kidnap.and_then(|k| k.recovery_steps).map(f64::from)),
-            )
-        }),
-        recovery_censored_after_s: runs
-            .iter()
-            .filter_map(|r| r.kidnap.filter(|k| !k.recovered))
-            .map(|k| k.recovery_horizon_s)
-            .reduce(f64::min),
-        detected: kid.then(|| Rate::new(count(&|r| r.kidnap.is_some_and(|k| k.detected)), n)),
-        localized_before_kidnap: kid
-            .then(|| Rate::new(count(&|r| r.kidnap.is_some_and(|k| k.localized_before)), n)),
-        detection_latency_s: kid.then(|| {
-            spread(
-                runs.iter()
-                    .map(|r| r.kidnap.and_then(|k| k.detection_latency_s)),
-            )
-        }),
-        false_alarms_per_min: {
-            let (alarms, secs) = runs
-                .iter()
-                .filter_map(|r| r.kidnap)
-                .fold((0u32, 0.0f64), |(a, t), k| {
-                    (a + k.false_alarms, t + k.localized_before_s)
-                });
-            (kid && secs > 0.0).then(|| f64::from(alarms) / (secs / 60.0))
-        },
-        ms_per_update_median: quantile(&medians, 0.5),
-        ms_per_update_p95: p95s,
-        particles_mean: runs.iter().map(|r| r.cost.particles_mean).sum::<f64>()
-            / f64::from(n.max(1)),
-        particles_max: runs.iter().map(|r| r.cost.particles_max).max().unwrap_or(0),
-        corrected_share: runs.iter().map(|r| r.cost.corrected_share).sum::<f64>()
-            / f64::from(n.max(1)),
-        memory_bytes: runs.iter().filter_map(|r| r.cost.memory_bytes).max(),
+        converge_time_s: None,
+        converge_steps: None,
+        wrong_mode: None,
+        bimodal_s: None,
+        bimodal_steps: None,
+        recovery_time_s: None,
+        recovery_steps: None,
+        recovery_censored_after_s: None,
+        detected: None,
+        localized_before_kidnap: None,
+        detection_latency_s: None,
+        false_alarms_per_min: None,
+        ms_per_update_median: cost.ms_per_update_median,
+        ms_per_update_p95: cost.ms_per_update_p95,
+        particles_mean: cost.particles_mean,
+        particles_max: cost.particles_max,
+        corrected_share: cost.corrected_share,
+        memory_bytes: cost.memory_bytes,
+    };
+    match a.task {
+        TaskKind::Tracking => {}
+        TaskKind::Global => global_figures(&mut a, &runs),
+        TaskKind::Kidnapped => kidnap_figures(&mut a, &runs),
     }
+    a
+}
+
+/// How many of `runs` satisfy `f`.
+fn count(runs: &[&RunResult], f: impl Fn(&RunResult) -> bool) -> u32 {
+    runs.iter().filter(|r| f(r)).count() as u32
+}
+
+/// The global task's figures: time and steps to converge, wrong modes, time bimodal.
+fn global_figures(a: &mut Aggregate, runs: &[&RunResult]) {
+    let n = runs.len() as u32;
+    let g = |f: fn(&crate::scoring::GlobalScore) -> Option<f64>| {
+        spread(runs.iter().map(|r| r.global.as_ref().and_then(f)))
+    };
+    a.converge_time_s = Some(g(|g| g.time_to_converge_s));
+    a.converge_steps = Some(g(|g| g.steps_to_converge.map(f64::from)));
+    a.wrong_mode = Some(Rate::new(
+        count(runs, |r| r.global.is_some_and(|g| g.wrong_mode)),
+        n,
+    ));
+    if runs
+        .iter()
+        .any(|r| r.global.is_some_and(|g| g.bimodal_s.is_some()))
+    {
+        a.bimodal_s = Some(g(|g| g.bimodal_s));
+        a.bimodal_steps = Some(g(|g| g.bimodal_steps.map(f64::from)));
+    }
+}
+
+/// The kidnapped task's figures: recovery, detection and false alarms.
+fn kidnap_figures(a: &mut Aggregate, runs: &[&RunResult]) {
+    let n = runs.len() as u32;
+    let k = |f: fn(&crate::scoring::KidnapScore) -> Option<f64>| {
+        spread(runs.iter().map(|r| r.kidnap.as_ref().and_then(f)))
+    };
+    a.recovery_time_s = Some(k(|k| k.recovery_time_s));
+    a.recovery_steps = Some(k(|k| k.recovery_steps.map(f64::from)));
+    a.recovery_censored_after_s = runs
+        .iter()
+        .filter_map(|r| r.kidnap.filter(|k| !k.recovered))
+        .map(|k| k.recovery_horizon_s)
+        .reduce(f64::min);
+    a.detected = Some(Rate::new(
+        count(runs, |r| r.kidnap.is_some_and(|k| k.detected)),
+        n,
+    ));
+    a.localized_before_kidnap = Some(Rate::new(
+        count(runs, |r| r.kidnap.is_some_and(|k| k.localized_before)),
+        n,
+    ));
+    a.detection_latency_s = Some(k(|k| k.detection_latency_s));
+    let (alarms, secs) = runs
+        .iter()
+        .filter_map(|r| r.kidnap)
+        .fold((0u32, 0.0f64), |(a, t), k| {
+            (a + k.false_alarms, t + k.localized_before_s)
+        });
+    a.false_alarms_per_min = (secs > 0.0).then(|| f64::from(alarms) / (secs / 60.0));
 }

@@ -4,6 +4,7 @@
 //! and outside tools read results through it alone.
 
 mod aggregate;
+mod cost;
 mod key;
 mod meta;
 mod partition;
@@ -12,6 +13,7 @@ mod summary;
 mod task;
 
 pub use aggregate::{Aggregate, aggregate};
+pub use cost::{CostFigures, LocalizerCost};
 pub use key::RunKey;
 pub use meta::{Meta, PartitionSource, git_revision};
 pub use partition::{Partition, PartitionParseError};
