@@ -95,8 +95,8 @@ pub(crate) enum Command {
         #[arg(long, default_value = "on")]
         noise: String,
         /// Door state overrides, `ID=open|closed`.
-        #[arg(long)]
-        door: Vec<String>,
+        #[arg(long, value_name = "ID=open|closed", value_parser = door_override)]
+        door: Vec<(String, bool)>,
         /// People placed at random free spots.
         #[arg(long, default_value_t = 0)]
         people: usize,
@@ -142,8 +142,8 @@ pub(crate) enum MapCommand {
         #[arg(long, default_value_t = 0.05)]
         resolution: f64,
         /// Door state overrides, `ID=open|closed`.
-        #[arg(long)]
-        door: Vec<String>,
+        #[arg(long, value_name = "ID=open|closed", value_parser = door_override)]
+        door: Vec<(String, bool)>,
         /// A locbench map file or a ROS map_server YAML (default: the Apartment).
         #[arg(long)]
         map: Option<PathBuf>,
@@ -154,8 +154,8 @@ pub(crate) enum MapCommand {
         #[arg(long)]
         out: PathBuf,
         /// Door state overrides, `ID=open|closed`.
-        #[arg(long)]
-        door: Vec<String>,
+        #[arg(long, value_name = "ID=open|closed", value_parser = door_override)]
+        door: Vec<(String, bool)>,
         /// A locbench map file or a ROS map_server YAML (default: the Apartment).
         #[arg(long)]
         map: Option<PathBuf>,
@@ -253,6 +253,16 @@ pub(crate) struct RunArgs {
     pub nav2_params: Option<PathBuf>,
 }
 
+/// Parses a `--door` value, `ID=open` or `ID=closed`, into the door's id and whether it is
+/// open.
+fn door_override(value: &str) -> Result<(String, bool), String> {
+    match value.split_once('=') {
+        Some((id, "open")) if !id.is_empty() => Ok((id.to_string(), true)),
+        Some((id, "closed")) if !id.is_empty() => Ok((id.to_string(), false)),
+        _ => Err("expected ID=open or ID=closed".into()),
+    }
+}
+
 impl Default for RunArgs {
     fn default() -> Self {
         RunArgs::parse_from::<[&str; 0], &str>([])
@@ -270,5 +280,47 @@ impl RunArgs {
             a: RunArgs,
         }
         Wrap::parse_from(std::iter::once("locbench".into()).chain(it.into_iter().map(Into::into))).a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::Parser;
+
+    use super::{Cli, Command, door_override};
+
+    #[test]
+    fn door_arguments_parse_and_bad_ones_are_refused() {
+        assert_eq!(door_override("room_b=closed"), Ok(("room_b".into(), false)));
+        assert_eq!(door_override("x=open"), Ok(("x".into(), true)));
+        for bad in ["room_b=ajar", "=open", "room_b", "a=b=open"] {
+            assert!(door_override(bad).is_err(), "{bad}");
+        }
+        let cli = Cli::try_parse_from([
+            "locbench",
+            "scan",
+            "--x",
+            "6",
+            "--y",
+            "4.75",
+            "--yaw",
+            "0",
+            "--door",
+            "room_b=closed",
+            "--door",
+            "x=open",
+        ])
+        .unwrap();
+        let Some(Command::Scan { door, .. }) = cli.command else {
+            panic!("not a scan");
+        };
+        assert_eq!(
+            door,
+            vec![("room_b".to_string(), false), ("x".to_string(), true)]
+        );
+        assert!(
+            Cli::try_parse_from(["locbench", "map", "show", "--out", "a.png", "--door", "q"])
+                .is_err()
+        );
     }
 }

@@ -120,17 +120,14 @@ fn real_main() -> Result<()> {
                     map,
                 },
         } => {
-            let doors = world::commands::parse_door_overrides(&door)?;
-            let (yaml, pgm) =
-                world::commands::map_export(map.as_deref(), &out, resolution, &doors)?;
+            let (yaml, pgm) = world::commands::map_export(map.as_deref(), &out, resolution, &door)?;
             println!("{}\n{}", yaml.display(), pgm.display());
             Ok(())
         }
         Command::Map {
             command: MapCommand::Show { out, door, map },
         } => {
-            let doors = world::commands::parse_door_overrides(&door)?;
-            world::commands::map_show(map.as_deref(), &out, &doors)?;
+            world::commands::map_show(map.as_deref(), &out, &door)?;
             println!("{}", out.display());
             Ok(())
         }
@@ -147,12 +144,11 @@ fn real_main() -> Result<()> {
             if noise != "on" && noise != "off" {
                 bail!("--noise {noise:?}: expected on or off");
             }
-            let doors = world::commands::parse_door_overrides(&door)?;
             let s = world::commands::scan(&world::commands::ScanRequest {
                 map,
                 pose: world::Pose2::new(x, y, yaw),
                 noise: noise == "on",
-                doors,
+                doors: door,
                 people,
                 seed,
             })?;

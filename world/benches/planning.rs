@@ -5,7 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use world::MapSpec;
-use world::people::{Landmarks, NavGrid, plan_path_with};
+use world::{Landmarks, NavGrid, plan_path_with};
 
 fn pairs(g: &NavGrid, n: usize) -> Vec<((f64, f64), (f64, f64))> {
     let cells = g.passable_cells(0.4);

@@ -2,8 +2,8 @@
 //! [--scan]` (with `--scan`: a noise-free scan from the corridor and three people).
 
 use rand::SeedableRng;
+use world::RenderOptions;
 use world::people::PersonSpec;
-use world::render::RenderOptions;
 use world::{LidarSpec, Pose2, World, Xoshiro256PlusPlus};
 
 fn main() -> Result<(), world::WorldError> {

@@ -1,35 +1,20 @@
-//! The world-related CLI commands as library functions, so `src/main.rs` stays a thin argument
-//! parser: `locbench map export`, `locbench scan`, `locbench map show`.
+//! What the world-related commands of the command line do (`locbench map export`, `locbench
+//! map show`, `locbench scan`), as plain functions of typed arguments: the command line parses
+//! its flags into these and prints what they return.
 
 use std::path::{Path, PathBuf};
 
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
+use crate::World;
 use crate::error::WorldError;
 use crate::geometry::Pose2;
 use crate::lidar::{LaserScan, LidarNoise, LidarSpec};
 use crate::map::MapSpec;
 use crate::people::CrowdSpec;
-use crate::physics::{World, WorldConfig};
+use crate::physics::WorldConfig;
 use crate::render::RenderOptions;
-
-/// Parses `--door` values like `room_b=closed` or `room_b=open`.
-pub fn parse_door_overrides(values: &[String]) -> Result<Vec<(String, bool)>, WorldError> {
-    values
-        .iter()
-        .map(|v| match v.split_once('=') {
-            Some((id, "open")) if !id.is_empty() => Ok((id.to_string(), true)),
-            Some((id, "closed")) if !id.is_empty() => Ok((id.to_string(), false)),
-            _ => Err(WorldError::invalid(
-                "<command line>",
-                "--door",
-                "ID=open or ID=closed",
-                format!("{v:?}"),
-            )),
-        })
-        .collect()
-}
 
 /// The map at `path` (locbench map file or ROS map_server YAML), or the Apartment.
 pub fn load_map(path: Option<&Path>) -> Result<MapSpec, WorldError> {
@@ -55,8 +40,9 @@ pub fn world_with_doors(
     Ok(w)
 }
 
-/// `locbench map export --out DIR [--resolution R] [--door ID=closed] [--map FILE]`: writes
-/// `DIR/<map name>.yaml` and `.pgm`; returns their paths.
+/// `locbench map export`: rasterizes `map` (the Apartment when `None`) at `resolution` metres
+/// per cell with `doors` (`(id, open)`) applied, and writes `out_dir/<map name>.yaml` and
+/// `.pgm`; returns their paths.
 pub fn map_export(
     map: Option<&Path>,
     out_dir: &Path,
@@ -76,18 +62,18 @@ pub struct ScanRequest {
     pub map: Option<PathBuf>,
     /// Sensor pose in the world.
     pub pose: Pose2,
-    /// False for `--noise off` (otherwise `LidarNoise::typical()`).
+    /// True for `LidarNoise::typical()`, false for a noise-free scan.
     pub noise: bool,
-    /// Door overrides.
+    /// Door overrides, `(id, open)`.
     pub doors: Vec<(String, bool)>,
-    /// Number of random-tour people placed at random free spots (`--people N`).
+    /// Number of random-tour people placed at random free spots.
     pub people: usize,
-    /// Seed for the people's placement and the noise (`--seed S`).
+    /// Seed for the people's placement and the noise.
     pub seed: u64,
 }
 
-/// `locbench scan --x X --y Y --yaw YAW [--noise off] [--door ..] [--people N --seed S]`: the
-/// scan a default LiDAR (360 beams, 0.12-12 m) at that pose would take. People keep 0.5 m
+/// `locbench scan`: the scan a default LiDAR (360 beams, 0.12-12 m) at the request's pose
+/// would take. People keep 0.5 m
 /// clear of the sensor so they never swallow it.
 pub fn scan(req: &ScanRequest) -> Result<LaserScan, WorldError> {
     let spec = load_map(req.map.as_deref())?;
@@ -113,7 +99,8 @@ pub fn scan(req: &ScanRequest) -> Result<LaserScan, WorldError> {
     w.scan(req.pose, false, &lidar, None, &mut rng)
 }
 
-/// `locbench map show [--map FILE.yaml] [--door ..] --out FILE.png`: renders the map.
+/// `locbench map show`: renders `map` (the Apartment when `None`) with `doors` applied to the
+/// PNG file `out`.
 pub fn map_show(
     map: Option<&Path>,
     out: &Path,
@@ -129,46 +116,9 @@ pub fn map_show(
     crate::render::render_png(&spec, &opts, out)
 }
 
-impl LaserScan {
-    /// JSON with the `sensor_msgs/LaserScan` field names. JSON has no infinity, so a reading
-    /// with no return (`+inf`) is written `null` (serde_json's convention for non-finite floats).
-    pub fn to_json(&self) -> String {
-        let ranges: Vec<String> = self
-            .ranges
-            .iter()
-            .map(|r| {
-                if r.is_finite() {
-                    format!("{r}")
-                } else {
-                    "null".into()
-                }
-            })
-            .collect();
-        format!(
-            "{{\"angle_min\":{},\"angle_increment\":{},\"range_min\":{},\"range_max\":{},\"ranges\":[{}]}}",
-            self.angle_min,
-            self.angle_increment,
-            self.range_min,
-            self.range_max,
-            ranges.join(",")
-        )
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn door_arguments_parse_and_bad_ones_are_refused() {
-        let d = parse_door_overrides(&["room_b=closed".into(), "x=open".into()]).unwrap();
-        assert_eq!(
-            d,
-            vec![("room_b".to_string(), false), ("x".to_string(), true)]
-        );
-        assert!(parse_door_overrides(&["room_b=ajar".into()]).is_err());
-        assert!(parse_door_overrides(&["=open".into()]).is_err());
-    }
 
     #[test]
     fn scan_command_closed_door_and_json() {
@@ -202,20 +152,5 @@ mod tests {
             ..req
         };
         assert_eq!(scan(&crowd).unwrap(), scan(&crowd).unwrap());
-    }
-
-    #[test]
-    fn short_range_null_in_json() {
-        let s = LaserScan {
-            angle_min: 0.0,
-            angle_increment: 0.5,
-            range_min: 0.1,
-            range_max: 2.0,
-            ranges: vec![1.5, f32::INFINITY],
-        };
-        assert_eq!(
-            s.to_json(),
-            "{\"angle_min\":0,\"angle_increment\":0.5,\"range_min\":0.1,\"range_max\":2,\"ranges\":[1.5,null]}"
-        );
     }
 }

@@ -24,7 +24,7 @@
 
 use serde::{Deserialize, Serialize};
 use world::Pose2;
-use world::geometry::normalize_angle;
+use world::normalize_angle;
 
 use super::follower_config::FollowerConfig;
 use crate::error::RobotError;

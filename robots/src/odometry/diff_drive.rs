@@ -9,7 +9,7 @@
 //! pose (0, 0, 0). Nothing but the ticks enters, so a kidnap is invisible to it.
 
 use world::Pose2;
-use world::geometry::normalize_angle;
+use world::normalize_angle;
 
 use std::f64::consts::TAU;
 

@@ -7,7 +7,7 @@
 //! the first waypoint further along that it can still reach. A person in the way leaves the
 //! map path clear, so crowds never trigger it (the robot waits and backs off as before).
 
-use world::people::{Landmarks, NavGrid, plan_path_with};
+use world::{Landmarks, NavGrid, plan_path_with};
 
 use super::rejoin::project_on_segment;
 

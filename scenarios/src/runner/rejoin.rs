@@ -4,7 +4,7 @@
 //! to where the robot was heading and continues the route from there, so the kidnapped task
 //! measures recovery on a moving robot (as the chapter's experiments do).
 
-use world::people::{NavGrid, plan_path};
+use world::{NavGrid, plan_path};
 
 /// Index of the segment `route[i] -> route[i + 1]` nearest to `p` (the first one on ties, so
 /// a looped route repeated lap after lap resolves to its first lap).

@@ -14,7 +14,7 @@ use localizers::{Initialization, Pose2 as LPose, SensorMount};
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use robots::Robot;
-use world::people::{Behaviour, CrowdSpec as WorldCrowd, NavGrid, PersonId, PersonSpec};
+use world::{Behaviour, CrowdSpec as WorldCrowd, NavGrid, PersonId, PersonSpec};
 use world::{Pose2, World, WorldConfig};
 
 use super::detour::{BLOCKED_HORIZON_M, DETOUR_AFTER_BACK_OFFS, detour_route, path_blocked_ahead};

@@ -9,7 +9,6 @@ use super::occupancy::{FREE, OCCUPIED, OccupancyGrid};
 use crate::error::WorldError;
 use crate::geometry::{Obstacle, Pose2, Rect};
 use crate::map::MapSpec;
-use crate::physics::World;
 
 /// Overlap tolerance, metres: well above f64 noise on coordinates of a few metres, well below
 /// any real overlap.
@@ -76,51 +75,5 @@ impl MapSpec {
             &self.extent(),
             resolution,
         ))
-    }
-}
-
-impl World {
-    /// Rasterizes the static world with the doors in their current state, except those named in
-    /// `door_overrides` (`(id, open)`); people and robots are not drawn (the map a localizer is
-    /// given shows only what never moves). An unknown door id is an error.
-    pub fn rasterize(
-        &self,
-        resolution: f64,
-        door_overrides: &[(String, bool)],
-    ) -> Result<OccupancyGrid, WorldError> {
-        for (id, _) in door_overrides {
-            if self.door_open(id).is_none() {
-                return Err(WorldError::UnknownDoor {
-                    id: id.clone(),
-                    known: self
-                        .doors()
-                        .into_iter()
-                        .map(|d| d.0)
-                        .collect::<Vec<_>>()
-                        .join(", "),
-                });
-            }
-        }
-        self.spec.rasterize(resolution, |id| {
-            door_overrides
-                .iter()
-                .rev()
-                .find(|(d, _)| d == id)
-                .map(|(_, open)| *open)
-                .or_else(|| self.door_open(id))
-        })
-    }
-
-    /// True when a disc of radius `clearance` at `(x, y)` touches no static solid and no closed
-    /// door (people and robots are ignored), and the point lies inside the map's extent.
-    pub fn is_free(&self, x: f64, y: f64, clearance: f64) -> bool {
-        let extent = self.spec.extent();
-        if !extent.contains(x, y) {
-            return false;
-        }
-        self.spec
-            .obstacles_with_doors(|id| self.door_open(id))
-            .iter()
-            .all(|o| o.distance(x, y) > clearance)
     }
 }

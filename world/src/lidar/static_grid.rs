@@ -1,14 +1,15 @@
 //! A uniform grid over the map's static solids (walls, furniture, imported map cell runs) for
-//! the LiDAR: a ray walks the grid cells it crosses in order (Amanatides & Woo 1987, "A fast
-//! voxel traversal algorithm") and tests only the solids listed in those cells, stopping as
-//! soon as the nearest hit so far lies before the current cell's exit. Each candidate is tested
-//! with parry's own `Cuboid::cast_ray` at the collider's pose, the very call rapier's BVH query
-//! makes per leaf, so the ranges are bit-for-bit those of the broad-phase query it replaces;
-//! only the search for candidates changed. The solids never move (the world never edits them),
-//! so the grid is built once in `World::new`.
+//! the LiDAR: a ray walks the grid cells it crosses in order ([`walk`]) and tests only the
+//! solids listed in those cells; the people's wall forces ask it for the nearest points of
+//! the solids around them. Each candidate is tested with parry's own `Cuboid` queries at the
+//! collider's pose, the very calls rapier's broad-phase queries make per leaf, so the answers
+//! are bit-for-bit theirs; only the search for candidates changed. The solids never move (the
+//! world never edits them), so the grid is built once, with the world.
 
 use rapier2d::parry::shape::Cuboid;
 use rapier2d::prelude::*;
+
+mod walk;
 
 /// Padding of every solid's bounding box when binning, metres: far larger than the f32
 /// rounding of a ray's hit point (~1e-6 m at 10 m), so a hit point always lies in a cell the
@@ -39,7 +40,8 @@ pub(crate) struct StaticGrid {
     items: Vec<u32>,
 }
 
-/// Per-ray scratch: which solids were already tested by this ray (a solid spans many cells).
+/// Per-query scratch: which solids this query (one ray, one neighbourhood) already tested (a
+/// solid spans many cells).
 pub(crate) struct Mailbox {
     stamp: Vec<u32>,
     ray: u32,
@@ -53,64 +55,135 @@ impl Mailbox {
             ray: 0,
         }
     }
+
+    /// Starts a new query: every solid counts as untested again.
+    fn next_query(&mut self) {
+        self.ray = self.ray.wrapping_add(1);
+        if self.ray == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.ray = 1;
+        }
+    }
+
+    /// True the first time solid `k` is met in this query (and marks it met).
+    #[inline]
+    fn first_visit(&mut self, k: u32) -> bool {
+        let stamp = &mut self.stamp[k as usize];
+        if *stamp == self.ray {
+            return false;
+        }
+        *stamp = self.ray;
+        true
+    }
 }
 
-impl StaticGrid {
-    /// Bins the colliders `handles` of `colliders` (the map's static solids).
-    pub(crate) fn build(colliders: &ColliderSet, handles: &[ColliderHandle]) -> Self {
-        let mut solids = Vec::new();
-        let mut corners = Vec::new();
-        let mut others = Vec::new();
-        let mut boxes = Vec::new();
-        for h in handles {
-            let Some(c) = colliders.get(*h) else { continue };
-            match c.shape().as_cuboid() {
-                Some(cub) => {
-                    let a = c.compute_aabb();
-                    boxes.push((
-                        a.mins.x as f64 - PAD,
-                        a.mins.y as f64 - PAD,
-                        a.maxs.x as f64 + PAD,
-                        a.maxs.y as f64 + PAD,
-                    ));
-                    let pose = *c.position();
-                    let (h, r, t) = (cub.half_extents, pose.rotation, pose.translation);
-                    let (cs, sn) = (r.cos() as f64, r.sin() as f64);
-                    let (hx, hy) = (h.x as f64, h.y as f64);
-                    corners.push([(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)].map(|(x, y)| {
+/// The static solids sorted for binning: the cuboids with their padded bounding boxes
+/// `(x0, y0, x1, y1)` and corners, and the other shapes.
+struct Sorted {
+    solids: Vec<(Cuboid, Pose)>,
+    corners: Vec<[(f64, f64); 4]>,
+    others: Vec<(SharedShape, Pose)>,
+    boxes: Vec<(f64, f64, f64, f64)>,
+}
+
+/// The colliders `handles` of `colliders`, sorted into cuboids and others.
+fn sort(colliders: &ColliderSet, handles: &[ColliderHandle]) -> Sorted {
+    let mut solids = Vec::new();
+    let mut corners = Vec::new();
+    let mut others = Vec::new();
+    let mut boxes = Vec::new();
+    for h in handles {
+        let Some(c) = colliders.get(*h) else { continue };
+        match c.shape().as_cuboid() {
+            Some(cub) => {
+                let a = c.compute_aabb();
+                boxes.push((
+                    a.mins.x as f64 - PAD,
+                    a.mins.y as f64 - PAD,
+                    a.maxs.x as f64 + PAD,
+                    a.maxs.y as f64 + PAD,
+                ));
+                let pose = *c.position();
+                let (h, r, t) = (cub.half_extents, pose.rotation, pose.translation);
+                let (cs, sn) = (r.cos() as f64, r.sin() as f64);
+                let (hx, hy) = (h.x as f64, h.y as f64);
+                corners
+                    .push([(-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy)].map(|(x, y)| {
                         (cs * x - sn * y + t.x as f64, sn * x + cs * y + t.y as f64)
                     }));
-                    solids.push((*cub, pose));
-                }
-                None => others.push((c.shared_shape().clone(), *c.position())),
+                solids.push((*cub, pose));
             }
+            None => others.push((c.shared_shape().clone(), *c.position())),
         }
-        let (mut x0, mut y0, mut x1, mut y1) = (0.0f64, 0.0f64, 1.0f64, 1.0f64);
-        if let Some(first) = boxes.first() {
-            (x0, y0, x1, y1) = *first;
-            for b in &boxes {
-                x0 = x0.min(b.0);
-                y0 = y0.min(b.1);
-                x1 = x1.max(b.2);
-                y1 = y1.max(b.3);
-            }
+    }
+    Sorted {
+        solids,
+        corners,
+        others,
+        boxes,
+    }
+}
+
+/// The box `(x0, y0, x1, y1)` around every one of `boxes` (the unit square when there are
+/// none).
+fn bounds(boxes: &[(f64, f64, f64, f64)]) -> (f64, f64, f64, f64) {
+    let (mut x0, mut y0, mut x1, mut y1) = (0.0f64, 0.0f64, 1.0f64, 1.0f64);
+    if let Some(first) = boxes.first() {
+        (x0, y0, x1, y1) = *first;
+        for b in boxes {
+            x0 = x0.min(b.0);
+            y0 = y0.min(b.1);
+            x1 = x1.max(b.2);
+            y1 = y1.max(b.3);
         }
+    }
+    (x0, y0, x1, y1)
+}
+
+/// A grid's cell layout: origin, cell edge and cells per axis.
+#[derive(Clone, Copy)]
+struct Layout {
+    min: (f64, f64),
+    cell: f64,
+    nx: usize,
+    ny: usize,
+}
+
+impl Layout {
+    /// Cells of at least [`CELL`] over `(x0, y0, x1, y1)`, at most [`MAX_CELLS_PER_AXIS`]
+    /// along the longer side.
+    fn over((x0, y0, x1, y1): (f64, f64, f64, f64)) -> Layout {
         let span = (x1 - x0).max(y1 - y0);
         let cell = CELL.max(span / MAX_CELLS_PER_AXIS as f64);
         let nx = (((x1 - x0) / cell).ceil() as usize).max(1);
         let ny = (((y1 - y0) / cell).ceil() as usize).max(1);
+        Layout {
+            min: (x0, y0),
+            cell,
+            nx,
+            ny,
+        }
+    }
+
+    /// Calls `f(c)` for every cell `c` (row-major index) the box `b` overlaps.
+    fn each_cell(self, b: &(f64, f64, f64, f64), mut f: impl FnMut(usize)) {
         let range = |lo: f64, hi: f64, o: f64, n: usize| {
-            let a = (((lo - o) / cell).floor().max(0.0) as usize).min(n - 1);
-            let b = (((hi - o) / cell).floor().max(0.0) as usize).min(n - 1);
+            let a = (((lo - o) / self.cell).floor().max(0.0) as usize).min(n - 1);
+            let b = (((hi - o) / self.cell).floor().max(0.0) as usize).min(n - 1);
             a..=b
         };
-        let mut count = vec![0u32; nx * ny + 1];
-        for b in &boxes {
-            for j in range(b.1, b.3, y0, ny) {
-                for i in range(b.0, b.2, x0, nx) {
-                    count[j * nx + i + 1] += 1;
-                }
+        for j in range(b.1, b.3, self.min.1, self.ny) {
+            for i in range(b.0, b.2, self.min.0, self.nx) {
+                f(j * self.nx + i);
             }
+        }
+    }
+
+    /// The CSR lists `(start, items)` of which of `boxes` overlap which cell.
+    fn bin(self, boxes: &[(f64, f64, f64, f64)]) -> (Vec<u32>, Vec<u32>) {
+        let mut count = vec![0u32; self.nx * self.ny + 1];
+        for b in boxes {
+            self.each_cell(b, |c| count[c + 1] += 1);
         }
         for c in 1..count.len() {
             count[c] += count[c - 1];
@@ -119,33 +192,45 @@ impl StaticGrid {
         let mut fill = count;
         let mut items = vec![0u32; *start.last().unwrap_or(&0) as usize];
         for (k, b) in boxes.iter().enumerate() {
-            for j in range(b.1, b.3, y0, ny) {
-                for i in range(b.0, b.2, x0, nx) {
-                    let c = j * nx + i;
-                    items[fill[c] as usize] = k as u32;
-                    fill[c] += 1;
-                }
-            }
+            self.each_cell(b, |c| {
+                items[fill[c] as usize] = k as u32;
+                fill[c] += 1;
+            });
         }
-        let corner_bounds = corners
-            .iter()
-            .map(|poly| {
-                let (mut x0, mut y0, mut x1, mut y1) = (poly[0].0, poly[0].1, poly[0].0, poly[0].1);
-                for &(x, y) in &poly[1..] {
-                    (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
-                }
-                [x0, y0, x1, y1]
-            })
-            .collect();
+        (start, items)
+    }
+}
+
+/// The bounding box `[x0, y0, x1, y1]` of a polygon.
+fn polygon_bounds(poly: &[(f64, f64); 4]) -> [f64; 4] {
+    let (mut x0, mut y0, mut x1, mut y1) = (poly[0].0, poly[0].1, poly[0].0, poly[0].1);
+    for &(x, y) in &poly[1..] {
+        (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+    }
+    [x0, y0, x1, y1]
+}
+
+impl StaticGrid {
+    /// Bins the colliders `handles` of `colliders` (the map's static solids).
+    pub(crate) fn build(colliders: &ColliderSet, handles: &[ColliderHandle]) -> Self {
+        let Sorted {
+            solids,
+            corners,
+            others,
+            boxes,
+        } = sort(colliders, handles);
+        let layout = Layout::over(bounds(&boxes));
+        let (start, items) = layout.bin(&boxes);
+        let corner_bounds = corners.iter().map(polygon_bounds).collect();
         StaticGrid {
             solids,
             corners,
             corner_bounds,
             others,
-            min: (x0, y0),
-            cell,
-            nx,
-            ny,
+            min: layout.min,
+            cell: layout.cell,
+            nx: layout.nx,
+            ny: layout.ny,
             start,
             items,
         }
@@ -171,6 +256,11 @@ impl StaticGrid {
         self.solids.len() + self.others.len()
     }
 
+    /// The solids listed in cell `c` (row-major index).
+    fn cell_items(&self, c: usize) -> &[u32] {
+        &self.items[self.start[c] as usize..self.start[c + 1] as usize]
+    }
+
     /// Appends to `out` the nearest point of every static solid within `range` metres of `p`
     /// (for the people's wall forces): the same points parry's `project_point` gives, found
     /// through the cells around `p` instead of a broad-phase query.
@@ -181,11 +271,7 @@ impl StaticGrid {
         mailbox: &mut Mailbox,
         out: &mut Vec<(f64, f64)>,
     ) {
-        mailbox.ray = mailbox.ray.wrapping_add(1);
-        if mailbox.ray == 0 {
-            mailbox.stamp.iter_mut().for_each(|s| *s = 0);
-            mailbox.ray = 1;
-        }
+        mailbox.next_query();
         let (x, y) = (p.x as f64, p.y as f64);
         let mut keep = |proj: rapier2d::parry::query::PointProjection| {
             let q = (proj.point.x as f64, proj.point.y as f64);
@@ -208,133 +294,26 @@ impl StaticGrid {
         };
         for j in cells(y, self.min.1, self.ny) {
             for i in cells(x, self.min.0, self.nx) {
-                let c = j * self.nx + i;
-                for &k in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
-                    let stamp = &mut mailbox.stamp[k as usize];
-                    if *stamp == mailbox.ray {
+                for &k in self.cell_items(j * self.nx + i) {
+                    if !mailbox.first_visit(k) {
                         continue;
                     }
-                    *stamp = mailbox.ray;
                     let (cub, pose) = &self.solids[k as usize];
                     keep(cub.project_point(pose, p, true));
                 }
             }
         }
     }
+}
 
-    /// The nearest hit of `ray` (unit direction) on a static solid with time of impact <
-    /// `max_toi`, exactly as rapier's `QueryPipeline::cast_ray` over the same colliders reports
-    /// it (the minimum over the parts of `Cuboid::cast_ray(pose, ray, limit, true)`).
-    pub(crate) fn cast(&self, ray: &Ray, max_toi: f32, mailbox: &mut Mailbox) -> Option<f32> {
-        self.nearest(ray, max_toi, mailbox).filter(|&t| t < max_toi)
-    }
-
-    fn nearest(&self, ray: &Ray, max_toi: f32, mailbox: &mut Mailbox) -> Option<f32> {
-        let mut best: Option<f32> = None;
-        for (shape, pose) in &self.others {
-            let limit = best.unwrap_or(max_toi);
-            if let Some(t) = shape.cast_ray(pose, ray, limit, true)
-                && best.is_none_or(|b| t < b)
-            {
-                best = Some(t);
-            }
-        }
-        mailbox.ray = mailbox.ray.wrapping_add(1);
-        if mailbox.ray == 0 {
-            mailbox.stamp.iter_mut().for_each(|s| *s = 0);
-            mailbox.ray = 1;
-        }
-        let (ox, oy) = (ray.origin.x as f64, ray.origin.y as f64);
-        let (dx, dy) = (ray.dir.x as f64, ray.dir.y as f64);
-        let (gx0, gy0) = self.min;
-        let (gx1, gy1) = (
-            gx0 + self.nx as f64 * self.cell,
-            gy0 + self.ny as f64 * self.cell,
-        );
-        // Clip the ray to the grid's box (slabs); nothing static lies outside it.
-        let mut t0 = 0.0f64;
-        let mut t1 = max_toi as f64 + PAD;
-        for (o, d, lo, hi) in [(ox, dx, gx0, gx1), (oy, dy, gy0, gy1)] {
-            if d == 0.0 {
-                if o < lo || o > hi {
-                    return best;
-                }
-            } else {
-                let (a, b) = ((lo - o) / d, (hi - o) / d);
-                t0 = t0.max(a.min(b));
-                t1 = t1.min(a.max(b));
-            }
-        }
-        if t0 > t1 {
-            return best;
-        }
-        let (px, py) = (ox + t0 * dx, oy + t0 * dy);
-        // `as usize` = floor for v >= 0 and 0 below (saturating): no libm `floor` per ray.
-        let clamp = |v: f64, n: usize| (v as usize).min(n - 1);
-        let mut i = clamp((px - gx0) / self.cell, self.nx);
-        let mut j = clamp((py - gy0) / self.cell, self.ny);
-        // Ray parameter of the next vertical / horizontal cell boundary, and the step between.
-        let axis = |o: f64, d: f64, g0: f64, k: usize| -> (f64, f64) {
-            if d > 0.0 {
-                ((g0 + (k + 1) as f64 * self.cell - o) / d, self.cell / d)
-            } else if d < 0.0 {
-                ((g0 + k as f64 * self.cell - o) / d, -self.cell / d)
-            } else {
-                (f64::INFINITY, f64::INFINITY)
-            }
-        };
-        let (mut tx, dtx) = axis(ox, dx, gx0, i);
-        let (mut ty, dty) = axis(oy, dy, gy0, j);
-        loop {
-            let c = j * self.nx + i;
-            for &k in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
-                let stamp = &mut mailbox.stamp[k as usize];
-                if *stamp == mailbox.ray {
-                    continue;
-                }
-                *stamp = mailbox.ray;
-                let (cub, pose) = &self.solids[k as usize];
-                let limit = best.unwrap_or(max_toi);
-                if let Some(t) = cub.cast_ray(pose, ray, limit, true)
-                    && best.is_none_or(|b| t < b)
-                {
-                    best = Some(t);
-                }
-            }
-            let t_exit = tx.min(ty);
-            // Every solid hit before this cell's exit is listed in a cell already visited.
-            if best.is_some_and(|b| (b as f64) <= t_exit) || t_exit > t1 {
-                return best;
-            }
-            if tx < ty {
-                if dx > 0.0 {
-                    i += 1;
-                    if i >= self.nx {
-                        return best;
-                    }
-                } else {
-                    if i == 0 {
-                        return best;
-                    }
-                    i -= 1;
-                }
-                tx += dtx;
-            } else {
-                if dy > 0.0 {
-                    j += 1;
-                    if j >= self.ny {
-                        return best;
-                    }
-                } else {
-                    if j == 0 {
-                        return best;
-                    }
-                    j -= 1;
-                }
-                ty += dty;
-            }
-        }
-    }
+/// The Apartment's physics and the grid of its static solids, for the LiDAR's tests.
+#[cfg(test)]
+pub(super) fn apartment() -> (crate::physics::Physics, StaticGrid) {
+    use crate::map::MapSpec;
+    use crate::physics::{Physics, WorldConfig};
+    let physics = Physics::new(&MapSpec::apartment(), WorldConfig::default()).unwrap();
+    let grid = StaticGrid::build(&physics.rapier().colliders, physics.static_colliders());
+    (physics, grid)
 }
 
 #[cfg(test)]
@@ -344,55 +323,26 @@ mod tests {
     use rapier2d::parry::shape::Ball;
     use rapier2d::prelude::*;
 
-    use super::Mailbox;
-    use crate::physics::{ColliderKind, World};
+    use super::{Mailbox, apartment};
+    use crate::physics::ColliderKind;
 
     fn is_static(_h: ColliderHandle, c: &Collider) -> bool {
         matches!(ColliderKind::of(c), ColliderKind::Static(_))
     }
 
-    /// 20 000 seeded rays from inside and outside the Apartment, every heading, ranges 0.5-15 m:
-    /// the grid's hit equals rapier's broad-phase query over the same colliders bit for bit.
-    #[test]
-    fn grid_cast_equals_rapier_query_bit_for_bit() {
-        let w = World::apartment();
-        let mut mailbox = Mailbox::new(&w.static_grid);
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(7);
-        let mut hits = 0;
-        for _ in 0..20_000 {
-            let (x, y) = (rng.random_range(-1.0..13.0), rng.random_range(-1.0..10.0));
-            let a: f64 = rng.random_range(-3.2..3.2);
-            let max = rng.random_range(0.5..15.0f32);
-            let ray = Ray::new(
-                Vector::new(x as f32, y as f32),
-                Vector::new(a.cos() as f32, a.sin() as f32),
-            );
-            let filter = QueryFilter::default().predicate(&is_static);
-            let want = w.physics.cast_ray(&ray, max, true, filter).map(|(_, t)| t);
-            let got = w.static_grid.cast(&ray, max, &mut mailbox);
-            assert_eq!(
-                got.map(f32::to_bits),
-                want.map(f32::to_bits),
-                "ray from ({x}, {y}) heading {a} max {max}"
-            );
-            hits += usize::from(got.is_some());
-        }
-        assert!(hits > 10_000, "most rays hit something: {hits}");
-    }
-
     /// The wall points the people react to are the broad phase's, as a set.
     #[test]
     fn nearest_points_equal_broad_phase_projection() {
-        let w = World::apartment();
-        let mut mailbox = Mailbox::new(&w.static_grid);
+        let (physics, grid) = apartment();
+        let mut mailbox = Mailbox::new(&grid);
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(8);
         for _ in 0..2_000 {
             let p = Vector::new(rng.random_range(-0.5..12.5), rng.random_range(-0.5..9.5));
             let mut got = Vec::new();
-            w.static_grid.nearest_points(p, 1.0, &mut mailbox, &mut got);
+            grid.nearest_points(p, 1.0, &mut mailbox, &mut got);
             let filter = QueryFilter::default().predicate(&is_static);
-            let mut want: Vec<(f64, f64)> = w
-                .physics
+            let mut want: Vec<(f64, f64)> = physics
+                .rapier()
                 .intersect_shape(Pose::from_translation(p), &Ball::new(1.0), filter)
                 .map(|(_, c)| {
                     let q = c.shape().project_point(c.position(), p, true).point;

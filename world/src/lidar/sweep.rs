@@ -14,162 +14,20 @@
 //! for bit. The bearing intervals are only a filter, widened by one beam (plus the f32
 //! rounding of the direction) on each side, and every candidate gets the exact test.
 //!
-//! Cost: a scan's directions come with their f64 copies (structure of arrays, for the edge
-//! loop) from one pass, and the edge-against-beams loop is branch-free over contiguous beams
-//! (a select instead of a branch on the division's result), so the compiler runs it two
-//! beams per SSE2 instruction. The ranges stay bit for bit what the scalar loop gave: the
-//! same divisions and comparisons per beam, and a minimum does not depend on its order.
+//! Cost: the edge-against-beams loop is branch-free over contiguous beams (a select instead of
+//! a branch on the division's result), so the compiler runs it two beams per SSE2
+//! instruction. The ranges stay bit for bit what the scalar loop gave: the same divisions and
+//! comparisons per beam, and a minimum does not depend on its order.
 
-use rapier2d::prelude::*;
-
-use super::cast::Movables;
-use super::round::{ceil, floor, max, min, rem_euclid};
-use super::spec::LidarSpec;
+use super::beams::Beams;
+use super::round::{max, rem_euclid};
+use super::scene::Movables;
 use super::static_grid::StaticGrid;
-use crate::geometry::Pose2;
-
-/// The rays of a scan from `sensor_pose` (see `World::scan`), beam by beam: f32 origin, unit
-/// direction. Directions come from rotating the first one by the increment, beam after beam
-/// (the angle-addition formula), instead of a libm sin/cos per beam: each rotation adds a
-/// rounding of ~1e-16, so after 10^4 beams the direction is off by ~1e-12 rad, four orders
-/// below the f32 rounding (6e-8) the ray direction gets anyway.
-#[cfg(test)]
-pub(super) fn beam_rays(sensor_pose: Pose2, inverted: bool, spec: &LidarSpec) -> Vec<Ray> {
-    let mut rays = Vec::new();
-    fill_beams(
-        sensor_pose,
-        inverted,
-        spec,
-        &mut rays,
-        &mut Vec::new(),
-        &mut Vec::new(),
-        |_| (),
-    );
-    rays
-}
-
-/// Fills `rays` with the rays of a scan (as [`beam_rays`] lists them) and `dx`, `dy` with
-/// their directions widened to f64, calling `per_beam(i)` for every beam `i` in order.
-/// The rotation is one serial chain of multiplies and adds per beam, so `World::scan` puts
-/// the noise draws in `per_beam`: the two latency-bound chains then run side by side.
-pub(super) fn fill_beams(
-    sensor_pose: Pose2,
-    inverted: bool,
-    spec: &LidarSpec,
-    rays: &mut Vec<Ray>,
-    dx: &mut Vec<f64>,
-    dy: &mut Vec<f64>,
-    mut per_beam: impl FnMut(usize),
-) {
-    let origin = Vector::new(sensor_pose.x as f32, sensor_pose.y as f32);
-    let sign = if inverted { -1.0 } else { 1.0 };
-    let (mut s, mut c) = (sensor_pose.yaw + sign * spec.angle_min).sin_cos();
-    let (step_s, step_c) = (sign * spec.angle_increment()).sin_cos();
-    let n = spec.beams;
-    rays.clear();
-    rays.resize(n, Ray::new(origin, Vector::ZERO));
-    dx.clear();
-    dx.resize(n, 0.0);
-    dy.clear();
-    dy.resize(n, 0.0);
-    for (i, (ray, (x, y))) in rays
-        .iter_mut()
-        .zip(dx.iter_mut().zip(dy.iter_mut()))
-        .enumerate()
-    {
-        let (fx, fy) = (c as f32, s as f32);
-        ray.dir = Vector::new(fx, fy);
-        (*x, *y) = (fx as f64, fy as f64);
-        per_beam(i);
-        (c, s) = (c * step_c - s * step_s, s * step_c + c * step_s);
-    }
-}
-
-/// One scan's beams, as the sweep needs them.
-pub(super) struct Beams<'a> {
-    /// The rays parry casts, beam by beam (f32 origin and unit direction).
-    pub rays: &'a [Ray],
-    /// World heading of beam 0, radians.
-    pub heading0: f64,
-    /// Signed heading step from one beam to the next, radians (negative when inverted).
-    pub step: f64,
-    /// Maximum range, metres: only hits nearer than this count.
-    pub range_max: f64,
-    /// One turn in beam units.
-    period: f64,
-    /// Widening of every bearing interval, beam units: the direction rounding (f32, ~6e-8
-    /// rad) and the bearing approximation's error, plus one whole beam.
-    pad: f64,
-}
-
-impl<'a> Beams<'a> {
-    /// The beams `rays` (from [`fill_beams`]) of a scan from `sensor_pose`.
-    pub fn new(rays: &'a [Ray], sensor_pose: Pose2, inverted: bool, spec: &LidarSpec) -> Self {
-        let sign = if inverted { -1.0 } else { 1.0 };
-        let step = sign * spec.angle_increment();
-        Beams {
-            rays,
-            heading0: sensor_pose.yaw + sign * spec.angle_min,
-            step,
-            range_max: spec.range_max,
-            period: std::f64::consts::TAU / step.abs(),
-            pad: 1.0 + (1e-6 + FAST_ATAN2_ERROR) / step.abs(),
-        }
-    }
-
-    /// Calls `f(a, b)` for every run `a..=b` of beams whose bearing may lie within `[lo, hi]`
-    /// (world headings in beam units, `lo <= hi`, `hi - lo` below one turn), every turn's
-    /// copy included.
-    fn each_in(&self, lo: f64, hi: f64, mut f: impl FnMut(usize, usize)) {
-        let n = self.rays.len();
-        let period = self.period;
-        let base = rem_euclid(lo, period) - lo;
-        let (lo, hi) = (lo + base - self.pad, hi + base + self.pad);
-        let mut m = -1.0;
-        while lo + m * period <= n as f64 {
-            let a = max(ceil(lo + m * period), 0.0);
-            let b = min(floor(hi + m * period), n as f64 - 1.0);
-            if a <= b {
-                f(a as usize, b as usize);
-            }
-            m += 1.0;
-        }
-    }
-
-    /// The bearing of world point `(x, y)` from `o`, in beam units (beam `i` is at `i`).
-    fn beam_of(&self, o: (f64, f64), x: f64, y: f64) -> f64 {
-        (fast_atan2(y - o.1, x - o.0) - self.heading0) / self.step
-    }
-}
-
-/// Bound on `|fast_atan2(y, x) - y.atan2(x)|`, radians (the approximation's maximum error is
-/// ~1e-3 rad; pinned by a test over a million directions).
-const FAST_ATAN2_ERROR: f64 = 2e-3;
-
-/// `atan2(y, x)` to within [`FAST_ATAN2_ERROR`]: one division and a cubic (the rational
-/// approximation `atan z ~ pi/4 z - z (z - 1)(0.2447 + 0.0663 z)` on [0, 1], Rajan et al.
-/// 2006, "Efficient approximations for the arctangent function") instead of libm's ~30 ns.
-/// The bearings only choose which beams to test (widened by the error), never a range.
-fn fast_atan2(y: f64, x: f64) -> f64 {
-    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
-    let (ax, ay) = (x.abs(), y.abs());
-    if ax == 0.0 && ay == 0.0 {
-        return 0.0;
-    }
-    let atan01 = |z: f64| FRAC_PI_4 * z - z * (z - 1.0) * (0.2447 + 0.0663 * z);
-    let a = if ax >= ay {
-        atan01(ay / ax)
-    } else {
-        FRAC_PI_2 - atan01(ax / ay)
-    };
-    let a = if x < 0.0 { PI - a } else { a };
-    if y < 0.0 { -a } else { a }
-}
 
 /// The nearest static hit per beam, `range_max` where there is none; `None` when the sweep
 /// cannot serve this scan (see [`static_hits_into`]).
 #[cfg(test)]
-pub(super) fn static_hits(grid: &StaticGrid, beams: &Beams) -> Option<Vec<f64>> {
+pub(crate) fn static_hits(grid: &StaticGrid, beams: &Beams) -> Option<Vec<f64>> {
     let dx: Vec<f64> = beams.rays.iter().map(|r| r.dir.x as f64).collect();
     let dy: Vec<f64> = beams.rays.iter().map(|r| r.dir.y as f64).collect();
     let mut best = Vec::new();
@@ -187,9 +45,9 @@ pub(super) struct EdgeRun {
 }
 
 /// Fills `best` with the nearest static hit per beam, `range_max` where there is none, given
-/// the beams' directions `d = (dx, dy)` in f64 (from [`fill_beams`]); false when the sweep
-/// cannot serve this scan (the sensor inside or on a static solid, or a non-cuboid static
-/// shape) and the per-beam grid walk must. Two passes: the first lists every facing edge's
+/// the beams' directions `d = (dx, dy)` in f64 (from `beams::fill_beams`); false when the
+/// sweep cannot serve this scan (the sensor inside or on a static solid, or a non-cuboid
+/// static shape) and the per-beam grid walk must. Two passes: the first lists every facing edge's
 /// beam runs in `runs` (bearings, divisions, interval arithmetic: a long dependency chain
 /// per edge, but independent from edge to edge, so they overlap), the second runs the
 /// edge-against-beams loop over the list (its inputs all ready, nothing to wait for after
@@ -285,7 +143,7 @@ fn edge_hits(d: (&[f64], &[f64]), best: &mut [f64], e: (f64, f64), w: (f64, f64)
 
 /// Lowers `best` (per beam, metres) to the nearest hit on any moving shape, each tested only
 /// on the beams its bounding circle spans.
-pub(super) fn movable_hits(movables: &Movables, beams: &Beams, best: &mut [f64]) {
+pub(crate) fn movable_hits(movables: &Movables, beams: &Beams, best: &mut [f64]) {
     let Some(first) = beams.rays.first() else {
         return;
     };
@@ -302,7 +160,7 @@ pub(super) fn movable_hits(movables: &Movables, beams: &Beams, best: &mut [f64])
         let last = best.len() - 1; // not empty: there is a first ray
         let mut test = |a: usize, b: usize| {
             for (i, ray) in beams.rays.iter().enumerate().take(b + 1).skip(a) {
-                // As `World::first_hit`: the circle (radius with its margin) off the beam's
+                // As `cast::first_hit`: the circle (radius with its margin) off the beam's
                 // line, behind it, or beyond the nearest hit so far cannot give a nearer hit,
                 // so parry's cast is skipped (an f64 dot and cross product against ~10 ns).
                 let (dx, dy) = (ray.dir.x as f64, ray.dir.y as f64);
@@ -331,122 +189,27 @@ pub(super) fn movable_hits(movables: &Movables, beams: &Beams, best: &mut [f64])
 
 #[cfg(test)]
 mod tests {
-    use rand::{RngExt, SeedableRng};
+    use rand::SeedableRng;
     use rand_xoshiro::Xoshiro256PlusPlus;
-    use rapier2d::prelude::*;
 
-    use super::{Beams, FAST_ATAN2_ERROR, beam_rays, fast_atan2, movable_hits, static_hits};
-
-    /// A million directions round the circle (and the axes exactly): within the stated bound,
-    /// and the bound is not loose by more than 2x (the worst error is above 1e-3 rad).
-    #[test]
-    fn fast_atan2_is_within_its_bound() {
-        let mut worst = 0.0f64;
-        let n = 1_000_000;
-        for k in 0..=n {
-            let a = -std::f64::consts::PI + std::f64::consts::TAU * k as f64 / n as f64;
-            let (y, x) = (3.7 * a.sin(), 3.7 * a.cos());
-            worst = worst.max((fast_atan2(y, x) - y.atan2(x)).abs());
-        }
-        for (y, x) in [(0.0, 1.0), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0), (1.0, 1.0)] {
-            worst = worst.max((fast_atan2(y, x) - f64::atan2(y, x)).abs());
-        }
-        assert!(worst < FAST_ATAN2_ERROR && worst > 1e-3, "{worst}");
-    }
+    use super::{Beams, static_hits};
     use crate::geometry::Pose2;
-    use crate::lidar::{LidarNoise, LidarSpec};
-    use crate::people::CrowdSpec;
-    use crate::physics::World;
-
-    /// Tolerance of the sweep against rapier's query, metres: parry's f32 slab test rounds the
-    /// hit by ~1e-6 m at map scale; the sweep's f64 edge hit on the same ray does not.
-    const TOL: f64 = 1e-5;
-
-    /// 300 seeded scans (360 or 1000 beams, random fields of view, a third inverted, range
-    /// 3-15 m) from poses inside and outside the Apartment, with 10 people walking and room B's
-    /// door closed half the time: every beam of the sweep equals rapier's broad-phase query
-    /// over all enabled colliders (same f32 ray) to within `TOL`, hit for hit (108 000+ rays).
-    #[test]
-    fn sweep_scan_matches_rapier_query() {
-        let mut w = World::apartment();
-        w.add_crowd(&CrowdSpec {
-            count: 10,
-            radius: 0.22,
-            speed: 1.0,
-            pause: [0.5, 3.0],
-            keep_clear: vec![],
-        })
-        .unwrap();
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(21);
-        let (mut hits, mut rays_total, mut people_hits, mut worst) = (0, 0, 0, 0.0f64);
-        for k in 0..300 {
-            if k % 10 == 0 {
-                w.set_door("room_b", k % 20 == 0).unwrap();
-                for _ in 0..25 {
-                    w.step();
-                }
-            }
-            let pose = Pose2::new(
-                rng.random_range(-1.0..13.0),
-                rng.random_range(-1.0..10.0),
-                rng.random_range(-3.2..3.2),
-            );
-            let fov: f64 = rng.random_range(0.5..1.0) * std::f64::consts::TAU;
-            let spec = LidarSpec {
-                beams: if k % 4 == 0 { 1000 } else { 360 },
-                angle_min: -0.5 * fov,
-                angle_max: 0.5 * fov,
-                range_max: rng.random_range(3.0..15.0),
-                noise: LidarNoise::off(),
-                ..LidarSpec::default()
-            };
-            let inverted = k % 3 == 0;
-            let rays = beam_rays(pose, inverted, &spec);
-            let beams = Beams::new(&rays, pose, inverted, &spec);
-            let Some(mut best) = static_hits(&w.static_grid, &beams) else {
-                continue; // inside a solid: the per-beam walk serves it (tested elsewhere)
-            };
-            movable_hits(&w.movables(None), &beams, &mut best);
-            let filter = QueryFilter::default();
-            for (i, ray) in rays.iter().enumerate() {
-                let want = w
-                    .physics
-                    .cast_ray(ray, spec.range_max as f32, true, filter)
-                    .map(|(h, t)| (w.physics.colliders[h].parent().is_some(), t as f64))
-                    .filter(|&(_, t)| t < spec.range_max);
-                let got = Some(best[i]).filter(|&t| t < spec.range_max);
-                match (got, want) {
-                    (None, None) => {}
-                    (Some(g), Some((person, t))) => {
-                        assert!((g - t).abs() <= TOL, "scan {k} beam {i}: {g} vs {t}");
-                        worst = worst.max((g - t).abs());
-                        hits += 1;
-                        people_hits += usize::from(person);
-                    }
-                    _ => panic!("scan {k} beam {i} from {pose:?}: {got:?} vs {want:?}"),
-                }
-                rays_total += 1;
-            }
-        }
-        println!("{rays_total} rays, {hits} hits ({people_hits} on people), worst {worst:e} m");
-        assert!(rays_total > 100_000, "{rays_total}");
-        assert!(
-            hits > rays_total / 2 && people_hits > 500,
-            "{hits} {people_hits}"
-        );
-    }
+    use crate::lidar::LidarSpec;
+    use crate::lidar::beams::beam_rays;
+    use crate::lidar::scene::Scene;
+    use crate::lidar::static_grid::apartment;
 
     /// From inside a wall (the Apartment's south wall spans y in [-0.05, 0.05]) the sweep
     /// declines and the per-beam walk answers: parry's solid cast reports 0 for every beam, as
     /// rapier's query does.
     #[test]
     fn scan_from_inside_a_wall_reads_zero_everywhere() {
-        let w = World::apartment();
+        let (physics, grid) = apartment();
         let pose = Pose2::new(5.0, 0.0, 0.3);
         let spec = LidarSpec::default();
         let rays = beam_rays(pose, false, &spec);
-        assert!(static_hits(&w.static_grid, &Beams::new(&rays, pose, false, &spec)).is_none());
-        let scan = w
+        assert!(static_hits(&grid, &Beams::new(&rays, pose, false, &spec)).is_none());
+        let scan = Scene::new(&physics, &grid)
             .scan(
                 pose,
                 false,

@@ -142,6 +142,24 @@ impl MapSpec {
         v
     }
 
+    /// True when a disc of radius `clearance` at `(x, y)` touches no static solid and no door
+    /// closed under `door_open` (as for [`MapSpec::obstacles_with_doors`]), and the point lies
+    /// inside [`MapSpec::extent`].
+    pub fn is_free(
+        &self,
+        x: f64,
+        y: f64,
+        clearance: f64,
+        door_open: impl Fn(&str) -> Option<bool>,
+    ) -> bool {
+        if !self.extent().contains(x, y) {
+            return false;
+        }
+        self.obstacles_with_doors(door_open)
+            .iter()
+            .all(|o| o.distance(x, y) > clearance)
+    }
+
     /// The extent to rasterize: `bounds`, or the bounding box of walls, boxes and doors.
     pub fn extent(&self) -> Rect {
         if let Some(b) = self.bounds {

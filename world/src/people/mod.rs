@@ -1,20 +1,19 @@
 //! People walking through the world: circular rapier bodies steered by a small social-force
-//! model (Helbing & Molnár 1995, parameter names after pedsim) along paths planned on a
-//! clearance grid, following looping waypoint routes or random tours between free goals.
+//! model (Helbing & Molnár 1995, parameter names after pedsim) along paths planned on the
+//! clearance grid of [`crate::nav`], following looping waypoint routes or random tours between
+//! free goals. The crowd steps on the rapier state it is handed and feels the walls through
+//! the LiDAR's static grid.
 
 mod crowd;
-mod landmarks;
-mod navgrid;
 mod person;
-mod planner;
-mod region;
+mod placement;
 mod social_force;
 mod spec;
-mod tables;
-mod world_api;
+mod steering;
 
-pub use crowd::Crowd;
-pub use landmarks::{LANDMARKS, Landmarks};
-pub use navgrid::NavGrid;
-pub use planner::{plan as plan_path, plan_with as plan_path_with};
+pub(crate) use crowd::Crowd;
 pub use spec::{Behaviour, CrowdSpec, PersonId, PersonSpec, PersonState, SocialForceParams};
+
+// The planner people walk by lives in `nav` (the robot's routes use it too); its names stay
+// nameable here so code written against `world::people` keeps compiling.
+pub use crate::nav::{LANDMARKS, Landmarks, NavGrid, plan_path, plan_path_with};

@@ -4,10 +4,8 @@ use rand::RngExt;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rapier2d::prelude::{ColliderHandle, RigidBodyHandle};
 
-use super::navgrid::NavGrid;
-use super::planner::plan_with;
 use super::spec::{Behaviour, PersonId, PersonSpec};
-use super::tables::WalkerTables;
+use crate::nav::{NavGrid, WalkerTables, plan_path_with};
 
 /// Switch to the next path point when this close, metres.
 const WAYPOINT_REACHED: f64 = 0.3;
@@ -20,6 +18,7 @@ const STUCK_PROGRESS: f64 = 0.2;
 /// Replans without progress before the goal is abandoned.
 const MAX_REPLANS: u32 = 2;
 
+/// One person: what they were added as, their rapier body, and where they are headed.
 pub(crate) struct Person {
     pub(crate) id: PersonId,
     pub(crate) spec: PersonSpec,
@@ -38,6 +37,7 @@ pub(crate) struct Person {
 }
 
 impl Person {
+    /// A person who has not planned yet, with their own random stream `rng`.
     pub(crate) fn new(
         id: PersonId,
         spec: PersonSpec,
@@ -109,7 +109,8 @@ impl Person {
                     None => return,
                 },
             };
-            if let Some(path) = plan_with(nav, Some(&tables.landmarks), pos, goal, self.spec.radius)
+            if let Some(path) =
+                plan_path_with(nav, Some(&tables.landmarks), pos, goal, self.spec.radius)
             {
                 self.goal = Some(goal);
                 self.path = path;

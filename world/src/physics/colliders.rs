@@ -53,7 +53,7 @@ impl ColliderKind {
 
 /// A parentless (static) cuboid collider for an obstacle. Friction 0.5 and no restitution:
 /// walls stop a robot, they do not bounce it.
-pub(crate) fn obstacle_collider(o: &Obstacle, kind: ColliderKind) -> Collider {
+pub(super) fn obstacle_collider(o: &Obstacle, kind: ColliderKind) -> Collider {
     ColliderBuilder::cuboid(o.hx as f32, o.hy as f32)
         .position(Pose::new(
             Vector::new(o.cx as f32, o.cy as f32),

@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::error::WorldError;
+
 fn default_dt() -> f64 {
     0.02
 }
@@ -91,5 +93,67 @@ impl WorldConfig {
     /// Physics steps per people-steering update: `round(1 / (people_rate_hz * dt))`, at least 1.
     pub fn people_steer_every(&self) -> u64 {
         ((1.0 / (self.people_rate_hz * self.dt)).round() as u64).max(1)
+    }
+
+    /// Refuses a step, speculative margin, solver or steering rate rapier or the people could
+    /// not work with, naming the first bad field.
+    pub fn validate(&self) -> Result<(), WorldError> {
+        // Both reach rapier as f32: a value that is positive as f64 but 0 or inf as f32
+        // (1e-50, 1e39) is as wrong as a negative one.
+        let in_range = |v: f64, max: f64| (v as f32) > 0.0 && v <= max;
+        if !in_range(self.dt, 1.0) {
+            return Err(WorldError::invalid(
+                "<world config>",
+                "dt",
+                "a step in (0, 1] seconds",
+                self.dt.to_string(),
+            ));
+        }
+        if !in_range(self.prediction_distance, 1.0) {
+            return Err(WorldError::invalid(
+                "<world config>",
+                "prediction_distance",
+                "a distance in (0, 1] metres",
+                self.prediction_distance.to_string(),
+            ));
+        }
+        if self.solver_iterations == 0 {
+            return Err(WorldError::invalid(
+                "<world config>",
+                "solver_iterations",
+                "at least 1",
+                "0",
+            ));
+        }
+        if !(self.people_rate_hz.is_finite() && self.people_rate_hz > 0.0) {
+            return Err(WorldError::invalid(
+                "<world config>",
+                "people_rate_hz",
+                "a steering rate > 0 Hz",
+                self.people_rate_hz.to_string(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::WorldConfig;
+
+    #[test]
+    fn people_steer_at_their_configured_rate() {
+        let c = WorldConfig::default();
+        // 25 Hz at the default 50 Hz physics: every 2nd step.
+        assert_eq!(
+            (c.dt, c.people_rate_hz, c.people_steer_every()),
+            (0.02, 25.0, 2)
+        );
+        let fast = WorldConfig {
+            people_rate_hz: 1000.0, // faster than physics: every step
+            ..WorldConfig::default()
+        };
+        assert_eq!(fast.people_steer_every(), 1);
+        assert!(c.validate().is_ok());
     }
 }

@@ -2,8 +2,11 @@
 
 use rapier2d::prelude::*;
 
-use super::world::World;
+use super::colliders::{ColliderKind, obstacle_collider};
+use super::state::Physics;
 use crate::error::WorldError;
+use crate::geometry::Obstacle;
+use crate::map::DoorSpec;
 
 /// Run-time state of one door.
 #[derive(Debug, Clone)]
@@ -13,15 +16,35 @@ pub(crate) struct DoorState {
     pub(crate) open: bool,
 }
 
-impl World {
-    /// Opens (`open = true`) or closes a door by id. Takes effect at once for the LiDAR and at
+/// The doors of a world, in map order.
+pub(crate) type DoorStates = [DoorState];
+
+impl DoorState {
+    /// Inserts door number `index` of the map into `rapier` as a parentless collider, enabled
+    /// only while the door is closed.
+    pub(super) fn insert(rapier: &mut PhysicsWorld, index: usize, door: &DoorSpec) -> DoorState {
+        let mut c = obstacle_collider(
+            &Obstacle::from_rect(&door.rect),
+            ColliderKind::Door(index as u64),
+        );
+        c.set_enabled(!door.open);
+        DoorState {
+            id: door.id.clone(),
+            collider: rapier.insert_collider(c, None),
+            open: door.open,
+        }
+    }
+}
+
+impl Physics {
+    /// Opens (`open = true`) or closes a door by id. Takes effect at once for ray casts and at
     /// the next step for contacts.
-    pub fn set_door(&mut self, id: &str, open: bool) -> Result<(), WorldError> {
-        let Some(door) = self.doors.iter_mut().find(|d| d.id == id) else {
+    pub(crate) fn set_door(&mut self, id: &str, open: bool) -> Result<(), WorldError> {
+        let (doors, colliders) = self.door_states_mut();
+        let Some(door) = doors.iter_mut().find(|d| d.id == id) else {
             return Err(WorldError::UnknownDoor {
                 id: id.to_string(),
-                known: self
-                    .doors
+                known: doors
                     .iter()
                     .map(|d| d.id.as_str())
                     .collect::<Vec<_>>()
@@ -29,41 +52,46 @@ impl World {
             });
         };
         door.open = open;
-        if let Some(c) = self.physics.colliders.get_mut(door.collider) {
+        if let Some(c) = colliders.get_mut(door.collider) {
             c.set_enabled(!open);
         }
         Ok(())
     }
 
     /// The state of a door, `None` for an unknown id.
-    pub fn door_open(&self, id: &str) -> Option<bool> {
-        self.doors.iter().find(|d| d.id == id).map(|d| d.open)
+    pub(crate) fn door_open(&self, id: &str) -> Option<bool> {
+        self.door_states()
+            .iter()
+            .find(|d| d.id == id)
+            .map(|d| d.open)
     }
 
     /// Every door's id and current state, in map order.
-    pub fn doors(&self) -> Vec<(String, bool)> {
-        self.doors.iter().map(|d| (d.id.clone(), d.open)).collect()
-    }
-
-    /// The current state of a door as an override function for rasterizing
-    /// (`MapSpec::obstacles_with_doors`).
-    pub fn current_door_state(&self, id: &str) -> Option<bool> {
-        self.door_open(id)
+    pub(crate) fn doors(&self) -> Vec<(String, bool)> {
+        self.door_states()
+            .iter()
+            .map(|d| (d.id.clone(), d.open))
+            .collect()
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use crate::World;
+    use crate::map::MapSpec;
+    use crate::physics::{Physics, WorldConfig};
 
     #[test]
     fn set_door_by_id_and_unknown_id_is_an_error() {
-        let mut w = World::apartment();
-        assert_eq!(w.door_open("room_b"), Some(true));
-        w.set_door("room_b", false).unwrap();
-        assert_eq!(w.door_open("room_b"), Some(false));
-        let err = w.set_door("room_x", true).unwrap_err().to_string();
+        let mut p = Physics::new(&MapSpec::apartment(), WorldConfig::default()).unwrap();
+        assert_eq!(p.door_open("room_b"), Some(true));
+        p.set_door("room_b", false).unwrap();
+        assert_eq!(p.door_open("room_b"), Some(false));
+        let err = p.set_door("room_x", true).unwrap_err().to_string();
         assert!(err.contains("room_x") && err.contains("room_b"), "{err}");
-        assert_eq!(w.door_open("room_x"), None);
+        assert_eq!(p.door_open("room_x"), None);
+        assert_eq!(
+            p.doors().iter().find(|d| d.0 == "room_b"),
+            Some(&("room_b".to_string(), false))
+        );
     }
 }

@@ -1,14 +1,13 @@
-//! The rapier2d world: static colliders for the map, switchable doors, fixed-step stepping.
+//! The rapier2d state of a world: the map's static colliders, switchable doors and every body
+//! robots and people insert, stepped at a fixed dt. Knows nothing of the LiDAR or the people:
+//! they read and steer this state from outside (see the crate's `facade`).
 
 mod colliders;
 mod config;
 mod doors;
-mod world;
+mod state;
 
 pub use colliders::ColliderKind;
 pub use config::WorldConfig;
-pub(crate) use doors::DoorState;
-pub use world::World;
-
-/// The doors of a world, in map order.
-pub(crate) type DoorStates = [DoorState];
+pub(crate) use doors::DoorStates;
+pub(crate) use state::Physics;

@@ -8,7 +8,6 @@ use crate::error::WorldError;
 use crate::geometry::{Obstacle, Pose2, Rect};
 use crate::lidar::LaserScan;
 use crate::map::MapSpec;
-use crate::physics::World;
 
 const FLOOR: [u8; 3] = [252, 251, 247];
 const GRID: [u8; 3] = [228, 228, 228];
@@ -66,6 +65,31 @@ fn fill_obstacle(c: &mut Canvas, o: &Obstacle, colour: [u8; 3]) {
 
 /// Draws `spec` (and the extras in `opts`) onto a canvas.
 pub fn render(spec: &MapSpec, opts: &RenderOptions) -> Result<Canvas, WorldError> {
+    let view = view_of(spec, opts)?;
+    let mut c = Canvas::new(view, opts.pixels_per_metre, FLOOR);
+    paint_floor(&mut c, spec, &view, opts.pixels_per_metre);
+    paint_solids(&mut c, spec, opts);
+    if let Some((pose, inverted, scan)) = &opts.scan {
+        paint_scan(&mut c, pose, *inverted, scan, opts.pixels_per_metre);
+    }
+    for &(x, y, r) in &opts.people {
+        c.disc(x, y, r, PERSON);
+    }
+    if let Some((p, r)) = opts.robot {
+        c.disc(p.x, p.y, r, ROBOT);
+        c.line(
+            (p.x, p.y),
+            (p.x + r * p.yaw.cos(), p.y + r * p.yaw.sin()),
+            2.0,
+            FLOOR,
+        );
+    }
+    Ok(c)
+}
+
+/// The part of the world the picture shows: the map's extent with the margin. Refuses a scale
+/// outside (0, 1000] pixels per metre and pictures over 64 megapixels.
+fn view_of(spec: &MapSpec, opts: &RenderOptions) -> Result<Rect, WorldError> {
     if !(opts.pixels_per_metre.is_finite()
         && opts.pixels_per_metre > 0.0
         && opts.pixels_per_metre <= 1000.0)
@@ -93,13 +117,16 @@ pub fn render(spec: &MapSpec, opts: &RenderOptions) -> Result<Canvas, WorldError
             ),
         ));
     }
-    let mut c = Canvas::new(view, opts.pixels_per_metre, FLOOR);
+    Ok(view)
+}
+
+/// The floor: room tints, hatched friction zones and a 1 m grid over `view`.
+fn paint_floor(c: &mut Canvas, spec: &MapSpec, view: &Rect, ppm: f64) {
     for (i, r) in spec.rooms.iter().enumerate() {
         c.fill_where(&r.rect, ROOM_TINTS[i % ROOM_TINTS.len()], |_, _| true);
     }
     for z in &spec.friction_zones {
         // Hatched, so the zone reads as "different floor" rather than as an obstacle.
-        let ppm = opts.pixels_per_metre;
         c.fill_where(&z.rect, ZONE, |x, y| {
             (((x + y) * ppm / 6.0).floor() as i64).rem_euclid(2) == 0
         });
@@ -110,11 +137,15 @@ pub fn render(spec: &MapSpec, opts: &RenderOptions) -> Result<Canvas, WorldError
     for gy in (view.y0.ceil() as i64)..=(view.y1.floor() as i64) {
         c.line((view.x0, gy as f64), (view.x1, gy as f64), 1.0, GRID);
     }
+}
+
+/// Furniture, walls, and the doors in the state `opts.doors` gives them (else the map's).
+fn paint_solids(c: &mut Canvas, spec: &MapSpec, opts: &RenderOptions) {
     for b in &spec.boxes {
-        fill_obstacle(&mut c, &Obstacle::from_rect(&b.rect), FURNITURE);
+        fill_obstacle(c, &Obstacle::from_rect(&b.rect), FURNITURE);
     }
     for w in &spec.walls {
-        fill_obstacle(&mut c, &w.obstacle(spec.wall_thickness), WALL);
+        fill_obstacle(c, &w.obstacle(spec.wall_thickness), WALL);
     }
     for d in &spec.doors {
         let open = opts
@@ -124,41 +155,31 @@ pub fn render(spec: &MapSpec, opts: &RenderOptions) -> Result<Canvas, WorldError
             .find(|(id, _)| *id == d.id)
             .map_or(d.open, |(_, o)| *o);
         fill_obstacle(
-            &mut c,
+            c,
             &Obstacle::from_rect(&d.rect),
             if open { DOOR_OPEN } else { DOOR_CLOSED },
         );
     }
-    if let Some((pose, inverted, scan)) = &opts.scan {
-        let sign = if *inverted { -1.0 } else { 1.0 };
-        let mut hits = Vec::new();
-        for (i, r) in scan.ranges.iter().enumerate() {
-            let heading = pose.yaw + sign * scan.bearing(i);
-            let r = *r as f64;
-            let len = if r.is_finite() { r } else { scan.range_max };
-            let end = (pose.x + len * heading.cos(), pose.y + len * heading.sin());
-            c.line((pose.x, pose.y), end, 1.0, BEAM);
-            if r.is_finite() {
-                hits.push(end);
-            }
+}
+
+/// Every beam of `scan` from its sensor at `pose` (to `range_max` where nothing returned),
+/// then a dot on every return.
+fn paint_scan(c: &mut Canvas, pose: &Pose2, inverted: bool, scan: &LaserScan, ppm: f64) {
+    let sign = if inverted { -1.0 } else { 1.0 };
+    let mut hits = Vec::new();
+    for (i, r) in scan.ranges.iter().enumerate() {
+        let heading = pose.yaw + sign * scan.bearing(i);
+        let r = *r as f64;
+        let len = if r.is_finite() { r } else { scan.range_max };
+        let end = (pose.x + len * heading.cos(), pose.y + len * heading.sin());
+        c.line((pose.x, pose.y), end, 1.0, BEAM);
+        if r.is_finite() {
+            hits.push(end);
         }
-        for (x, y) in hits {
-            c.disc(x, y, 1.5 / opts.pixels_per_metre, HIT);
-        }
     }
-    for &(x, y, r) in &opts.people {
-        c.disc(x, y, r, PERSON);
+    for (x, y) in hits {
+        c.disc(x, y, 1.5 / ppm, HIT);
     }
-    if let Some((p, r)) = opts.robot {
-        c.disc(p.x, p.y, r, ROBOT);
-        c.line(
-            (p.x, p.y),
-            (p.x + r * p.yaw.cos(), p.y + r * p.yaw.sin()),
-            2.0,
-            FLOOR,
-        );
-    }
-    Ok(c)
 }
 
 /// Renders `spec` with `opts` to a PNG file.
@@ -168,21 +189,6 @@ pub fn render_png(
     path: impl AsRef<Path>,
 ) -> Result<(), WorldError> {
     render(spec, opts)?.write_png(path.as_ref())
-}
-
-impl World {
-    /// Renders this world as it is now: current door states and people, plus `opts`' extras
-    /// (robot, scan; `opts.doors` and `opts.people` are replaced by the world's).
-    pub fn render_png(
-        &self,
-        opts: &RenderOptions,
-        path: impl AsRef<Path>,
-    ) -> Result<(), WorldError> {
-        let mut o = opts.clone();
-        o.doors = self.doors();
-        o.people = self.people().iter().map(|p| (p.x, p.y, p.radius)).collect();
-        render_png(&self.spec, &o, path)
-    }
 }
 
 #[cfg(test)]

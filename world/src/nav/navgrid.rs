@@ -37,46 +37,8 @@ impl NavGrid {
             .iter()
             .map(|&v| if v == OCCUPIED { 0.0 } else { big })
             .collect();
+        chamfer(&mut d, w, h);
         let s2 = std::f32::consts::SQRT_2;
-        let relax = |d: &mut Vec<f32>, i: usize, j: usize, c: f32| {
-            if d[j] + c < d[i] {
-                d[i] = d[j] + c;
-            }
-        };
-        for y in 0..h {
-            for x in 0..w {
-                let i = y * w + x;
-                if x > 0 {
-                    relax(&mut d, i, i - 1, 1.0);
-                }
-                if y > 0 {
-                    relax(&mut d, i, i - w, 1.0);
-                    if x > 0 {
-                        relax(&mut d, i, i - w - 1, s2);
-                    }
-                    if x + 1 < w {
-                        relax(&mut d, i, i - w + 1, s2);
-                    }
-                }
-            }
-        }
-        for y in (0..h).rev() {
-            for x in (0..w).rev() {
-                let i = y * w + x;
-                if x + 1 < w {
-                    relax(&mut d, i, i + 1, 1.0);
-                }
-                if y + 1 < h {
-                    relax(&mut d, i, i + w, 1.0);
-                    if x + 1 < w {
-                        relax(&mut d, i, i + w + 1, s2);
-                    }
-                    if x > 0 {
-                        relax(&mut d, i, i + w - 1, s2);
-                    }
-                }
-            }
-        }
         let r = resolution as f32;
         // Cell-centre distance to an occupied cell's centre, minus half a cell diagonal: a
         // lower bound on the distance to the solid inside that cell.
@@ -90,8 +52,6 @@ impl NavGrid {
                 }
             })
             .collect();
-        // FNV-1a over the geometry and every clearance's bits: once per build, O(cells).
-        let mut fingerprint = 0xcbf2_9ce4_8422_2325u64;
         let geometry = [
             w as u64,
             h as u64,
@@ -99,20 +59,14 @@ impl NavGrid {
             extent.x0.to_bits(),
             extent.y0.to_bits(),
         ];
-        let words = geometry
-            .into_iter()
-            .chain(clearance.iter().map(|c| u64::from(c.to_bits())));
-        for word in words {
-            fingerprint = (fingerprint ^ word).wrapping_mul(0x0000_0100_0000_01b3);
-        }
         NavGrid {
             width: w,
             height: h,
             resolution,
             x0: extent.x0,
             y0: extent.y0,
+            fingerprint: fingerprint(geometry, &clearance),
             clearance,
-            fingerprint,
         }
     }
 
@@ -194,6 +148,65 @@ impl NavGrid {
             .flat_map(|cy| (0..self.width).map(move |cx| (cx, cy)))
             .filter(move |&(cx, cy)| self.passable(cx, cy, r))
     }
+}
+
+/// The two-pass 3x3 chamfer transform of `d` (`w` x `h` cells, row-major, bottom row first) in
+/// place: every cell lowered to its neighbours' values plus 1 (edge) or sqrt 2 (diagonal),
+/// forward then backward, so each holds its distance in cells to the nearest zero cell.
+fn chamfer(d: &mut [f32], w: usize, h: usize) {
+    let s2 = std::f32::consts::SQRT_2;
+    let relax = |d: &mut [f32], i: usize, j: usize, c: f32| {
+        if d[j] + c < d[i] {
+            d[i] = d[j] + c;
+        }
+    };
+    for y in 0..h {
+        for x in 0..w {
+            let i = y * w + x;
+            if x > 0 {
+                relax(d, i, i - 1, 1.0);
+            }
+            if y > 0 {
+                relax(d, i, i - w, 1.0);
+                if x > 0 {
+                    relax(d, i, i - w - 1, s2);
+                }
+                if x + 1 < w {
+                    relax(d, i, i - w + 1, s2);
+                }
+            }
+        }
+    }
+    for y in (0..h).rev() {
+        for x in (0..w).rev() {
+            let i = y * w + x;
+            if x + 1 < w {
+                relax(d, i, i + 1, 1.0);
+            }
+            if y + 1 < h {
+                relax(d, i, i + w, 1.0);
+                if x + 1 < w {
+                    relax(d, i, i + w + 1, s2);
+                }
+                if x > 0 {
+                    relax(d, i, i + w - 1, s2);
+                }
+            }
+        }
+    }
+}
+
+/// FNV-1a over the grid's `geometry` words and every clearance's bits: once per build,
+/// O(cells).
+fn fingerprint(geometry: [u64; 5], clearance: &[f32]) -> u64 {
+    let mut fingerprint = 0xcbf2_9ce4_8422_2325u64;
+    let words = geometry
+        .into_iter()
+        .chain(clearance.iter().map(|c| u64::from(c.to_bits())));
+    for word in words {
+        fingerprint = (fingerprint ^ word).wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    fingerprint
 }
 
 #[cfg(test)]

@@ -1,5 +1,5 @@
 //! A* on the `NavGrid` (8-connected, octile heuristic) with line-of-sight shortcutting, so
-//! people walk straight across open rooms and only bend at doorways and furniture.
+//! walkers go straight across open rooms and only bend at doorways and furniture.
 
 use super::landmarks::Landmarks;
 use super::navgrid::NavGrid;
@@ -28,7 +28,7 @@ fn nearest_passable(g: &NavGrid, x: f64, y: f64, r: f64, search: usize) -> Optio
 }
 
 /// A path for a disc of radius `r` from `start` to `goal` on `g` (exported as
-/// `world::people::plan_path`), as waypoints ending at `goal`
+/// `world::plan_path`), as waypoints ending at `goal`
 /// (the start itself excluded); `None` when the goal is unreachable.
 pub fn plan(g: &NavGrid, start: (f64, f64), goal: (f64, f64), r: f64) -> Option<Vec<(f64, f64)>> {
     plan_with(g, None, start, goal, r)

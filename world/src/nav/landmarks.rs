@@ -1,5 +1,5 @@
 //! `Landmarks`: the ALT heuristic (A*, Landmarks, Triangle inequality; Goldberg and Harrelson
-//! 2005) for the people's planner. For a landmark cell L with exact distances d_L, the
+//! 2005) for the grid planner. For a landmark cell L with exact distances d_L, the
 //! triangle inequality gives |d_L(goal) - d_L(n)| <= dist(n, goal) for every cell n, a
 //! consistent lower bound; the max over a few far-apart landmarks is one too. Indoors it is
 //! far tighter than the octile distance (which ignores walls), so A* stops flooding the room

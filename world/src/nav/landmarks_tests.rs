@@ -137,7 +137,7 @@ fn guided_search_keeps_shortest_lengths() {
 /// on the open-door grid, would call the living room and room B separated.
 #[test]
 fn tables_of_another_door_state_or_radius_are_not_used() {
-    use crate::people::{plan_path, plan_path_with};
+    use crate::nav::{plan_path, plan_path_with};
     let spec = MapSpec::apartment();
     let grid = |open| {
         NavGrid::build(
