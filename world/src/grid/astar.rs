@@ -163,7 +163,7 @@ pub fn octile(x: usize, y: usize, tx: usize, ty: usize) -> f64 {
 /// [`astar`] with a tighter heuristic: the search uses `max(octile, extra(x, y))`, so
 /// `extra` must be a consistent lower bound on the remaining path length in cells from
 /// `(x, y)` to `goal` (0 adds nothing; landmark bounds qualify, see
-/// `world::people::Landmarks`). Shortest paths have the same length whatever the bound; a
+/// `world::Landmarks`). Shortest paths have the same length whatever the bound; a
 /// tighter bound only expands fewer cells (and may pick another among equally short paths).
 pub fn astar_with_heuristic(
     width: usize,

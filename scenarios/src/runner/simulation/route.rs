@@ -3,8 +3,8 @@
 
 use rand::RngExt;
 use rand_xoshiro::Xoshiro256PlusPlus;
+use world::NavGrid;
 use world::Pose2;
-use world::people::NavGrid;
 
 use super::tour::random_tour;
 use crate::runner::prepare::SimError;

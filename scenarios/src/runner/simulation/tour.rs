@@ -4,8 +4,8 @@
 
 use rand::RngExt;
 use rand_xoshiro::Xoshiro256PlusPlus;
+use world::NavGrid;
 use world::Pose2;
-use world::people::NavGrid;
 
 use crate::runner::prepare::SimError;
 
@@ -62,7 +62,7 @@ pub(super) fn random_tour(
             let mut leg = None;
             for _ in 0..50 {
                 let (cx, cy) = region[rng.random_range(0..region.len())];
-                if let Some(l) = world::people::plan_path(nav, at, nav.center(cx, cy), r) {
+                if let Some(l) = world::plan_path(nav, at, nav.center(cx, cy), r) {
                     leg = Some(l);
                     break;
                 }
