@@ -19,11 +19,9 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use localizers::models::normal::sample_standard_normal;
-use localizers::models::{
-    BeamModel, BeamModelParams, LikelihoodField, LikelihoodFieldParams, SensorModel,
-};
-use localizers::pf::{
+use localizers::sample_standard_normal;
+use localizers::{BeamModel, BeamModelParams, LikelihoodField, LikelihoodFieldParams, SensorModel};
+use localizers::{
     ClusterParams, FilterConfig, FreeSpace, NoRecovery, ParticleFilter, dominant_cluster,
     low_variance_resample,
 };

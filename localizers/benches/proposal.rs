@@ -7,9 +7,9 @@
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use rand::RngExt;
 
-use localizers::mixture::{KdeConfig, PoseKde};
-use localizers::models::PreparedScan;
-use localizers::proposal::{BaseScan, FromSensor, FromSensorConfig};
+use localizers::PreparedScan;
+use localizers::{BaseScan, FromSensor, FromSensorConfig};
+use localizers::{KdeConfig, PoseKde};
 use localizers::{Pose2, filter_rng};
 
 #[path = "../tests/proposal_support/mod.rs"]

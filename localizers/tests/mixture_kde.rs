@@ -1,8 +1,8 @@
 //! The predicted-belief kernel density estimate: against a brute-force kernel sum, its
 //! normalisation, the heading wrap and the bandwidth rule.
 
-use localizers::core::rng::filter_rng;
-use localizers::mixture::{Bandwidth, KdeConfig, PoseKde, truncated_mass_3d};
+use localizers::filter_rng;
+use localizers::{Bandwidth, KdeConfig, PoseKde, truncated_mass_3d};
 use localizers::{Pose2, normalize_angle};
 use rand::RngExt;
 use std::f64::consts::PI;

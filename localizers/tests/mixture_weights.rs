@@ -1,8 +1,8 @@
 //! Mixture-MCL's stream weights: normalised per stream, shares (1 - phi, phi), and the
 //! importance ratio target / proposal for the sensor stream.
 
-use localizers::core::rng::filter_rng;
-use localizers::mixture::{Bandwidth, PoseKde, log_sum_exp, mix_streams, sensor_log_weight};
+use localizers::filter_rng;
+use localizers::{Bandwidth, PoseKde, log_sum_exp, mix_streams, sensor_log_weight};
 use localizers::{Pose2, normalize_angle};
 use rand::RngExt;
 

@@ -5,16 +5,16 @@ mod pf_support;
 
 use std::sync::Arc;
 
-use localizers::models::{
+use localizers::{
     Aggregation, BeamSkipOutcome, BeamSkipParams, LikelihoodField, LikelihoodFieldParams,
     PreparedScan, RangeLimits, SensorModel, nav2_converged,
 };
-use localizers::pf::{FilterConfig, FreeSpace, KldParams, NoRecovery, ParticleFilter, PfZKind};
 use localizers::{
     AmclConfig, CellState, DistanceField, LaserModelType, LaserScan, LocalizerError, LocalizerSpec,
     MixtureMclConfig, Nav2AmclConfig, OccupancyGrid, OdometryControl, Pose2, RobotModelType,
     SensorMount, build,
 };
+use localizers::{FilterConfig, FreeSpace, KldParams, NoRecovery, ParticleFilter, PfZKind};
 
 /// A 4 m x 4 m room at 0.1 m: the outer ring of cells occupied (centres at 0.05 and 3.95).
 fn room() -> OccupancyGrid {

@@ -2,7 +2,7 @@
 //! multimodal set.
 
 use localizers::Pose2;
-use localizers::pf::{ClusterParams, dominant_cluster};
+use localizers::{ClusterParams, dominant_cluster};
 
 #[test]
 fn picks_the_heavier_mode_and_reports_its_mass() {

@@ -334,27 +334,18 @@ fn bad_parameters_are_refused_with_their_name() {
 }
 
 fn plain_filter(
-    config: localizers::pf::FilterConfig,
-) -> localizers::pf::ParticleFilter<localizers::models::LikelihoodField, localizers::pf::NoRecovery>
-{
+    config: localizers::FilterConfig,
+) -> localizers::ParticleFilter<localizers::LikelihoodField, localizers::NoRecovery> {
     let map = pf_support::asymmetric_map(0.05);
-    let free = Arc::new(localizers::pf::FreeSpace::new(&map).unwrap());
-    let lf = localizers::models::LikelihoodField::new(
+    let free = Arc::new(localizers::FreeSpace::new(&map).unwrap());
+    let lf = localizers::LikelihoodField::new(
         &map,
         pf_support::mount(),
-        localizers::models::LikelihoodFieldParams::default(),
+        localizers::LikelihoodFieldParams::default(),
     )
     .unwrap();
-    localizers::pf::ParticleFilter::new(
-        "mcl",
-        config,
-        lf,
-        localizers::pf::NoRecovery,
-        None,
-        free,
-        3,
-    )
-    .unwrap()
+    localizers::ParticleFilter::new("mcl", config, lf, localizers::NoRecovery, None, free, 3)
+        .unwrap()
 }
 
 #[test]
@@ -363,7 +354,7 @@ fn selective_resampling_skips_when_the_weights_are_even() {
     let truth = Pose2::new(5.5, 4.0, 0.3);
     let scan = pf_support::synth_scan(&map, &pf_support::mount(), &truth, 180, 0.0, None);
     let still = localizers::OdometryControl::default();
-    let mut pf = plain_filter(localizers::pf::FilterConfig {
+    let mut pf = plain_filter(localizers::FilterConfig {
         max_particles: 200,
         resample_ess_ratio: Some(0.5),
         ..Default::default()
@@ -417,7 +408,7 @@ fn tempering_flattens_the_weights() {
         })
         .collect();
     let ess = |kappa: f64| {
-        let mut pf = plain_filter(localizers::pf::FilterConfig {
+        let mut pf = plain_filter(localizers::FilterConfig {
             max_particles: 500,
             kappa,
             ..Default::default()

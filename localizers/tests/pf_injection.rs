@@ -9,17 +9,17 @@ use std::sync::Arc;
 
 use rand::RngExt;
 
-use localizers::core::localizer::Diagnostics;
-use localizers::models::{LikelihoodField, LikelihoodFieldParams, PreparedScan};
-use localizers::pf::kld::{kld_resample, kld_resample_with};
-use localizers::pf::{
-    AugmentedRecovery, FilterConfig, FreeSpace, KldParams, ParticleFilter, Recovery, RecoveryPlan,
-    SurpriseDetector, UniformFree, WeightingContext,
-};
-use localizers::proposal::{FromSensorConfig, FromSensorInjector};
+use localizers::Diagnostics;
 use localizers::{
     AmclConfig, FilterRng, LocalizerError, LocalizerSpec, OdometryControl, Pose2, build, filter_rng,
 };
+use localizers::{
+    AugmentedRecovery, FilterConfig, FreeSpace, KldParams, ParticleFilter, Recovery, RecoveryPlan,
+    SurpriseDetector, UniformFree, WeightingContext,
+};
+use localizers::{FromSensorConfig, FromSensorInjector};
+use localizers::{LikelihoodField, LikelihoodFieldParams, PreparedScan};
+use localizers::{kld_resample, kld_resample_with};
 
 /// A pose uniform over a 20 m x 20 m square and all headings (about 57 600 KLD bins).
 fn spread_pose(rng: &mut FilterRng) -> Pose2 {

@@ -6,17 +6,17 @@ mod pf_support;
 
 use std::sync::Arc;
 
-use localizers::models::normal::sample_standard_normal;
-use localizers::models::{
+use localizers::sample_standard_normal;
+use localizers::{
     Aggregation, BeamModel, BeamModelParams, LikelihoodField, LikelihoodFieldParams,
     OdometryMotionParams, SensorModel, log_motion_model_odometry, motion_model_odometry,
     sample_motion_model_odometry,
 };
-use localizers::pf::{RangeVerdict, test_range_measurement};
 use localizers::{
     CellState, LaserScan, LocalizerError, OccupancyGrid, OdometryControl, Pose2, SensorMount,
     filter_rng, normalize_angle,
 };
+use localizers::{RangeVerdict, test_range_measurement};
 
 /// 5 x 3 cells at 0.5 m with one obstacle in cell (4, 1), centre (2.25, 0.75).
 fn tiny_map() -> OccupancyGrid {

@@ -2,10 +2,8 @@
 //! the alias table draws in proportion, and the KLD bound is Fox's formula with the pf_z
 //! quantile computed correctly.
 
-use localizers::pf::kld::kld_resample;
-use localizers::pf::{
-    AliasTable, KldParams, effective_sample_size, kld_bound, low_variance_resample,
-};
+use localizers::kld_resample;
+use localizers::{AliasTable, KldParams, effective_sample_size, kld_bound, low_variance_resample};
 use localizers::{Pose2, filter_rng};
 use rand::RngExt;
 

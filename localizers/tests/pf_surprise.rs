@@ -6,11 +6,11 @@ mod pf_support;
 
 use std::sync::Arc;
 
-use localizers::models::{LikelihoodField, LikelihoodFieldParams};
-use localizers::pf::{
+use localizers::{
     AugmentedRecovery, FilterConfig, FreeSpace, KldParams, ParticleFilter, SurpriseDetector,
     UniformFree,
 };
+use localizers::{LikelihoodField, LikelihoodFieldParams};
 use localizers::{LocalizerError, OdometryControl, Pose2};
 
 fn round_to(x: f64, digits: i32) -> f64 {

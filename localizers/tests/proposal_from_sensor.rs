@@ -2,9 +2,9 @@
 
 mod proposal_support;
 
+use localizers::PreparedScan;
 use localizers::filter_rng;
-use localizers::models::PreparedScan;
-use localizers::proposal::{BaseScan, FromSensor, FromSensorConfig};
+use localizers::{BaseScan, FromSensor, FromSensorConfig};
 use localizers::{Pose2, SensorMount};
 use proposal_support::*;
 
@@ -176,7 +176,7 @@ fn bad_parameters_are_refused_by_name() {
 
 #[test]
 fn noisy_ranges_and_a_person_closer_than_any_wall_still_give_the_truth() {
-    use localizers::models::normal::sample_standard_normal;
+    use localizers::sample_standard_normal;
     let map = apartment_like();
     let mount = front_mount();
     let proposal = FromSensor::new(&map, 12.0, FromSensorConfig::default()).unwrap();

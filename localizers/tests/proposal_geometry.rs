@@ -5,12 +5,12 @@ mod proposal_support;
 
 use std::sync::Arc;
 
-use localizers::models::PreparedScan;
-use localizers::pf::{FreeSpace, Injector};
-use localizers::proposal::{BaseScan, FeatureTransform, FromSensorConfig, FromSensorInjector};
+use localizers::PreparedScan;
+use localizers::{BaseScan, FeatureTransform, FromSensorConfig, FromSensorInjector};
 use localizers::{
     CellState, DistanceField, LaserScan, OccupancyGrid, Pose2, SensorMount, filter_rng,
 };
+use localizers::{FreeSpace, Injector};
 use proposal_support::*;
 
 /// A deterministic scatter of obstacles (LCG), about one cell in `one_in`.

@@ -5,8 +5,8 @@
 
 use std::path::{Path, PathBuf};
 
-use localizers::nav2::Nav2Note;
-use localizers::pf::PfZKind;
+use localizers::Nav2Note;
+use localizers::PfZKind;
 use localizers::{LaserModelType, LocalizerSpec, Nav2AmclConfig, RobotModelType};
 use scenarios::runner::{RunOptions, Silent, prepare, run};
 use scenarios::spec::{load_file, load_file_noted, parse_nav2_params, read_nav2_params};

@@ -6,7 +6,7 @@
 //! the east half of room A, before the doorway), seed 1, from the scenario's start without its
 //! per-trial jitter.
 
-use localizers::models::{LikelihoodField, LikelihoodFieldParams, SensorModel};
+use localizers::{LikelihoodField, LikelihoodFieldParams, SensorModel};
 use localizers::{LocalizerSpec, Pose2};
 use scenarios::log::SensorLog;
 use scenarios::runner::{prepare, replay, simulate};

@@ -22,3 +22,20 @@ pub enum LocalizerError {
     #[error("filter diverged: {0}")]
     Diverged(String),
 }
+
+impl LocalizerError {
+    /// The one constructor of [`LocalizerError::InvalidParameter`]: the parameter as the
+    /// spec spells it (`kappa`, `from_sensor.band_cells`), what a valid value looks like, and
+    /// the offending value.
+    pub fn invalid(
+        name: impl Into<String>,
+        expected: impl Into<String>,
+        got: impl ToString,
+    ) -> Self {
+        LocalizerError::InvalidParameter {
+            name: name.into(),
+            expected: expected.into(),
+            got: got.to_string(),
+        }
+    }
+}

@@ -42,25 +42,25 @@ impl OccupancyGrid {
         cells: Vec<CellState>,
     ) -> Result<Self, LocalizerError> {
         if !(resolution.is_finite() && resolution > 0.0) {
-            return Err(LocalizerError::InvalidParameter {
-                name: "resolution".into(),
-                expected: "a finite resolution > 0 m".into(),
-                got: resolution.to_string(),
-            });
+            return Err(LocalizerError::invalid(
+                "resolution",
+                "a finite resolution > 0 m",
+                resolution,
+            ));
         }
         if width == 0 || height == 0 || cells.len() != width * height {
-            return Err(LocalizerError::InvalidParameter {
-                name: "cells".into(),
-                expected: format!("width * height = {} cells, non-empty", width * height),
-                got: cells.len().to_string(),
-            });
+            return Err(LocalizerError::invalid(
+                "cells",
+                format!("width * height = {} cells, non-empty", width * height),
+                cells.len(),
+            ));
         }
         if !(origin_x.is_finite() && origin_y.is_finite()) {
-            return Err(LocalizerError::InvalidParameter {
-                name: "origin".into(),
-                expected: "a finite origin".into(),
-                got: format!("({origin_x}, {origin_y})"),
-            });
+            return Err(LocalizerError::invalid(
+                "origin",
+                "a finite origin",
+                format!("({origin_x}, {origin_y})"),
+            ));
         }
         Ok(Self {
             width,

@@ -105,14 +105,14 @@ pub trait Localizer: Send {
     /// Resets the belief to exactly these hypotheses with equal weights (e.g. the twin rooms'
     /// mirrored pairs). Localizers that cannot represent it refuse by default.
     fn initialize_particles(&mut self, poses: &[Pose2]) -> Result<(), LocalizerError> {
-        Err(LocalizerError::InvalidParameter {
-            name: "initialization".into(),
-            expected: format!(
+        Err(LocalizerError::invalid(
+            "initialization",
+            format!(
                 "Global or Tracking ({} has no particle initialization)",
                 self.name()
             ),
-            got: format!("{} particles", poses.len()),
-        })
+            format!("{} particles", poses.len()),
+        ))
     }
 
     /// Approximate heap bytes of the belief and precomputed tables (for cost scoring), if known.

@@ -2,9 +2,9 @@
 //! cells that selective updating iterates, the two initialisations, and line 3 of Table 8.1
 //! with the kidnap floor.
 
-use crate::core::error::LocalizerError;
-use crate::core::localizer::WeightedPose;
-use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
+use crate::core::LocalizerError;
+use crate::core::WeightedPose;
+use crate::core::{OdometryControl, Pose2, normalize_angle};
 
 use super::config::GridConfig;
 use super::layout::GridLayout;
@@ -116,10 +116,12 @@ impl Belief {
         mean: &Pose2,
         covariance: &[[f64; 3]; 3],
     ) -> Result<(), LocalizerError> {
-        let bad = |why: &str| LocalizerError::InvalidParameter {
-            name: "Initialization::Tracking".into(),
-            expected: why.into(),
-            got: format!("mean {mean:?}, covariance {covariance:?}"),
+        let bad = |why: &str| {
+            LocalizerError::invalid(
+                "Initialization::Tracking",
+                why,
+                format!("mean {mean:?}, covariance {covariance:?}"),
+            )
         };
         if !mean.is_finite() || covariance.iter().flatten().any(|v| !v.is_finite()) {
             return Err(bad("a finite mean and covariance"));
@@ -202,19 +204,21 @@ impl Belief {
             let c = (p.is_finite())
                 .then(|| layout.cell_at(p.x, p.y))
                 .flatten()
-                .ok_or_else(|| LocalizerError::InvalidParameter {
-                    name: "initialize_particles".into(),
-                    expected: "poses in free grid cells".into(),
-                    got: format!("{p:?}"),
+                .ok_or_else(|| {
+                    LocalizerError::invalid(
+                        "initialize_particles",
+                        "poses in free grid cells",
+                        format!("{p:?}"),
+                    )
                 })?;
             slots.push((c, c * t + layout.bin_of(p.theta)));
         }
         if slots.is_empty() {
-            return Err(LocalizerError::InvalidParameter {
-                name: "initialize_particles".into(),
-                expected: "at least one pose".into(),
-                got: "none".into(),
-            });
+            return Err(LocalizerError::invalid(
+                "initialize_particles",
+                "at least one pose",
+                "none",
+            ));
         }
         self.clear(layout);
         let m = 1.0 / slots.len() as f32;

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use crate::core::error::LocalizerError;
+use crate::core::LocalizerError;
 
 /// Configuration of [`super::GridLocalizer`]. Every field has a default (the chapter's fine
 /// operating point, 0.15 m x 5 deg, with Nav2's sensor and motion defaults), so a YAML spec
@@ -103,14 +103,6 @@ impl Default for GridConfig {
     }
 }
 
-fn invalid(name: &str, expected: &str, got: impl ToString) -> LocalizerError {
-    LocalizerError::InvalidParameter {
-        name: name.into(),
-        expected: expected.into(),
-        got: got.to_string(),
-    }
-}
-
 impl GridConfig {
     /// A configuration at the given planar resolution (metres) and heading bin (degrees), the
     /// rest default.
@@ -158,21 +150,21 @@ impl GridConfig {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(invalid(name, "a finite value > 0", v))
+                Err(LocalizerError::invalid(name, "a finite value > 0", v))
             }
         };
         let nonneg = |name: &str, v: f64| {
             if v.is_finite() && v >= 0.0 {
                 Ok(())
             } else {
-                Err(invalid(name, "a finite value >= 0", v))
+                Err(LocalizerError::invalid(name, "a finite value >= 0", v))
             }
         };
         pos("xy_resolution", self.xy_resolution)?;
         pos("yaw_resolution", self.yaw_resolution)?;
         let bins = 2.0 * PI / self.yaw_resolution;
         if bins.round() < 1.0 || (2.0 * PI / bins.round() - self.yaw_resolution).abs() > 1e-6 {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "yaw_resolution",
                 "2 pi / an integer number of bins (e.g. 45, 15 or 5 degrees in radians)",
                 self.yaw_resolution,
@@ -193,7 +185,7 @@ impl GridConfig {
             nonneg(n, v)?;
         }
         if self.z_hit + self.z_rand <= 0.0 || self.z_rand <= 0.0 {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "z_rand",
                 "z_rand > 0 (the product of beam likelihoods must never vanish)",
                 self.z_rand,
@@ -203,20 +195,28 @@ impl GridConfig {
         pos("laser_likelihood_max_dist", self.laser_likelihood_max_dist)?;
         pos("kernel_sigmas", self.kernel_sigmas)?;
         if self.max_beams < 2 {
-            return Err(invalid("max_beams", "at least 2 beams", self.max_beams));
+            return Err(LocalizerError::invalid(
+                "max_beams",
+                "at least 2 beams",
+                self.max_beams,
+            ));
         }
         if !(self.kidnap_floor.is_finite() && (0.0..1.0).contains(&self.kidnap_floor)) {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "kidnap_floor",
                 "a mass in [0, 1)",
                 self.kidnap_floor,
             ));
         }
         if self.floor_sweep_stride == 0 {
-            return Err(invalid("floor_sweep_stride", "a stride >= 1", 0));
+            return Err(LocalizerError::invalid(
+                "floor_sweep_stride",
+                "a stride >= 1",
+                0,
+            ));
         }
         if self.mode_threshold > 1.0 {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "mode_threshold",
                 "a fraction in [0, 1]",
                 self.mode_threshold,
@@ -224,7 +224,7 @@ impl GridConfig {
         }
         pos("lost_mode_spread", self.lost_mode_spread)?;
         if !(self.lost_mode_mass.is_finite() && (0.0..=1.0).contains(&self.lost_mode_mass)) {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "lost_mode_mass",
                 "a mass in [0, 1]",
                 self.lost_mode_mass,

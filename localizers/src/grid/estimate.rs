@@ -1,8 +1,8 @@
 //! The published estimate of a grid belief: the dominant mode, never the mean of a multimodal
 //! histogram, and the (x, y) marginal for plots.
 
-use crate::core::localizer::Estimate;
-use crate::core::pose::{Pose2, normalize_angle};
+use crate::core::Estimate;
+use crate::core::{Pose2, normalize_angle};
 
 use super::layout::{GridLayout, NO_CELL};
 use super::rows::{row_dot, row_sum};
@@ -173,7 +173,7 @@ pub(crate) fn dominant_mode(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::core::grid_map::{CellState, OccupancyGrid};
+    use crate::core::{CellState, OccupancyGrid};
 
     fn open_layout() -> GridLayout {
         let map = OccupancyGrid::new(40, 20, 0.1, 0.0, 0.0, vec![CellState::Free; 800]).unwrap();

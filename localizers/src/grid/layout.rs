@@ -3,9 +3,9 @@
 
 use std::f64::consts::PI;
 
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::{CellState, OccupancyGrid};
-use crate::core::pose::normalize_angle;
+use crate::core::LocalizerError;
+use crate::core::normalize_angle;
+use crate::core::{CellState, OccupancyGrid};
 
 /// Marks a dense (x, y) cell that has no state (its centre is not free map space).
 pub(crate) const NO_CELL: u32 = u32::MAX;

@@ -3,11 +3,11 @@
 
 use std::sync::Arc;
 
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::OccupancyGrid;
-use crate::core::localizer::{Diagnostics, Estimate, Initialization, Localizer, WeightedPose};
-use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
-use crate::core::scan::{LaserScan, SensorMount};
+use crate::core::LocalizerError;
+use crate::core::OccupancyGrid;
+use crate::core::{Diagnostics, Estimate, Initialization, Localizer, WeightedPose};
+use crate::core::{LaserScan, SensorMount};
+use crate::core::{OdometryControl, Pose2, normalize_angle};
 
 use super::belief::Belief;
 use super::config::GridConfig;
@@ -63,11 +63,11 @@ impl GridLocalizer {
     ) -> Result<Self, LocalizerError> {
         config.validate()?;
         if !mount.pose.is_finite() {
-            return Err(LocalizerError::InvalidParameter {
-                name: "mount".into(),
-                expected: "a finite sensor mount pose".into(),
-                got: format!("{:?}", mount.pose),
-            });
+            return Err(LocalizerError::invalid(
+                "mount",
+                "a finite sensor mount pose",
+                format!("{:?}", mount.pose),
+            ));
         }
         let layout = GridLayout::new(&map, config.xy_resolution, config.yaw_bins())?;
         let lookup = LikelihoodLookup::new(&map, &layout, &config);
@@ -160,11 +160,11 @@ impl GridLocalizer {
         if self.initialized {
             Ok(())
         } else {
-            Err(LocalizerError::InvalidParameter {
-                name: "initialization".into(),
-                expected: "initialize() before update()".into(),
-                got: "update() on an uninitialized grid".into(),
-            })
+            Err(LocalizerError::invalid(
+                "initialization",
+                "initialize() before update()",
+                "update() on an uninitialized grid",
+            ))
         }
     }
 
@@ -246,11 +246,11 @@ impl Localizer for GridLocalizer {
     ) -> Result<Diagnostics, LocalizerError> {
         self.require_initialized()?;
         if !odom_pose.is_finite() {
-            return Err(LocalizerError::InvalidParameter {
-                name: "odom_pose".into(),
-                expected: "a finite odometry pose".into(),
-                got: format!("{odom_pose:?}"),
-            });
+            return Err(LocalizerError::invalid(
+                "odom_pose",
+                "a finite odometry pose",
+                format!("{odom_pose:?}"),
+            ));
         }
         self.latest_odom = Some(*odom_pose);
         if let Some(prev) = self.last_odom {

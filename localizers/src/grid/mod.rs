@@ -3,10 +3,10 @@
 //! updating, delayed motion updates, correction as a lookup).
 
 mod belief;
-pub mod config;
+mod config;
 mod estimate;
 mod layout;
-pub mod localizer;
+mod localizer;
 mod motion;
 mod rows;
 mod sensor;

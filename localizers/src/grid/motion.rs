@@ -8,8 +8,8 @@
 //! prediction per bin, and the 3D kernel factors into an (x, y) scatter followed by one
 //! circular heading convolution shared by every cell.
 
-use crate::core::error::LocalizerError;
-use crate::core::pose::{OdometryControl, normalize_angle};
+use crate::core::LocalizerError;
+use crate::core::{OdometryControl, normalize_angle};
 
 use super::config::GridConfig;
 use super::layout::{GridLayout, NO_CELL};
@@ -343,7 +343,7 @@ mod tests {
     /// same kernels, including mass that crosses a wall cell and mass dropped into walls.
     #[test]
     fn separable_passes_equal_the_direct_scatter() {
-        use crate::core::grid_map::{CellState, OccupancyGrid};
+        use crate::core::{CellState, OccupancyGrid};
         // 4 x 3 m at 0.1 m with a wall segment at x in [1.5, 1.7), y < 2.
         let (w, h) = (40, 30);
         let cells = (0..w * h)

@@ -13,10 +13,10 @@
 //! (180 + 2 * 244) bytes = 486 kB, the per-cell bases 4 bytes per (x, y) cell, and the
 //! per-scan offsets 4 x bins x beams bytes (2.3 kB at 72 x 8).
 
-use crate::core::distance_field::DistanceField;
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::OccupancyGrid;
-use crate::core::scan::{LaserScan, SensorMount};
+use crate::core::DistanceField;
+use crate::core::LocalizerError;
+use crate::core::OccupancyGrid;
+use crate::core::{LaserScan, SensorMount};
 
 use super::config::GridConfig;
 use super::layout::GridLayout;
@@ -159,14 +159,14 @@ impl LikelihoodLookup {
             && scan.angle_min.is_finite()
             && scan.angle_increment.is_finite();
         if !finite {
-            return Err(LocalizerError::InvalidParameter {
-                name: "scan".into(),
-                expected: "finite angle_min, angle_increment and range_max > 0".into(),
-                got: format!(
+            return Err(LocalizerError::invalid(
+                "scan",
+                "finite angle_min, angle_increment and range_max > 0",
+                format!(
                     "angle_min {}, angle_increment {}, range_max {}",
                     scan.angle_min, scan.angle_increment, scan.range_max
                 ),
-            });
+            ));
         }
         let n = scan.ranges.len();
         let step = if n > 1 {
@@ -276,7 +276,7 @@ impl LikelihoodLookup {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::core::pose::Pose2;
+    use crate::core::Pose2;
 
     /// 6 x 4 m room at 0.05 m with a one-cell wall all round.
     fn room() -> OccupancyGrid {

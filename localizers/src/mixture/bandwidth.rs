@@ -14,8 +14,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::core::error::LocalizerError;
-use crate::core::pose::Pose2;
+use crate::core::LocalizerError;
+use crate::core::Pose2;
 
 /// Floors, ceilings and truncation of the kernel density estimate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -50,21 +50,16 @@ impl KdeConfig {
     /// Refuses bandwidth limits that are not positive and ordered, and a truncation outside
     /// [1, 5] or too wide for the heading wrap.
     pub fn validate(&self) -> Result<(), LocalizerError> {
-        let bad = |name: &str, expected: &str, got: f64| LocalizerError::InvalidParameter {
-            name: name.into(),
-            expected: expected.into(),
-            got: got.to_string(),
-        };
         for (name, v) in [
             ("min_bandwidth_xy", self.min_bandwidth_xy),
             ("min_bandwidth_theta", self.min_bandwidth_theta),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(bad(name, "a finite bandwidth > 0", v));
+                return Err(LocalizerError::invalid(name, "a finite bandwidth > 0", v));
             }
         }
         if !(self.max_bandwidth_xy.is_finite() && self.max_bandwidth_xy >= self.min_bandwidth_xy) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "max_bandwidth_xy",
                 "a finite bandwidth >= min_bandwidth_xy",
                 self.max_bandwidth_xy,
@@ -73,17 +68,21 @@ impl KdeConfig {
         if !(self.max_bandwidth_theta.is_finite()
             && self.max_bandwidth_theta >= self.min_bandwidth_theta)
         {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "max_bandwidth_theta",
                 "a bandwidth >= min_bandwidth_theta",
                 self.max_bandwidth_theta,
             ));
         }
         if !(1.0..=5.0).contains(&self.cutoff) {
-            return Err(bad("cutoff", "a truncation radius in [1, 5]", self.cutoff));
+            return Err(LocalizerError::invalid(
+                "cutoff",
+                "a truncation radius in [1, 5]",
+                self.cutoff,
+            ));
         }
         if self.cutoff * self.max_bandwidth_theta >= std::f64::consts::PI {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "max_bandwidth_theta",
                 "cutoff * max_bandwidth_theta < pi",
                 self.max_bandwidth_theta,

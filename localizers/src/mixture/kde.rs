@@ -22,8 +22,8 @@
 
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
 
-use crate::core::error::LocalizerError;
-use crate::core::pose::{Pose2, normalize_angle};
+use crate::core::LocalizerError;
+use crate::core::{Pose2, normalize_angle};
 
 use super::bandwidth::{Bandwidth, KdeConfig};
 
@@ -60,14 +60,6 @@ pub fn truncated_mass_3d(c: f64) -> f64 {
         - (2.0 / std::f64::consts::PI).sqrt() * c * (-0.5 * c * c).exp()
 }
 
-fn invalid(name: &str, expected: &str, got: impl ToString) -> LocalizerError {
-    LocalizerError::InvalidParameter {
-        name: name.into(),
-        expected: expected.into(),
-        got: got.to_string(),
-    }
-}
-
 impl PoseKde {
     /// The estimate of `poses` with `weights` (not necessarily normalised) and an explicit
     /// bandwidth and truncation. Refuses empty or mismatched inputs, non-finite poses, negative
@@ -80,21 +72,29 @@ impl PoseKde {
         cutoff: f64,
     ) -> Result<Self, LocalizerError> {
         if poses.is_empty() || poses.len() != weights.len() {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "poses/weights",
                 "a non-empty pose set with one weight per pose",
                 format!("{} poses, {} weights", poses.len(), weights.len()),
             ));
         }
         if let Some(p) = poses.iter().find(|p| !p.is_finite()) {
-            return Err(invalid("poses", "finite poses", format!("{p:?}")));
+            return Err(LocalizerError::invalid(
+                "poses",
+                "finite poses",
+                format!("{p:?}"),
+            ));
         }
         if let Some(w) = weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
-            return Err(invalid("weights", "finite weights >= 0", w));
+            return Err(LocalizerError::invalid("weights", "finite weights >= 0", w));
         }
         let total: f64 = weights.iter().sum();
         if !(total > 0.0 && total.is_finite()) {
-            return Err(invalid("weights", "a positive finite sum", total));
+            return Err(LocalizerError::invalid(
+                "weights",
+                "a positive finite sum",
+                total,
+            ));
         }
         for (name, h) in [
             ("bandwidth.x", bandwidth.x),
@@ -102,14 +102,18 @@ impl PoseKde {
             ("bandwidth.theta", bandwidth.theta),
         ] {
             if !(h.is_finite() && h > 0.0) {
-                return Err(invalid(name, "a finite bandwidth > 0", h));
+                return Err(LocalizerError::invalid(name, "a finite bandwidth > 0", h));
             }
         }
         if !(1.0..=5.0).contains(&cutoff) {
-            return Err(invalid("cutoff", "a truncation radius in [1, 5]", cutoff));
+            return Err(LocalizerError::invalid(
+                "cutoff",
+                "a truncation radius in [1, 5]",
+                cutoff,
+            ));
         }
         if cutoff * bandwidth.theta >= std::f64::consts::PI {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "bandwidth.theta",
                 "cutoff * bandwidth.theta < pi",
                 bandwidth.theta,
@@ -150,7 +154,7 @@ impl PoseKde {
     ) -> Result<Self, LocalizerError> {
         config.validate()?;
         if poses.len() != weights.len() {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "poses/weights",
                 "one weight per pose",
                 format!("{} poses, {} weights", poses.len(), weights.len()),
@@ -159,7 +163,7 @@ impl PoseKde {
         if weights.iter().any(|w| !(w.is_finite() && *w >= 0.0))
             || weights.iter().sum::<f64>() <= 0.0
         {
-            return Err(invalid(
+            return Err(LocalizerError::invalid(
                 "weights",
                 "finite weights >= 0 with a positive sum",
                 "bad weights",

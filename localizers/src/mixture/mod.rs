@@ -2,10 +2,10 @@
 //! particle mass is proposed by the sensor and weighted by a kernel density estimate of the
 //! predicted belief; the rest is the ordinary motion stream weighted by the likelihood.
 
-pub mod bandwidth;
-pub mod kde;
-pub mod recovery;
-pub mod weights;
+mod bandwidth;
+mod kde;
+mod recovery;
+mod weights;
 
 pub use bandwidth::{Bandwidth, KdeConfig};
 pub use kde::{PoseKde, truncated_mass_3d};

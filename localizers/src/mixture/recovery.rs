@@ -19,16 +19,16 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::{CellState, OccupancyGrid};
-use crate::core::localizer::Diagnostics;
-use crate::core::pose::Pose2;
-use crate::core::rng::FilterRng;
-use crate::models::prepared_scan::PreparedScan;
-use crate::pf::recovery::{Recovery, RecoveryPlan, WeightingContext};
-use crate::proposal::base_scan::BaseScan;
-use crate::proposal::config::FromSensorConfig;
-use crate::proposal::from_sensor::FromSensor;
+use crate::core::Diagnostics;
+use crate::core::FilterRng;
+use crate::core::LocalizerError;
+use crate::core::Pose2;
+use crate::core::{CellState, OccupancyGrid};
+use crate::models::PreparedScan;
+use crate::pf::{Recovery, RecoveryPlan, WeightingContext};
+use crate::proposal::BaseScan;
+use crate::proposal::FromSensor;
+use crate::proposal::FromSensorConfig;
 
 use super::bandwidth::KdeConfig;
 use super::kde::PoseKde;
@@ -62,16 +62,19 @@ impl Default for MixtureParams {
 impl MixtureParams {
     /// Refuses parameters outside their ranges, naming the parameter.
     pub fn validate(&self) -> Result<(), LocalizerError> {
-        let bad = |name: &str, expected: &str, got: f64| LocalizerError::InvalidParameter {
-            name: name.into(),
-            expected: expected.into(),
-            got: got.to_string(),
-        };
         if !(0.0..1.0).contains(&self.phi) {
-            return Err(bad("phi", "a share in [0, 1)", self.phi));
+            return Err(LocalizerError::invalid(
+                "phi",
+                "a share in [0, 1)",
+                self.phi,
+            ));
         }
         if !(0.0..1.0).contains(&self.kidnap_prior) {
-            return Err(bad("kidnap_prior", "a weight in [0, 1)", self.kidnap_prior));
+            return Err(LocalizerError::invalid(
+                "kidnap_prior",
+                "a weight in [0, 1)",
+                self.kidnap_prior,
+            ));
         }
         self.kde.validate()?;
         self.from_sensor.validate()

@@ -15,7 +15,7 @@
 //! Burgard & Dellaert 2001). Everything is done in log space so that streams whose raw weights
 //! underflow (a sharp likelihood, a sensor pose far from the prediction) stay finite.
 
-use crate::core::error::LocalizerError;
+use crate::core::LocalizerError;
 
 /// `ln(sum exp(v))`, stable; `-inf` for an empty slice or all `-inf`.
 pub fn log_sum_exp(values: &[f64]) -> f64 {
@@ -42,11 +42,11 @@ pub fn sensor_log_weight(log_prior: f64, log_likelihood_tempered: f64, log_propo
 /// density estimate a floor; see `MixtureParams::kidnap_prior`).
 pub fn mix_streams(motion: &mut [f64], sensor: &mut [f64], phi: f64) -> Result<(), LocalizerError> {
     if !(0.0..1.0).contains(&phi) {
-        return Err(LocalizerError::InvalidParameter {
-            name: "phi".into(),
-            expected: "a sensor-stream share in [0, 1)".into(),
-            got: phi.to_string(),
-        });
+        return Err(LocalizerError::invalid(
+            "phi",
+            "a sensor-stream share in [0, 1)",
+            phi,
+        ));
     }
     if motion.iter().chain(sensor.iter()).any(|v| v.is_nan()) {
         return Err(LocalizerError::Diverged(

@@ -8,13 +8,13 @@
 
 use std::sync::Arc;
 
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::OccupancyGrid;
-use crate::core::grid_raycast::cast;
-use crate::core::pose::Pose2;
-use crate::core::scan::{LaserScan, SensorMount};
+use crate::core::LocalizerError;
+use crate::core::OccupancyGrid;
+use crate::core::Pose2;
+use crate::core::cast;
+use crate::core::{LaserScan, SensorMount};
 
-use super::likelihood_field::{check_positive, check_weight, invalid};
+use super::likelihood_field::{check_positive, check_weight};
 use super::normal::{normal_cdf, normal_pdf};
 use super::prepared_scan::{BeamKind, PreparedScan};
 use super::sensor_model::SensorModel;
@@ -60,7 +60,11 @@ pub fn check_mixture_sum(weights: &[(&str, f64)]) -> Result<(), LocalizerError> 
     let s: f64 = weights.iter().map(|(_, w)| w).sum();
     if (s - 1.0).abs() > 1e-9 {
         let names: Vec<&str> = weights.iter().map(|(n, _)| *n).collect();
-        return Err(invalid(&names.join(" + "), "a sum of exactly 1", s));
+        return Err(LocalizerError::invalid(
+            names.join(" + "),
+            "a sum of exactly 1",
+            s,
+        ));
     }
     Ok(())
 }
@@ -77,7 +81,7 @@ impl BeamModelParams {
         check_positive("sigma_hit", self.sigma_hit)?;
         check_positive("lambda_short", self.lambda_short)?;
         if self.max_beams == 0 {
-            return Err(invalid("max_beams", "at least 1 beam", 0));
+            return Err(LocalizerError::invalid("max_beams", "at least 1 beam", 0));
         }
         Ok(())
     }

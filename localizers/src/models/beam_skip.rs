@@ -16,9 +16,9 @@
 //! particle agreeing with it and counts as skipped in that share; an end point off the map
 //! agrees with nothing.
 
-use crate::core::distance_field::DistanceField;
-use crate::core::error::LocalizerError;
-use crate::core::pose::Pose2;
+use crate::core::DistanceField;
+use crate::core::LocalizerError;
+use crate::core::Pose2;
 
 use super::prepared_scan::{BeamKind, PreparedScan};
 
@@ -66,27 +66,22 @@ pub enum BeamSkipOutcome {
 impl BeamSkipParams {
     /// Refuses values outside their ranges, naming the Nav2 parameter.
     pub fn validate(&self) -> Result<(), LocalizerError> {
-        let bad = |name: &str, expected: &str, v: f64| LocalizerError::InvalidParameter {
-            name: name.into(),
-            expected: expected.into(),
-            got: v.to_string(),
-        };
         if !(self.beam_skip_distance.is_finite() && self.beam_skip_distance > 0.0) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "beam_skip_distance",
                 "a finite distance > 0 m",
                 self.beam_skip_distance,
             ));
         }
         if !(0.0..=1.0).contains(&self.beam_skip_threshold) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "beam_skip_threshold",
                 "a share in [0, 1]",
                 self.beam_skip_threshold,
             ));
         }
         if !(0.0..=1.0).contains(&self.beam_skip_error_threshold) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "beam_skip_error_threshold",
                 "a share in [0, 1]",
                 self.beam_skip_error_threshold,

@@ -8,7 +8,7 @@
 //!   `laser_likelihood_max_dist`" value on every side, and cell coordinates are clamped into
 //!   the padded range, so a point anywhere off the map reads the pad.
 
-use crate::core::pose::Pose2;
+use crate::core::Pose2;
 
 /// A per-cell table of per-beam terms, padded by one cell on every side.
 #[derive(Debug, Clone)]

@@ -30,11 +30,11 @@
 
 use std::sync::{Arc, Mutex};
 
-use crate::core::distance_field::DistanceField;
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::OccupancyGrid;
-use crate::core::pose::Pose2;
-use crate::core::scan::{LaserScan, SensorMount};
+use crate::core::DistanceField;
+use crate::core::LocalizerError;
+use crate::core::OccupancyGrid;
+use crate::core::Pose2;
+use crate::core::{LaserScan, SensorMount};
 
 use super::beam_skip::{BeamSkipOutcome, BeamSkipParams};
 use super::lf_kernel::LfTable;
@@ -93,19 +93,11 @@ impl Default for LikelihoodFieldParams {
     }
 }
 
-pub(crate) fn invalid(name: &str, expected: &str, got: impl ToString) -> LocalizerError {
-    LocalizerError::InvalidParameter {
-        name: name.into(),
-        expected: expected.into(),
-        got: got.to_string(),
-    }
-}
-
 pub(crate) fn check_positive(name: &str, v: f64) -> Result<(), LocalizerError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(invalid(name, "a finite value > 0", v))
+        Err(LocalizerError::invalid(name, "a finite value > 0", v))
     }
 }
 
@@ -113,7 +105,7 @@ pub(crate) fn check_weight(name: &str, v: f64) -> Result<(), LocalizerError> {
     if v.is_finite() && (0.0..=1.0).contains(&v) {
         Ok(())
     } else {
-        Err(invalid(name, "a weight in [0, 1]", v))
+        Err(LocalizerError::invalid(name, "a weight in [0, 1]", v))
     }
 }
 
@@ -131,7 +123,7 @@ impl LikelihoodFieldParams {
             ("laser_min_range", self.laser_min_range),
         ] {
             if v.is_nan() || v == f64::INFINITY {
-                return Err(invalid(
+                return Err(LocalizerError::invalid(
                     name,
                     "a finite range in metres (<= 0: the scan's own)",
                     v,
@@ -142,11 +134,15 @@ impl LikelihoodFieldParams {
             b.validate()?;
         }
         if self.max_beams == 0 {
-            return Err(invalid("max_beams", "at least 1 beam", 0));
+            return Err(LocalizerError::invalid("max_beams", "at least 1 beam", 0));
         }
         let s = self.z_hit + self.z_rand;
         if self.aggregation == Aggregation::Product && !(s > 0.0 && s <= 1.0 + 1e-9) {
-            return Err(invalid("z_hit + z_rand", "a sum in (0, 1]", s));
+            return Err(LocalizerError::invalid(
+                "z_hit + z_rand",
+                "a sum in (0, 1]",
+                s,
+            ));
         }
         Ok(())
     }

@@ -13,9 +13,9 @@
 //!   [`motion_model_odometry`] exactly the density of [`sample_motion_model_odometry`] in
 //!   control coordinates (rot1, trans, rot2), which is what Mixture-MCL's weights need.
 
-use crate::core::error::LocalizerError;
-use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
-use crate::core::rng::FilterRng;
+use crate::core::FilterRng;
+use crate::core::LocalizerError;
+use crate::core::{OdometryControl, Pose2, normalize_angle};
 
 use super::normal::sample_standard_normal_pair;
 
@@ -54,11 +54,7 @@ impl OdometryMotionParams {
             ("alpha4", self.alpha4),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(LocalizerError::InvalidParameter {
-                    name: name.into(),
-                    expected: "a finite value >= 0".into(),
-                    got: v.to_string(),
-                });
+                return Err(LocalizerError::invalid(name, "a finite value >= 0", v));
             }
         }
         Ok(())

@@ -10,11 +10,14 @@
 //! - rotation:    `sqrt(alpha1 rot^2 + alpha2 trans^2)`
 //! - strafe:      `sqrt(alpha4 rot^2 + alpha5 trans^2)`
 
-use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
-use crate::core::rng::FilterRng;
+use crate::core::FilterRng;
+use crate::core::{OdometryControl, Pose2, normalize_angle};
 
 use super::motion_odometry::OdometryMotionParams;
 use super::normal::sample_standard_normal_pair;
+
+/// Nav2's default strafe noise `alpha5` (the same 0.2 as its `alpha1..alpha4`).
+pub const DEFAULT_ALPHA5: f64 = 0.2;
 
 /// Standard deviations (translation, rotation, strafe) of the omni model for control `u`.
 pub fn omni_std_devs(params: &OdometryMotionParams, alpha5: f64, u: &OdometryControl) -> [f64; 3] {
@@ -50,7 +53,7 @@ pub fn sample_omni(u: &OdometryControl, sd: &[f64; 3], x: &Pose2, rng: &mut Filt
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::core::rng::filter_rng;
+    use crate::core::filter_rng;
 
     #[test]
     fn std_devs_follow_nav2s_alpha_pattern() {

@@ -4,7 +4,7 @@
 
 use rand::RngExt;
 
-use crate::core::rng::FilterRng;
+use crate::core::FilterRng;
 
 /// A standard normal sample by Marsaglia's polar method (one of the pair is discarded so the
 /// generator's consumption depends only on the stream, not on hidden cached state).
@@ -125,7 +125,7 @@ pub fn normal_quantile(p: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::core::rng::filter_rng;
+    use crate::core::filter_rng;
 
     #[test]
     fn quantiles_match_published_values() {

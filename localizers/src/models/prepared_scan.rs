@@ -2,7 +2,7 @@
 //! beam: the `max_beams` evenly spaced beams, their bearings in the robot's base frame (with
 //! the [`SensorMount`] applied, including an inverted sensor) and their end points.
 
-use crate::core::scan::{LaserScan, SensorMount};
+use crate::core::{LaserScan, SensorMount};
 
 /// What a selected reading is, decided once from the scan alone.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -228,7 +228,7 @@ impl PreparedScan {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::core::pose::Pose2;
+    use crate::core::Pose2;
 
     #[test]
     fn selects_evenly_spaced_beams_including_both_ends() {

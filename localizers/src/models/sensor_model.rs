@@ -1,8 +1,8 @@
 //! The one trait every range-finder model implements, so the particle filter is generic over
 //! "line 4 of Table 8.2" and nothing else.
 
-use crate::core::pose::Pose2;
-use crate::core::scan::LaserScan;
+use crate::core::LaserScan;
+use crate::core::Pose2;
 
 use super::prepared_scan::PreparedScan;
 

@@ -13,11 +13,11 @@
 //!   (e.g. a tight tracking start before any motion noise), `w_slow` remembers it for
 //!   `1 / recovery_alpha_slow` updates and `p_inject` stays a few percent above zero.
 
-use crate::core::error::LocalizerError;
-use crate::core::localizer::Diagnostics;
-use crate::core::pose::Pose2;
-use crate::core::rng::FilterRng;
-use crate::models::prepared_scan::PreparedScan;
+use crate::core::Diagnostics;
+use crate::core::FilterRng;
+use crate::core::LocalizerError;
+use crate::core::Pose2;
+use crate::models::PreparedScan;
 
 use super::injector::Injector;
 use super::recovery::{Recovery, RecoveryPlan, WeightingContext};

@@ -8,8 +8,8 @@
 //! smallest bin key is smallest). Its mean uses the circular mean for the heading and its
 //! covariance measures heading deviations wrapped around that mean.
 
-use crate::core::localizer::Estimate;
-use crate::core::pose::{Pose2, normalize_angle};
+use crate::core::Estimate;
+use crate::core::{Pose2, normalize_angle};
 
 /// Bin sizes of the clustering grid.
 #[derive(Debug, Clone, Copy, PartialEq)]

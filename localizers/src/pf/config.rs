@@ -1,7 +1,7 @@
 //! The particle filter's own parameters (those of the sensor model live with the model).
 
-use crate::core::error::LocalizerError;
-use crate::models::motion_odometry::OdometryMotionParams;
+use crate::core::LocalizerError;
+use crate::models::OdometryMotionParams;
 
 use super::cluster::ClusterParams;
 use super::kld::KldParams;
@@ -13,6 +13,11 @@ pub struct RangeTestParams {
     pub chi_rej: f64,
     /// Size of the representative sample of predicted particles (48 in the chapter).
     pub sample_size: usize,
+}
+
+impl RangeTestParams {
+    /// The chapter's size of the representative sample (Table 8.4 is run over 48 particles).
+    pub const CHAPTER_SAMPLE_SIZE: usize = 48;
 }
 
 /// Filter parameters, Nav2 names where Nav2 has the notion.
@@ -69,29 +74,29 @@ impl Default for FilterConfig {
     }
 }
 
-fn bad(name: &str, expected: &str, got: impl ToString) -> LocalizerError {
-    LocalizerError::InvalidParameter {
-        name: name.into(),
-        expected: expected.into(),
-        got: got.to_string(),
-    }
-}
-
 impl FilterConfig {
     /// Refuses bad values, naming the parameter.
     pub fn validate(&self) -> Result<(), LocalizerError> {
         if self.max_particles == 0 {
-            return Err(bad("max_particles", "at least 1 particle", 0));
+            return Err(LocalizerError::invalid(
+                "max_particles",
+                "at least 1 particle",
+                0,
+            ));
         }
         if let Some(k) = &self.kld {
             k.validate()?;
             if self.min_particles == 0 {
-                return Err(bad("min_particles", "at least 1 particle", 0));
+                return Err(LocalizerError::invalid(
+                    "min_particles",
+                    "at least 1 particle",
+                    0,
+                ));
             }
             if self.min_particles > self.max_particles {
-                return Err(bad(
+                return Err(LocalizerError::invalid(
                     "min_particles",
-                    &format!("at most max_particles = {}", self.max_particles),
+                    format!("at most max_particles = {}", self.max_particles),
                     self.min_particles,
                 ));
             }
@@ -99,21 +104,29 @@ impl FilterConfig {
         if let Some(r) = self.resample_ess_ratio
             && !(r > 0.0 && r <= 1.0)
         {
-            return Err(bad("resample_ess_ratio", "a ratio in (0, 1]", r));
+            return Err(LocalizerError::invalid(
+                "resample_ess_ratio",
+                "a ratio in (0, 1]",
+                r,
+            ));
         }
         self.motion.validate()?;
         if !(self.kappa.is_finite() && self.kappa >= 1.0) {
-            return Err(bad("kappa", "a finite tempering exponent >= 1", self.kappa));
+            return Err(LocalizerError::invalid(
+                "kappa",
+                "a finite tempering exponent >= 1",
+                self.kappa,
+            ));
         }
         if !(self.update_min_d.is_finite() && self.update_min_d >= 0.0) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "update_min_d",
                 "a finite distance >= 0 m",
                 self.update_min_d,
             ));
         }
         if !(self.update_min_a.is_finite() && self.update_min_a >= 0.0) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "update_min_a",
                 "a finite angle >= 0 rad",
                 self.update_min_a,
@@ -121,26 +134,42 @@ impl FilterConfig {
         }
         if let Some(rt) = &self.range_test {
             if !(rt.chi_rej > 0.0 && rt.chi_rej <= 1.0) {
-                return Err(bad("chi_rej", "a threshold in (0, 1]", rt.chi_rej));
+                return Err(LocalizerError::invalid(
+                    "chi_rej",
+                    "a threshold in (0, 1]",
+                    rt.chi_rej,
+                ));
             }
             if rt.sample_size == 0 {
-                return Err(bad("range_test_sample_size", "at least 1 particle", 0));
+                return Err(LocalizerError::invalid(
+                    "range_test_sample_size",
+                    "at least 1 particle",
+                    0,
+                ));
             }
         }
         if self.resample_interval == 0 {
-            return Err(bad("resample_interval", "at least 1 correction", 0));
+            return Err(LocalizerError::invalid(
+                "resample_interval",
+                "at least 1 correction",
+                0,
+            ));
         }
         if let Some(a5) = self.omni_alpha5
             && !(a5.is_finite() && a5 >= 0.0)
         {
-            return Err(bad("alpha5", "a finite value >= 0", a5));
+            return Err(LocalizerError::invalid("alpha5", "a finite value >= 0", a5));
         }
         let c = &self.cluster;
         if !(c.bin_xy.is_finite() && c.bin_xy > 0.0) {
-            return Err(bad("cluster_bin_xy", "a finite bin size > 0 m", c.bin_xy));
+            return Err(LocalizerError::invalid(
+                "cluster_bin_xy",
+                "a finite bin size > 0 m",
+                c.bin_xy,
+            ));
         }
         if !(c.bin_theta.is_finite() && c.bin_theta > 0.0) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "cluster_bin_theta",
                 "a finite bin size > 0 rad",
                 c.bin_theta,

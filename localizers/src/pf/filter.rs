@@ -12,17 +12,17 @@ use std::sync::Arc;
 use rand::RngExt;
 use rayon::prelude::*;
 
-use crate::core::error::LocalizerError;
-use crate::core::localizer::{Diagnostics, Estimate, WeightedPose};
-use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
-use crate::core::rng::{FilterRng, filter_rng, substream_seed};
-use crate::core::scan::LaserScan;
-use crate::models::beam_model::BeamModel;
-use crate::models::beam_skip::nav2_converged;
-use crate::models::motion_odometry::sample_with_std_devs;
-use crate::models::motion_omni::{omni_std_devs, sample_omni};
-use crate::models::normal::sample_standard_normal;
-use crate::models::sensor_model::SensorModel;
+use crate::core::LaserScan;
+use crate::core::LocalizerError;
+use crate::core::{Diagnostics, Estimate, WeightedPose};
+use crate::core::{FilterRng, filter_rng, substream_seed};
+use crate::core::{OdometryControl, Pose2, normalize_angle};
+use crate::models::BeamModel;
+use crate::models::SensorModel;
+use crate::models::nav2_converged;
+use crate::models::sample_standard_normal;
+use crate::models::sample_with_std_devs;
+use crate::models::{omni_std_devs, sample_omni};
 
 use super::cluster::dominant_cluster;
 use super::config::FilterConfig;
@@ -86,11 +86,11 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
                 sample_size: p.sample_size,
             }),
             (Some(_), None) => {
-                return Err(LocalizerError::InvalidParameter {
-                    name: "chi_rej".into(),
-                    expected: "a beam model for the range test".into(),
-                    got: "none".into(),
-                });
+                return Err(LocalizerError::invalid(
+                    "chi_rej",
+                    "a beam model for the range test",
+                    "none",
+                ));
             }
             (None, _) => None,
         };
@@ -167,11 +167,11 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
     ) -> Result<(), LocalizerError> {
         let s: f64 = weights.iter().sum();
         if poses.is_empty() || poses.len() != weights.len() || !(s > 0.0 && s.is_finite()) {
-            return Err(LocalizerError::InvalidParameter {
-                name: "particles".into(),
-                expected: "a non-empty set with as many positive finite weights as poses".into(),
-                got: format!("{} poses, {} weights, sum {s}", poses.len(), weights.len()),
-            });
+            return Err(LocalizerError::invalid(
+                "particles",
+                "a non-empty set with as many positive finite weights as poses",
+                format!("{} poses, {} weights, sum {s}", poses.len(), weights.len()),
+            ));
         }
         self.set_uniform(poses);
         self.weights = weights.iter().map(|w| w / s).collect();
@@ -442,10 +442,12 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
 /// Lower-triangular L with L L^T = c for a symmetric positive semi-definite 3x3 matrix.
 #[allow(clippy::needless_range_loop)] // index notation mirrors the textbook algorithm
 fn cholesky_psd(c: &[[f64; 3]; 3]) -> Result<[[f64; 3]; 3], LocalizerError> {
-    let bad = |why: &str| LocalizerError::InvalidParameter {
-        name: "covariance".into(),
-        expected: format!("a symmetric positive semi-definite 3x3 matrix ({why})"),
-        got: format!("{c:?}"),
+    let bad = |why: &str| {
+        LocalizerError::invalid(
+            "covariance",
+            format!("a symmetric positive semi-definite 3x3 matrix ({why})"),
+            format!("{c:?}"),
+        )
     };
     for r in 0..3 {
         for k in 0..3 {

@@ -17,9 +17,9 @@
 
 use rand::RngExt;
 
-use crate::core::pose::Pose2;
-use crate::core::rng::FilterRng;
-use crate::models::prepared_scan::PreparedScan;
+use crate::core::FilterRng;
+use crate::core::Pose2;
+use crate::models::PreparedScan;
 
 use super::kld::{KldParams, kld_resample_with};
 use super::recovery::Recovery;

@@ -5,11 +5,11 @@ use std::sync::Arc;
 
 use rand::RngExt;
 
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::OccupancyGrid;
-use crate::core::pose::Pose2;
-use crate::core::rng::FilterRng;
-use crate::models::prepared_scan::PreparedScan;
+use crate::core::FilterRng;
+use crate::core::LocalizerError;
+use crate::core::OccupancyGrid;
+use crate::core::Pose2;
+use crate::models::PreparedScan;
 
 /// A source of injected poses.
 pub trait Injector: Send {
@@ -76,7 +76,7 @@ impl FreeSpace {
 
     /// True when (x, y) lies in a free cell.
     pub fn contains(&self, map: &OccupancyGrid, x: f64, y: f64) -> bool {
-        map.state_at(x, y) == crate::core::grid_map::CellState::Free
+        map.state_at(x, y) == crate::core::CellState::Free
     }
 }
 

@@ -13,10 +13,10 @@ use std::hash::{BuildHasherDefault, Hasher};
 
 use rand::RngExt;
 
-use crate::core::error::LocalizerError;
-use crate::core::pose::Pose2;
-use crate::core::rng::FilterRng;
-use crate::models::normal::normal_quantile;
+use crate::core::FilterRng;
+use crate::core::LocalizerError;
+use crate::core::Pose2;
+use crate::models::normal_quantile;
 
 use super::resample::AliasTable;
 
@@ -61,28 +61,39 @@ impl Default for KldParams {
 impl KldParams {
     /// Refuses bad values, naming them.
     pub fn validate(&self) -> Result<(), LocalizerError> {
-        let bad = |n: &str, e: &str, v: f64| LocalizerError::InvalidParameter {
-            name: n.into(),
-            expected: e.into(),
-            got: v.to_string(),
-        };
         if !(self.pf_err.is_finite() && self.pf_err > 0.0) {
-            return Err(bad("pf_err", "a finite value > 0", self.pf_err));
+            return Err(LocalizerError::invalid(
+                "pf_err",
+                "a finite value > 0",
+                self.pf_err,
+            ));
         }
         match self.pf_z_kind {
             PfZKind::Probability if !(self.pf_z > 0.0 && self.pf_z < 1.0) => {
-                return Err(bad("pf_z", "a probability in (0, 1), e.g. 0.99", self.pf_z));
+                return Err(LocalizerError::invalid(
+                    "pf_z",
+                    "a probability in (0, 1), e.g. 0.99",
+                    self.pf_z,
+                ));
             }
             PfZKind::ZValue if !self.pf_z.is_finite() => {
-                return Err(bad("pf_z", "a finite z-value, e.g. 0.99 (Nav2)", self.pf_z));
+                return Err(LocalizerError::invalid(
+                    "pf_z",
+                    "a finite z-value, e.g. 0.99 (Nav2)",
+                    self.pf_z,
+                ));
             }
             _ => {}
         }
         if !(self.bin_xy.is_finite() && self.bin_xy > 0.0) {
-            return Err(bad("kld_bin_xy", "a finite bin size > 0 m", self.bin_xy));
+            return Err(LocalizerError::invalid(
+                "kld_bin_xy",
+                "a finite bin size > 0 m",
+                self.bin_xy,
+            ));
         }
         if !(self.bin_theta.is_finite() && self.bin_theta > 0.0) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "kld_bin_theta",
                 "a finite bin size > 0 rad",
                 self.bin_theta,

@@ -3,11 +3,11 @@
 //! turned `update_min_a` since the last correction (the first update always corrects).
 //! Between corrections its estimate is the last correction carried by the odometry since.
 
-use crate::core::error::LocalizerError;
-use crate::core::localizer::{Diagnostics, Estimate, Initialization, Localizer};
-use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
-use crate::core::scan::LaserScan;
-use crate::models::sensor_model::SensorModel;
+use crate::core::LaserScan;
+use crate::core::LocalizerError;
+use crate::core::{Diagnostics, Estimate, Initialization, Localizer};
+use crate::core::{OdometryControl, Pose2, normalize_angle};
+use crate::models::SensorModel;
 
 use super::filter::ParticleFilter;
 use super::recovery::Recovery;
@@ -39,11 +39,11 @@ impl<S: SensorModel + 'static, R: Recovery + 'static> Localizer for ParticleFilt
             return Err(LocalizerError::Diverged("update before initialize".into()));
         }
         if !odom_pose.is_finite() {
-            return Err(LocalizerError::InvalidParameter {
-                name: "odom_pose".into(),
-                expected: "a finite pose".into(),
-                got: format!("{odom_pose:?}"),
-            });
+            return Err(LocalizerError::invalid(
+                "odom_pose",
+                "a finite pose",
+                format!("{odom_pose:?}"),
+            ));
         }
         self.latest_odom = Some(*odom_pose);
         let u = match self.last_odom {

@@ -11,10 +11,10 @@
 
 use rand::RngExt;
 
-use crate::core::pose::Pose2;
-use crate::core::rng::FilterRng;
-use crate::models::beam_model::BeamModel;
-use crate::models::prepared_scan::{BeamKind, PreparedScan};
+use crate::core::FilterRng;
+use crate::core::Pose2;
+use crate::models::BeamModel;
+use crate::models::{BeamKind, PreparedScan};
 
 /// The verdict on one beam.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -9,13 +9,13 @@
 //!   weights in `log_weights` (e.g. stream-normalized: shift each stream by its own
 //!   log-sum-exp, plus ln(1 - phi) / ln(phi)), and sets `force_resample`.
 
-use crate::core::error::LocalizerError;
-use crate::core::localizer::Diagnostics;
-use crate::core::pose::{OdometryControl, Pose2};
-use crate::core::rng::FilterRng;
-use crate::models::motion_odometry::OdometryMotionParams;
-use crate::models::prepared_scan::PreparedScan;
-use crate::models::sensor_model::SensorModel;
+use crate::core::Diagnostics;
+use crate::core::FilterRng;
+use crate::core::LocalizerError;
+use crate::core::{OdometryControl, Pose2};
+use crate::models::OdometryMotionParams;
+use crate::models::PreparedScan;
+use crate::models::SensorModel;
 
 /// What the filter hands its recovery part after weighting. Lengths: `poses.len() ==
 /// log_weights.len()`; the first `prior_poses.len()` entries are the propagated particles,

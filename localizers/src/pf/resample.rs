@@ -4,8 +4,8 @@
 
 use rand::RngExt;
 
-use crate::core::pose::Pose2;
-use crate::core::rng::FilterRng;
+use crate::core::FilterRng;
+use crate::core::Pose2;
 
 /// Effective sample size 1 / sum(w^2) of normalized weights.
 pub fn effective_sample_size(weights: &[f64]) -> f64 {

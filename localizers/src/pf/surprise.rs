@@ -2,7 +2,7 @@
 //! the evidence estimate `w_avg` at different rates, and the injection probability
 //! `p_inject = max(0, 1 - w_fast / w_slow)`.
 
-use crate::core::error::LocalizerError;
+use crate::core::LocalizerError;
 
 /// w_fast / w_slow with gains `recovery_alpha_fast` and `recovery_alpha_slow` (Nav2 names).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,21 +36,24 @@ impl SurpriseDetector {
     /// `recovery_alpha_slow > recovery_alpha_fast` (an inverted detector). Equal gains are
     /// accepted: the chapter's blind detector (`w_fast == w_slow`, `p_inject` always 0).
     pub fn validated(alpha_fast: f64, alpha_slow: f64) -> Result<Self, LocalizerError> {
-        let bad = |name: &str, expected: &str, v: f64| LocalizerError::InvalidParameter {
-            name: name.into(),
-            expected: expected.into(),
-            got: v.to_string(),
-        };
         if !(alpha_fast.is_finite() && alpha_fast > 0.0 && alpha_fast <= 1.0) {
-            return Err(bad("recovery_alpha_fast", "a gain in (0, 1]", alpha_fast));
+            return Err(LocalizerError::invalid(
+                "recovery_alpha_fast",
+                "a gain in (0, 1]",
+                alpha_fast,
+            ));
         }
         if !(alpha_slow.is_finite() && (0.0..=1.0).contains(&alpha_slow)) {
-            return Err(bad("recovery_alpha_slow", "a gain in [0, 1]", alpha_slow));
+            return Err(LocalizerError::invalid(
+                "recovery_alpha_slow",
+                "a gain in [0, 1]",
+                alpha_slow,
+            ));
         }
         if alpha_slow > alpha_fast {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "recovery_alpha_slow",
-                &format!("a gain <= recovery_alpha_fast = {alpha_fast}"),
+                format!("a gain <= recovery_alpha_fast = {alpha_fast}"),
                 alpha_slow,
             ));
         }

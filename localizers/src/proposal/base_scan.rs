@@ -4,8 +4,8 @@
 //! every beam is turned into a bearing and an endpoint in the base frame once per update, using
 //! the [`SensorMount`] (including an upside-down, clockwise-scanning sensor).
 
-use crate::core::scan::{LaserScan, SensorMount};
-use crate::models::prepared_scan::{BeamKind, PreparedScan};
+use crate::core::{LaserScan, SensorMount};
+use crate::models::{BeamKind, PreparedScan};
 
 /// One usable return in the base frame.
 #[derive(Debug, Clone, Copy, PartialEq)]

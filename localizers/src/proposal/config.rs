@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::core::error::LocalizerError;
+use crate::core::LocalizerError;
 
 /// How the [`FromSensor`](super::from_sensor::FromSensor) proposal samples, scores and keeps
 /// candidate poses. All lengths in metres, angles in radians.
@@ -93,14 +93,6 @@ impl Default for FromSensorConfig {
     }
 }
 
-fn bad(name: &str, expected: &str, got: impl ToString) -> LocalizerError {
-    LocalizerError::InvalidParameter {
-        name: name.into(),
-        expected: expected.into(),
-        got: got.to_string(),
-    }
-}
-
 impl FromSensorConfig {
     /// Refuses parameters outside their valid range, naming the parameter.
     pub fn validate(&self) -> Result<(), LocalizerError> {
@@ -108,27 +100,27 @@ impl FromSensorConfig {
             if (0.0..=1.0).contains(&v) {
                 Ok(())
             } else {
-                Err(bad(name, "a weight in [0, 1]", v))
+                Err(LocalizerError::invalid(name, "a weight in [0, 1]", v))
             }
         };
         let positive = |name: &str, v: f64| {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(bad(name, "a finite value > 0", v))
+                Err(LocalizerError::invalid(name, "a finite value > 0", v))
             }
         };
         let non_negative = |name: &str, v: f64| {
             if v.is_finite() && v >= 0.0 {
                 Ok(())
             } else {
-                Err(bad(name, "a finite value >= 0", v))
+                Err(LocalizerError::invalid(name, "a finite value >= 0", v))
             }
         };
         unit("z_hit", self.z_hit)?;
         unit("z_rand", self.z_rand)?;
         if ((self.z_hit + self.z_rand) - 1.0).abs() > 1e-9 {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "z_hit + z_rand",
                 "weights summing to 1",
                 self.z_hit + self.z_rand,
@@ -141,7 +133,7 @@ impl FromSensorConfig {
         non_negative("heading_step", self.heading_step)?;
         positive("kappa", self.kappa)?;
         if !(0.0..0.5).contains(&self.trim_fraction) {
-            return Err(bad(
+            return Err(LocalizerError::invalid(
                 "trim_fraction",
                 "a share in [0, 0.5)",
                 self.trim_fraction,
@@ -158,7 +150,7 @@ impl FromSensorConfig {
             ("fine_candidates", self.fine_candidates),
         ] {
             if v == 0 {
-                return Err(bad(name, "at least 1", v));
+                return Err(LocalizerError::invalid(name, "at least 1", v));
             }
         }
         Ok(())

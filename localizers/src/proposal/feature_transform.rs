@@ -3,12 +3,12 @@
 //!
 //! The sensor proposal needs the direction from a candidate sensor position to its nearest
 //! obstacle (that direction is where the scan's shortest beam must point), and the core
-//! [`DistanceField`](crate::core::distance_field::DistanceField) only stores distances. This is
+//! [`DistanceField`](crate::core::DistanceField) only stores distances. This is
 //! the same separable lower-envelope algorithm (Felzenszwalb & Huttenlocher 2012), run once per
 //! map, keeping the argmin of each pass: the column pass finds the nearest occupied row in every
 //! column, the row pass picks the column whose parabola is lowest.
 
-use crate::core::grid_map::{CellState, OccupancyGrid};
+use crate::core::{CellState, OccupancyGrid};
 
 /// Marks a cell with no occupied cell anywhere in the map.
 const NONE: u32 = u32::MAX;

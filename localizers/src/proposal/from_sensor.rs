@@ -50,16 +50,16 @@
 
 use rand::RngExt;
 
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::{CellState, OccupancyGrid};
-use crate::core::pose::{Pose2, normalize_angle};
-use crate::core::rng::FilterRng;
+use crate::core::FilterRng;
+use crate::core::LocalizerError;
+use crate::core::{CellState, OccupancyGrid};
+use crate::core::{Pose2, normalize_angle};
 
 use super::base_scan::BaseScan;
 use super::config::FromSensorConfig;
 use super::feature_transform::FeatureTransform;
 use super::scorer::LikelihoodScorer;
-use crate::models::normal::sample_standard_normal as standard_normal;
+use crate::models::sample_standard_normal as standard_normal;
 
 /// Precomputed tables of one map for proposing poses from scans.
 #[derive(Debug, Clone)]
@@ -125,11 +125,11 @@ impl FromSensor {
     ) -> Result<Self, LocalizerError> {
         config.validate()?;
         if !(laser_max_range.is_finite() && laser_max_range > 0.0) {
-            return Err(LocalizerError::InvalidParameter {
-                name: "laser_max_range".into(),
-                expected: "a finite range > 0 m".into(),
-                got: laser_max_range.to_string(),
-            });
+            return Err(LocalizerError::invalid(
+                "laser_max_range",
+                "a finite range > 0 m",
+                laser_max_range,
+            ));
         }
         let features = FeatureTransform::new(map);
         let scorer = LikelihoodScorer::new(

@@ -2,12 +2,12 @@
 
 use std::sync::Arc;
 
-use crate::core::error::LocalizerError;
-use crate::core::grid_map::OccupancyGrid;
-use crate::core::pose::Pose2;
-use crate::core::rng::FilterRng;
-use crate::models::prepared_scan::PreparedScan;
-use crate::pf::injector::{FreeSpace, Injector, UniformFree};
+use crate::core::FilterRng;
+use crate::core::LocalizerError;
+use crate::core::OccupancyGrid;
+use crate::core::Pose2;
+use crate::models::PreparedScan;
+use crate::pf::{FreeSpace, Injector, UniformFree};
 
 use super::base_scan::BaseScan;
 use super::config::FromSensorConfig;

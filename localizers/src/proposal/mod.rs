@@ -1,12 +1,12 @@
 //! Poses proposed by the measurement: the FromSensor proposal that Mixture-MCL samples its
 //! sensor stream from and that Augmented MCL can inject from instead of the uniform.
 
-pub mod base_scan;
-pub mod config;
-pub mod feature_transform;
-pub mod from_sensor;
-pub mod injector;
-pub mod scorer;
+mod base_scan;
+mod config;
+mod feature_transform;
+mod from_sensor;
+mod injector;
+mod scorer;
 
 pub use base_scan::{BaseBeam, BaseScan};
 pub use config::FromSensorConfig;

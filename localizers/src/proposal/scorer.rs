@@ -6,9 +6,9 @@
 //! own sensor model weights the injected particles afterwards; this table only has to rank
 //! candidates the same way, cheaply.
 
-use crate::core::distance_field::DistanceField;
-use crate::core::grid_map::OccupancyGrid;
-use crate::core::pose::Pose2;
+use crate::core::DistanceField;
+use crate::core::OccupancyGrid;
+use crate::core::Pose2;
 
 use super::base_scan::BaseScan;
 

@@ -4,15 +4,15 @@
 //!
 //! `build` runs `validate` first, so the two cannot disagree about a value.
 
-use super::{
-    Aggregation, AmclConfig, BeamModelParams, BeamSkipParams, ClusterParams, FilterConfig,
-    InjectorKind, KldParams, LaserModelType, LikelihoodFieldParams, LocalizerSpec,
-    OdometryMotionParams, RangeTestParams, RobotModelType, Shared,
-};
-use crate::core::error::LocalizerError;
+use crate::core::LocalizerError;
 use crate::mixture::MixtureParams;
-use crate::models::beam_model::check_mixture_sum;
+use crate::models::check_mixture_sum;
 use crate::pf::SurpriseDetector;
+
+use super::configs::AmclConfig;
+use super::localizer_spec::LocalizerSpec;
+use super::model_types::{InjectorKind, LaserModelType, RobotModelType};
+use super::shared::{Shared, shared_of};
 
 impl LocalizerSpec {
     /// Refuses every value `build` would refuse whatever the map: ranges, orderings
@@ -31,7 +31,7 @@ impl LocalizerSpec {
                 let c = &AmclConfig::from(n.clone());
                 check_shared(&shared_of!(c))?;
                 // Nav2's gains 0 / 0 (its defaults) switch recovery off; nothing to check.
-                if c.recovery_alpha_fast == 0.0 && c.recovery_alpha_slow == 0.0 {
+                if c.recovery_off() {
                     return Ok(());
                 }
                 check_recovery(c)
@@ -39,13 +39,12 @@ impl LocalizerSpec {
             LocalizerSpec::MixtureMcl(c) => {
                 check_shared(&shared_of!(c))?;
                 if c.robot_model_type != RobotModelType::Differential {
-                    return Err(LocalizerError::InvalidParameter {
-                        name: "robot_model_type".into(),
-                        expected: "differential (Mixture-MCL weights with the differential \
-                                   model's density)"
-                            .into(),
-                        got: format!("{:?}", c.robot_model_type),
-                    });
+                    return Err(LocalizerError::invalid(
+                        "robot_model_type",
+                        "differential (Mixture-MCL weights with the differential \
+                                   model's density)",
+                        format!("{:?}", c.robot_model_type),
+                    ));
                 }
                 // The blocks one by one, so that an error names its block.
                 c.kde.validate().map_err(|e| prefix(e, "kde"))?;
@@ -73,8 +72,7 @@ impl LocalizerSpec {
             LocalizerSpec::Nav2Amcl(n) => AmclConfig::from(n.clone()),
             _ => return Vec::new(),
         };
-        let off = c.recovery_alpha_fast == 0.0 && c.recovery_alpha_slow == 0.0;
-        if c.recovery_alpha_fast == c.recovery_alpha_slow && !off {
+        if c.recovery_alpha_fast == c.recovery_alpha_slow && !c.recovery_off() {
             vec![format!(
                 "recovery_alpha_fast = recovery_alpha_slow = {}: w_fast equals w_slow at every \
                  step, so p_inject is 0 and the detector is blind by construction (no particle \
@@ -93,12 +91,11 @@ pub(super) fn check_shared(s: &Shared<'_>) -> Result<(), LocalizerError> {
     s.filter.validate()?;
     if s.lf.beam_skip.is_some() && s.model != LaserModelType::LikelihoodFieldProb {
         // Nav2 has beam skipping in `likelihood_field_model_prob.cpp` only.
-        return Err(LocalizerError::InvalidParameter {
-            name: "do_beamskip".into(),
-            expected: "laser_model_type likelihood_field_prob (the only model Nav2 skips beams in)"
-                .into(),
-            got: format!("true with laser_model_type {:?}", s.model),
-        });
+        return Err(LocalizerError::invalid(
+            "do_beamskip",
+            "laser_model_type likelihood_field_prob (the only model Nav2 skips beams in)",
+            format!("true with laser_model_type {:?}", s.model),
+        ));
     }
     // The four-way mixture must be a distribution wherever it is a likelihood: the proper
     // likelihood field, the beam model, and the range test's p(short | z).
@@ -135,11 +132,11 @@ fn check_proposal_range(laser_max_range: f64) -> Result<(), LocalizerError> {
     if laser_max_range.is_finite() && laser_max_range > 0.0 {
         Ok(())
     } else {
-        Err(LocalizerError::InvalidParameter {
-            name: "laser_max_range".into(),
-            expected: "a finite range > 0 m (the sensor proposal needs it)".into(),
-            got: laser_max_range.to_string(),
-        })
+        Err(LocalizerError::invalid(
+            "laser_max_range",
+            "a finite range > 0 m (the sensor proposal needs it)",
+            laser_max_range,
+        ))
     }
 }
 
@@ -151,11 +148,7 @@ fn prefix(e: LocalizerError, block: &str) -> LocalizerError {
             name,
             expected,
             got,
-        } => LocalizerError::InvalidParameter {
-            name: format!("{block}.{name}"),
-            expected,
-            got,
-        },
+        } => LocalizerError::invalid(format!("{block}.{name}"), expected, got),
         other => other,
     }
 }

@@ -7,7 +7,7 @@
 
 use std::f64::consts::PI;
 
-use localizers::core::grid_raycast::cast;
+use localizers::cast;
 use localizers::{CellState, LaserScan, OccupancyGrid, OdometryControl, Pose2, SensorMount};
 
 /// Map resolution, metres.

@@ -3,7 +3,7 @@
 //! `core::grid_raycast::cast`. Shared by the particle-filter tests and benches.
 #![allow(dead_code)]
 
-use localizers::core::grid_raycast::cast;
+use localizers::cast;
 use localizers::{CellState, FilterRng, LaserScan, OccupancyGrid, Pose2, SensorMount};
 use rand::RngExt;
 
@@ -74,9 +74,7 @@ pub fn synth_scan(
             match cast(map, sensor.x, sensor.y, sensor.theta + b, range_max) {
                 Some(r) => {
                     let noise = match rng.as_deref_mut() {
-                        Some(g) if sigma > 0.0 => {
-                            sigma * localizers::models::normal::sample_standard_normal(g)
-                        }
+                        Some(g) if sigma > 0.0 => sigma * localizers::sample_standard_normal(g),
                         _ => 0.0,
                     };
                     ((r + noise).max(0.0)) as f32

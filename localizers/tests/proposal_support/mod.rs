@@ -3,7 +3,7 @@
 //! and scans cast on the grid with `core::grid_raycast::cast`.
 #![allow(dead_code)]
 
-use localizers::core::grid_raycast::cast;
+use localizers::cast;
 use localizers::{CellState, LaserScan, OccupancyGrid, Pose2, SensorMount};
 
 /// An axis-aligned solid rectangle (x0, y0, x1, y1), metres.

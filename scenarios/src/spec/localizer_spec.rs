@@ -5,14 +5,16 @@
 //! before it knows the variant, and the buffer has no YAML locations, so a wrong type
 //! (`max_particles: lots`) would be reported at the mapping's first line with the path
 //! `localizers[i].spec`. Here the tag is read first and the rest of the mapping is handed,
-//! unbuffered, to the concrete config type (`MclConfig`, `AmclConfig`, ...): every value is then
-//! read straight from the YAML deserializer, which knows its line, and `serde_path_to_error`
-//! (wrapping that deserializer) sees every key.
+//! unbuffered, to [`LocalizerSpec::deserialize_kind`] (the concrete config type of one of
+//! [`LocalizerSpec::KINDS`]): every value is then read straight from the YAML deserializer,
+//! which knows its line, and `serde_path_to_error` (wrapping that deserializer) sees every key.
 //!
-//! When `type` is not the first key (or names a kind this module does not know), the mapping
-//! is buffered with each top-level value's location ([`serde_saphyr::Spanned`]); the error is
-//! then located at the offending top-level entry and the inner path recorded in a
-//! thread-local [`BufferedDetail`] that [`crate::spec::ScenarioSpec::from_yaml_str`] reads.
+//! When `type` is not the first key (or is not a kind), the mapping is buffered with each
+//! top-level value's location ([`serde_saphyr::Spanned`]); reading it returns the error with
+//! a [`BufferedDetail`]: the offending top-level entry's location and the inner path. Serde's
+//! error type has no room for it, so the one place that turns the reading into a serde error
+//! ([`deserialize`]) hands the detail to [`crate::spec::ScenarioSpec::from_yaml_str`] through
+//! [`take_buffered_detail`].
 //!
 //! `nav2_params: FILE` (with `type: nav2_amcl` or no `type`) reads a Nav2 parameter file
 //! ([`super::nav2_file`]) into `type: nav2_amcl`; the spec's other keys override the file's
@@ -24,37 +26,15 @@ use std::cell::RefCell;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use localizers::{
-    AmclConfig, GridConfig, LocalizerSpec, MclConfig, MixtureMclConfig, Nav2AmclConfig,
-};
+use localizers::{LocalizerSpec, Nav2AmclConfig};
 use serde::Deserialize;
 use serde::de::value::MapAccessDeserializer;
 use serde::de::{self, MapAccess, Visitor};
 use serde_saphyr::{Location, Spanned};
 
-/// The kinds read without buffering (the variants of `LocalizerSpec` at the time of writing;
-/// a kind added later still parses, through the buffered path).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Kind {
-    Mcl,
-    Amcl,
-    MixtureMcl,
-    Grid,
-    Nav2Amcl,
-}
-
-impl Kind {
-    fn from_tag(tag: &str) -> Option<Kind> {
-        Some(match tag {
-            "mcl" => Kind::Mcl,
-            "amcl" => Kind::Amcl,
-            "mixture_mcl" => Kind::MixtureMcl,
-            "grid" => Kind::Grid,
-            "nav2_amcl" => Kind::Nav2Amcl,
-            _ => return None,
-        })
-    }
-}
+/// The kind `nav2_amcl` may carry `nav2_params`, which no config has, so it is always
+/// buffered.
+const NAV2_AMCL: &str = "nav2_amcl";
 
 /// Where a buffered spec's error lies: the path inside the `spec` mapping
 /// (`max_particles`, `from_sensor.cell_m`, `type`) and the location of its top-level entry.
@@ -90,8 +70,41 @@ pub fn take_buffered_detail() -> Option<BufferedDetail> {
     DETAIL.with(|d| d.borrow_mut().take())
 }
 
-fn record(inner_path: String, at: Location) {
-    DETAIL.with(|d| *d.borrow_mut() = Some(BufferedDetail { inner_path, at }));
+/// A reading error and, for a buffered spec, where it lies: what reading a buffered spec
+/// returns, so the location travels with the error as a plain value.
+struct Located<E> {
+    error: E,
+    detail: Option<BufferedDetail>,
+}
+
+impl<E: de::Error> Located<E> {
+    /// An error serde locates by itself.
+    fn plain(error: E) -> Self {
+        Self {
+            error,
+            detail: None,
+        }
+    }
+
+    /// An error at `inner_path` below `spec`, in the top-level entry at `at`.
+    fn at(inner_path: impl Into<String>, at: Location, message: impl fmt::Display) -> Self {
+        Self {
+            error: E::custom(message),
+            detail: Some(BufferedDetail {
+                inner_path: inner_path.into(),
+                at,
+            }),
+        }
+    }
+
+    /// The serde error, its detail handed to [`take_buffered_detail`] (serde's error type
+    /// has no room for it; this is the one place it leaves the return value).
+    fn into_serde(self) -> E {
+        if let Some(detail) = self.detail {
+            DETAIL.with(|d| *d.borrow_mut() = Some(detail));
+        }
+        self.error
+    }
 }
 
 /// `deserialize_with` for `LocalizerEntry::spec` (an optional field: present means `Some`).
@@ -112,7 +125,11 @@ impl<'de> Visitor<'de> for SpecVisitor {
     type Value = LocalizerSpec;
 
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("a localizer spec mapping with a `type` key (mcl, amcl, mixture_mcl, grid)")
+        write!(
+            f,
+            "a localizer spec mapping with a `type` key ({})",
+            LocalizerSpec::KINDS.join(", ")
+        )
     }
 
     fn visit_map<M: MapAccess<'de>>(self, mut map: M) -> Result<LocalizerSpec, M::Error> {
@@ -121,10 +138,12 @@ impl<'de> Visitor<'de> for SpecVisitor {
             None => return Err(de::Error::missing_field("type")),
             Some(k) if k == "type" => {
                 let tag: Spanned<String> = map.next_value()?;
-                // `nav2_amcl` may carry `nav2_params`, which no config has: buffer it.
-                if let Some(kind) = Kind::from_tag(&tag.value).filter(|k| *k != Kind::Nav2Amcl) {
+                if is_streamed(&tag.value) {
                     // The common case: stream the rest into the concrete config.
-                    return streamed(kind, map);
+                    return LocalizerSpec::deserialize_kind(
+                        &tag.value,
+                        MapAccessDeserializer::new(map),
+                    );
                 }
                 entries.push((k, tag.map_value(serde_json::Value::String)));
             }
@@ -137,8 +156,14 @@ impl<'de> Visitor<'de> for SpecVisitor {
             let v = map.next_value()?;
             entries.push((k, v));
         }
-        buffered(entries)
+        buffered(entries).map_err(Located::into_serde)
     }
+}
+
+/// Whether a spec with this tag first is read without buffering: every kind but
+/// [`NAV2_AMCL`].
+fn is_streamed(tag: &str) -> bool {
+    LocalizerSpec::KINDS.contains(&tag) && tag != NAV2_AMCL
 }
 
 /// A `Spanned` with its value mapped (serde-saphyr's `Spanned` has no `map`).
@@ -152,41 +177,42 @@ impl<T> MapValue<T> for Spanned<T> {
     }
 }
 
-fn streamed<'de, M: MapAccess<'de>>(kind: Kind, map: M) -> Result<LocalizerSpec, M::Error> {
-    let d = MapAccessDeserializer::new(map);
-    Ok(match kind {
-        Kind::Mcl => LocalizerSpec::Mcl(MclConfig::deserialize(d)?),
-        Kind::Amcl => LocalizerSpec::Amcl(AmclConfig::deserialize(d)?),
-        Kind::MixtureMcl => LocalizerSpec::MixtureMcl(MixtureMclConfig::deserialize(d)?),
-        Kind::Grid => LocalizerSpec::Grid(GridConfig::deserialize(d)?),
-        Kind::Nav2Amcl => LocalizerSpec::Nav2Amcl(Nav2AmclConfig::deserialize(d)?),
-    })
+type PathError = serde_path_to_error::Error<serde_json::Error>;
+
+fn typed<T: de::DeserializeOwned>(v: serde_json::Value) -> Result<T, PathError> {
+    serde_path_to_error::deserialize(v)
 }
 
-fn typed<T: de::DeserializeOwned>(
-    v: serde_json::Value,
-) -> Result<T, serde_path_to_error::Error<serde_json::Error>> {
-    serde_path_to_error::deserialize(v)
+/// The config of kind `kind` from `v`, with the path of any error (as [`typed`]).
+fn typed_kind(kind: &str, v: serde_json::Value) -> Result<LocalizerSpec, PathError> {
+    let mut track = serde_path_to_error::Track::new();
+    let d = serde_path_to_error::Deserializer::new(v, &mut track);
+    LocalizerSpec::deserialize_kind(kind, d)
+        .map_err(|e| serde_path_to_error::Error::new(track.path(), e))
 }
 
 /// `nav2_params: FILE` with the spec's other keys as overrides (see the module docs).
 fn from_nav2_params<E: de::Error>(
     entries: &[(String, Spanned<serde_json::Value>)],
     file: &Spanned<serde_json::Value>,
-) -> Result<LocalizerSpec, E> {
+) -> Result<LocalizerSpec, Located<E>> {
     let file_at = file.referenced;
     if let Some((_, tag)) = entries.iter().find(|(k, _)| k == "type")
-        && tag.value.as_str() != Some("nav2_amcl")
+        && tag.value.as_str() != Some(NAV2_AMCL)
     {
-        record("type".into(), tag.referenced);
-        return Err(E::custom(format!(
-            "`nav2_params` makes a `type: nav2_amcl` localizer; remove `type: {}` or make it nav2_amcl",
-            tag.value.as_str().unwrap_or("?")
-        )));
+        return Err(Located::at(
+            "type",
+            tag.referenced,
+            format!(
+                "`nav2_params` makes a `type: nav2_amcl` localizer; remove `type: {}` or make it nav2_amcl",
+                tag.value.as_str().unwrap_or("?")
+            ),
+        ));
     }
     let Some(rel) = file.value.as_str() else {
-        record("nav2_params".into(), file_at);
-        return Err(E::custom(
+        return Err(Located::at(
+            "nav2_params",
+            file_at,
             "expected the path of a Nav2 parameter file (a string)",
         ));
     };
@@ -194,17 +220,15 @@ fn from_nav2_params<E: de::Error>(
         Some(base) if Path::new(rel).is_relative() => base.join(rel),
         _ => PathBuf::from(rel),
     });
-    let params = super::nav2_file::read_nav2_params(&path).map_err(|e| {
-        record("nav2_params".into(), file_at);
-        E::custom(e.to_string())
-    })?;
+    let params = super::nav2_file::read_nav2_params(&path)
+        .map_err(|e| Located::at("nav2_params", file_at, e))?;
     // The file's configuration, then the spec's own keys on top, read as `type: nav2_amcl`.
     let mut obj = match serde_json::to_value(&params.config) {
         Ok(serde_json::Value::Object(o)) => o,
         _ => {
-            return Err(E::custom(
+            return Err(Located::plain(E::custom(
                 "internal: a Nav2 config did not serialize to a mapping",
-            ));
+            )));
         }
     };
     for (k, v) in entries {
@@ -212,23 +236,18 @@ fn from_nav2_params<E: de::Error>(
             obj.insert(k.clone(), v.value.clone());
         }
     }
-    let at_of = |key: &str| {
-        entries
-            .iter()
-            .find(|(k, _)| k == key)
-            .map_or(Location::UNKNOWN, |(_, v)| v.referenced)
-    };
     let config: Nav2AmclConfig =
-        typed(serde_json::Value::Object(obj)).map_err(|e| located::<E>(e, &at_of))?;
+        typed(serde_json::Value::Object(obj)).map_err(|e| located(e, entries))?;
     NAV2_NOTES.with(|n| n.borrow_mut().extend(params.note_lines()));
     Ok(LocalizerSpec::Nav2Amcl(config))
 }
 
-/// Records where a typed error lies (its inner path and top-level entry) and returns it.
+/// Where a typed error lies: its inner path and the location of the top-level entry it
+/// starts in.
 fn located<E: de::Error>(
-    e: serde_path_to_error::Error<serde_json::Error>,
-    at_of: &dyn Fn(&str) -> Location,
-) -> E {
+    e: PathError,
+    entries: &[(String, Spanned<serde_json::Value>)],
+) -> Located<E> {
     let path = e.path().to_string();
     let inner = e.into_inner().to_string();
     // An unknown key: name the key when the path stops at its mapping.
@@ -241,29 +260,29 @@ fn located<E: de::Error>(
         _ => path,
     };
     let top = path.split(['.', '[']).next().unwrap_or("");
-    record(path.clone(), at_of(top));
-    E::custom(inner)
+    let at = entries
+        .iter()
+        .find(|(k, _)| k == top)
+        .map_or(Location::UNKNOWN, |(_, v)| v.referenced);
+    Located::at(path, at, inner)
 }
 
 fn buffered<E: de::Error>(
     entries: Vec<(String, Spanned<serde_json::Value>)>,
-) -> Result<LocalizerSpec, E> {
+) -> Result<LocalizerSpec, Located<E>> {
     if let Some((_, file)) = entries.iter().find(|(k, _)| k == "nav2_params") {
         return from_nav2_params(&entries, file);
     }
     let Some(tag) = entries.iter().find(|(k, _)| k == "type").map(|(_, v)| v) else {
-        return Err(E::missing_field("type"));
+        return Err(Located::plain(E::missing_field("type")));
     };
     let tag_at = tag.referenced;
-    let tag_value = tag.value.clone();
-    let at_of = |key: &str| {
-        entries
-            .iter()
-            .find(|(k, _)| k == key)
-            .map_or(Location::UNKNOWN, |(_, v)| v.referenced)
-    };
-    let Some(kind) = tag_value.as_str().and_then(Kind::from_tag) else {
-        // Unknown here: let the localizers crate decide (a kind added after this module).
+    let Some(kind) = tag
+        .value
+        .as_str()
+        .filter(|t| LocalizerSpec::KINDS.contains(t))
+    else {
+        // Not a kind: the tagged enum's own error says so (and names the kinds).
         let all: serde_json::Map<_, _> = entries
             .iter()
             .map(|(k, v)| (k.clone(), v.value.clone()))
@@ -271,9 +290,10 @@ fn buffered<E: de::Error>(
         return LocalizerSpec::deserialize(serde_json::Value::Object(all)).map_err(|e| {
             let m = e.to_string();
             if m.starts_with("unknown variant") {
-                record("type".into(), tag_at);
+                Located::at("type", tag_at, m)
+            } else {
+                Located::plain(E::custom(m))
             }
-            E::custom(m)
         });
     };
     let rest: serde_json::Map<_, _> = entries
@@ -281,15 +301,7 @@ fn buffered<E: de::Error>(
         .filter(|(k, _)| k != "type")
         .map(|(k, v)| (k.clone(), v.value.clone()))
         .collect();
-    let v = serde_json::Value::Object(rest);
-    let r = match kind {
-        Kind::Mcl => typed(v).map(LocalizerSpec::Mcl),
-        Kind::Amcl => typed(v).map(LocalizerSpec::Amcl),
-        Kind::MixtureMcl => typed(v).map(LocalizerSpec::MixtureMcl),
-        Kind::Grid => typed(v).map(LocalizerSpec::Grid),
-        Kind::Nav2Amcl => typed(v).map(LocalizerSpec::Nav2Amcl),
-    };
-    r.map_err(|e| located(e, &at_of))
+    typed_kind(kind, serde_json::Value::Object(rest)).map_err(|e| located(e, &entries))
 }
 
 #[cfg(test)]
@@ -302,25 +314,16 @@ mod tests {
         spec: LocalizerSpec,
     }
 
-    /// Every variant of `LocalizerSpec` must be a kind read without buffering; a new variant
-    /// fails to compile here, a reminder to add it to [`Kind`].
+    /// Every kind reads tag-first and buffered alike, to a spec of that kind.
     #[test]
-    fn every_localizer_kind_streams() {
-        for spec in [
-            LocalizerSpec::Mcl(MclConfig::default()),
-            LocalizerSpec::Amcl(AmclConfig::default()),
-            LocalizerSpec::MixtureMcl(MixtureMclConfig::default()),
-            LocalizerSpec::Grid(GridConfig::default()),
-            LocalizerSpec::Nav2Amcl(Nav2AmclConfig::default()),
-        ] {
-            let kind = match &spec {
-                LocalizerSpec::Mcl(_) => Kind::Mcl,
-                LocalizerSpec::Amcl(_) => Kind::Amcl,
-                LocalizerSpec::MixtureMcl(_) => Kind::MixtureMcl,
-                LocalizerSpec::Grid(_) => Kind::Grid,
-                LocalizerSpec::Nav2Amcl(_) => Kind::Nav2Amcl,
-            };
-            assert_eq!(Kind::from_tag(spec.kind()), Some(kind));
+    fn every_kind_reads_tag_first_and_buffered_alike() {
+        for kind in LocalizerSpec::KINDS {
+            let first: Entry =
+                serde_saphyr::from_str(&format!("spec: {{type: {kind}, max_beams: 7}}\n")).unwrap();
+            let last: Entry =
+                serde_saphyr::from_str(&format!("spec: {{max_beams: 7, type: {kind}}}\n")).unwrap();
+            assert_eq!(first.spec.kind(), *kind);
+            assert_eq!(first.spec, last.spec);
         }
     }
 

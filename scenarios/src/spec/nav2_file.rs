@@ -14,7 +14,7 @@
 use std::path::{Path, PathBuf};
 
 use localizers::Nav2AmclConfig;
-use localizers::nav2::{Nav2Note, Nav2ParamError, Nav2Value, apply_nav2_parameter, finish_nav2};
+use localizers::{Nav2Note, Nav2ParamError, Nav2Value, apply_nav2_parameter, finish_nav2};
 use thiserror::Error;
 
 use super::yaml_tree::Node;
