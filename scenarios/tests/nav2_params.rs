@@ -5,8 +5,8 @@
 
 use std::path::{Path, PathBuf};
 
-use localizers::nav2::Nav2Note;
-use localizers::pf::PfZKind;
+use localizers::Nav2Note;
+use localizers::PfZKind;
 use localizers::{LaserModelType, LocalizerSpec, Nav2AmclConfig, RobotModelType};
 use scenarios::events::Silent;
 use scenarios::runner::{RunOptions, prepare, run};

@@ -1,36 +1,21 @@
-//! The particle filter: propagate (Table 8.2 line 3), optionally reject beams (Table 8.4),
-//! weight in log space (line 4, tempered by kappa), hand the weighted set to the recovery part,
-//! normalize, and resample (low-variance comb, or KLD-sampling) with injection (Table 8.3).
-//!
-//! Determinism: propagation uses one sub-stream per fixed chunk of 512 particles, seeded from
-//! one draw of the filter's generator per update; weighting is pure. Chunk boundaries do not
-//! depend on the thread count, so a rayon update is bit-identical to a single-threaded one.
+//! The particle filter's state and its life outside an update: construction, the global and
+//! tracking initializations (Table 8.2's x_0), explicit particle sets, the estimate (the
+//! dominant cluster) and the memory it holds. One update is in `step.rs`.
 
 use std::cell::OnceCell;
 use std::sync::Arc;
 
-use rand::RngExt;
-use rayon::prelude::*;
-
-use crate::core::error::LocalizerError;
-use crate::core::localizer::{Diagnostics, Estimate, WeightedPose};
-use crate::core::pose::{OdometryControl, Pose2, normalize_angle};
-use crate::core::rng::{FilterRng, filter_rng, substream_seed};
-use crate::core::scan::LaserScan;
-use crate::models::beam_model::BeamModel;
-use crate::models::beam_skip::nav2_converged;
-use crate::models::motion_odometry::sample_with_std_devs;
-use crate::models::motion_omni::{omni_std_devs, sample_omni};
-use crate::models::normal::sample_standard_normal;
-use crate::models::sensor_model::SensorModel;
+use crate::core::LocalizerError;
+use crate::core::{Estimate, FilterRng, Pose2, filter_rng, normalize_angle};
+use crate::models::BeamModel;
+use crate::models::SensorModel;
+use crate::models::sample_standard_normal;
 
 use super::cluster::dominant_cluster;
 use super::config::FilterConfig;
-use super::inject_resample::{ResampleTargets, resample_with_injection};
 use super::injector::FreeSpace;
 use super::range_test::RangeTest;
-use super::recovery::{Recovery, WeightingContext};
-use super::resample::effective_sample_size;
+use super::recovery::Recovery;
 
 /// Particles per propagation/weighting chunk (fixed, so results ignore the thread count).
 pub const CHUNK: usize = 512;
@@ -39,31 +24,31 @@ pub const CHUNK: usize = 512;
 pub struct ParticleFilter<S: SensorModel, R: Recovery> {
     pub(crate) name: String,
     pub(crate) config: FilterConfig,
-    sensor: S,
-    recovery: R,
-    range_test: Option<RangeTest>,
-    free: Arc<FreeSpace>,
-    poses: Vec<Pose2>,
-    weights: Vec<f64>,
-    prior: Vec<Pose2>,
-    log_q: Vec<f64>,
-    log_w: Vec<f64>,
-    next: Vec<Pose2>,
+    pub(super) sensor: S,
+    pub(super) recovery: R,
+    pub(super) range_test: Option<RangeTest>,
+    pub(super) free: Arc<FreeSpace>,
+    pub(super) poses: Vec<Pose2>,
+    pub(super) weights: Vec<f64>,
+    pub(super) prior: Vec<Pose2>,
+    pub(super) log_q: Vec<f64>,
+    pub(super) log_w: Vec<f64>,
+    pub(super) next: Vec<Pose2>,
     /// Normalized weights of the weighted predicted set, kept when a resampling replaced it
     /// (its poses are then in `next`): the posterior the estimate is computed from.
-    posterior_weights: Vec<f64>,
+    pub(super) posterior_weights: Vec<f64>,
     /// Whether the estimate comes from (`next`, `posterior_weights`) rather than the current set.
-    estimate_from_posterior: bool,
-    rng: FilterRng,
+    pub(super) estimate_from_posterior: bool,
+    pub(super) rng: FilterRng,
     pub(crate) initialized: bool,
     pub(crate) last_odom: Option<Pose2>,
     /// Odometry pose of the latest update, gated or not (the estimate is carried to it).
     pub(crate) latest_odom: Option<Pose2>,
-    estimate: OnceCell<Option<Estimate>>,
+    pub(super) estimate: OnceCell<Option<Estimate>>,
     /// Nav2's convergence flag of the set, updated at every resampling (beam skipping reads it).
-    converged: bool,
+    pub(super) converged: bool,
     /// Corrections since initialization, for `resample_interval`.
-    corrections: u64,
+    pub(super) corrections: u64,
 }
 
 impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
@@ -86,11 +71,11 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
                 sample_size: p.sample_size,
             }),
             (Some(_), None) => {
-                return Err(LocalizerError::InvalidParameter {
-                    name: "chi_rej".into(),
-                    expected: "a beam model for the range test".into(),
-                    got: "none".into(),
-                });
+                return Err(LocalizerError::invalid(
+                    "chi_rej",
+                    "a beam model for the range test",
+                    "none",
+                ));
             }
             (None, _) => None,
         };
@@ -167,11 +152,11 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
     ) -> Result<(), LocalizerError> {
         let s: f64 = weights.iter().sum();
         if poses.is_empty() || poses.len() != weights.len() || !(s > 0.0 && s.is_finite()) {
-            return Err(LocalizerError::InvalidParameter {
-                name: "particles".into(),
-                expected: "a non-empty set with as many positive finite weights as poses".into(),
-                got: format!("{} poses, {} weights, sum {s}", poses.len(), weights.len()),
-            });
+            return Err(LocalizerError::invalid(
+                "particles",
+                "a non-empty set with as many positive finite weights as poses",
+                format!("{} poses, {} weights, sum {s}", poses.len(), weights.len()),
+            ));
         }
         self.set_uniform(poses);
         self.weights = weights.iter().map(|w| w / s).collect();
@@ -243,209 +228,17 @@ impl<S: SensorModel, R: Recovery> ParticleFilter<S, R> {
             }
         })
     }
-
-    fn propagate(&mut self, u: &OdometryControl) {
-        if u.rot1 == 0.0 && u.trans == 0.0 && u.rot2 == 0.0 {
-            return; // zero control: the motion model is the identity, draw nothing
-        }
-        let seed = self.rng.random::<u64>();
-        let omni = self.config.omni_alpha5;
-        let sd = match omni {
-            None => self.config.motion.std_devs(u),
-            Some(alpha5) => omni_std_devs(&self.config.motion, alpha5, u),
-        };
-        let f = |(k, chunk): (usize, &mut [Pose2])| {
-            let mut r = filter_rng(substream_seed(seed, k as u64));
-            for p in chunk {
-                *p = match omni {
-                    None => sample_with_std_devs(u, &sd, p, &mut r),
-                    Some(_) => sample_omni(u, &sd, p, &mut r),
-                };
-            }
-        };
-        if self.config.parallel {
-            self.poses.par_chunks_mut(CHUNK).enumerate().for_each(f);
-        } else {
-            self.poses.chunks_mut(CHUNK).enumerate().for_each(f);
-        }
-    }
-
-    fn weigh(&mut self, scan: &crate::models::PreparedScan) {
-        self.log_q.resize(self.poses.len(), 0.0);
-        let sensor = &self.sensor;
-        let f = |(p, o): (&[Pose2], &mut [f64])| sensor.log_likelihood_batch(scan, p, o);
-        if self.config.parallel {
-            self.poses
-                .par_chunks(CHUNK)
-                .zip(self.log_q.par_chunks_mut(CHUNK))
-                .for_each(f);
-        } else {
-            self.poses
-                .chunks(CHUNK)
-                .zip(self.log_q.chunks_mut(CHUNK))
-                .for_each(f);
-        }
-    }
-
-    /// One full filter step with control `u` (no `update_min_d`/`update_min_a` gating; the
-    /// [`crate::Localizer`] implementation gates and forms `u` from odometry poses).
-    pub fn step(
-        &mut self,
-        u: &OdometryControl,
-        scan: &LaserScan,
-        want_particles: bool,
-    ) -> Result<Diagnostics, LocalizerError> {
-        if !self.initialized {
-            return Err(LocalizerError::Diverged("update before initialize".into()));
-        }
-        self.estimate = OnceCell::new();
-        self.estimate_from_posterior = false;
-        let mut prepared = self.sensor.prepare(scan);
-        self.prior.clear();
-        self.prior.extend_from_slice(&self.poses);
-        self.propagate(u);
-        let mut d = Diagnostics {
-            particle_count: self.poses.len(),
-            ..Diagnostics::default()
-        };
-        if let Some(rt) = &self.range_test {
-            d.rejected_beams = rt.apply(&mut prepared, &self.poses, &self.weights, &mut self.rng);
-        }
-        d.rejected_beams += self
-            .sensor
-            .skip_beams(&mut prepared, &self.poses, self.converged);
-        if self.sensor.used_beams(&prepared) == 0 {
-            // No usable beam: the scan carries no evidence; keep the prediction.
-            d.lost_signal = false;
-            d.corrected = false;
-            self.recovery.report(&mut d);
-            self.fill_particles(&mut d, want_particles);
-            return Ok(d);
-        }
-        self.weigh(&prepared);
-        let inv_kappa = 1.0 / self.config.kappa;
-        self.log_w.clear();
-        let mut w_avg = 0.0;
-        for ((&w, &lq), _) in self.weights.iter().zip(&self.log_q).zip(&self.poses) {
-            self.log_w.push(w.ln() + lq * inv_kappa);
-            w_avg += w * self.sensor.level(lq, &prepared);
-        }
-        let target = self.config.target_count();
-        let plan = self.recovery.after_weighting(WeightingContext {
-            poses: &mut self.poses,
-            log_weights: &mut self.log_w,
-            log_likelihoods: &self.log_q,
-            prior_poses: &self.prior,
-            prior_weights: &self.weights,
-            control: u,
-            motion: &self.config.motion,
-            scan: &prepared,
-            sensor: &self.sensor,
-            kappa: self.config.kappa,
-            rng: &mut self.rng,
-            w_avg,
-            target_count: target,
-        })?;
-        if self.poses.len() != self.log_w.len() || self.poses.is_empty() {
-            return Err(LocalizerError::Diverged(format!(
-                "recovery left {} poses with {} weights",
-                self.poses.len(),
-                self.log_w.len()
-            )));
-        }
-        // Normalize in log space.
-        let max = self.log_w.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-        if self.log_w.iter().any(|v| v.is_nan()) {
-            return Err(LocalizerError::Diverged("NaN importance weight".into()));
-        }
-        let n = self.poses.len();
-        if max == f64::NEG_INFINITY {
-            // Every particle is impossible under the model: no information to resample on.
-            // Keep the set with uniform weights and say so (Nav2 does the same silently).
-            self.weights = vec![1.0 / n as f64; n];
-            d.lost_signal = true;
-        } else {
-            self.weights.clear();
-            self.weights
-                .extend(self.log_w.iter().map(|v| (v - max).exp()));
-            let s: f64 = self.weights.iter().sum();
-            self.weights.iter_mut().for_each(|w| *w /= s);
-        }
-        let ess = effective_sample_size(&self.weights);
-        d.ess = Some(ess);
-        d.w_avg = Some(w_avg);
-        let skip = match self.config.resample_ess_ratio {
-            Some(r) => {
-                ess >= r * n as f64 && !plan.force_resample && plan.p_inject <= 0.0 && n == target
-            }
-            None => false,
-        };
-        // Nav2's `resample_interval`: resample at every n-th correction only (a recovery part
-        // that changed the set still gets its resampling).
-        self.corrections += 1;
-        let interval = self.config.resample_interval.max(1) as u64;
-        let off_interval = !self.corrections.is_multiple_of(interval) && !plan.force_resample;
-        if !skip && !off_interval {
-            d.injected = self.resample(plan.p_inject, &prepared);
-            self.converged = nav2_converged(&self.poses);
-        }
-        d.particle_count = self.poses.len();
-        d.corrected = true;
-        self.recovery.report(&mut d);
-        self.fill_particles(&mut d, want_particles);
-        Ok(d)
-    }
-
-    /// Resamples with each new sample injected with probability `p_inject` (see
-    /// [`super::inject_resample`]); returns the injected count.
-    fn resample(&mut self, p_inject: f64, scan: &crate::models::PreparedScan) -> usize {
-        let targets = ResampleTargets {
-            kld: self.config.kld.as_ref(),
-            min_particles: self.config.min_particles,
-            max_particles: self.config.max_particles,
-            p_inject,
-        };
-        let injected = resample_with_injection(
-            &self.poses,
-            &self.weights,
-            &targets,
-            &mut self.recovery,
-            scan,
-            &mut self.rng,
-            &mut self.next,
-        );
-        std::mem::swap(&mut self.poses, &mut self.next);
-        std::mem::swap(&mut self.weights, &mut self.posterior_weights);
-        self.estimate_from_posterior = true;
-        let n = self.poses.len();
-        self.weights.clear();
-        self.weights.resize(n, 1.0 / n as f64);
-        injected
-    }
-
-    fn fill_particles(&self, d: &mut Diagnostics, want: bool) {
-        if want {
-            d.particles = Some(
-                self.poses
-                    .iter()
-                    .zip(&self.weights)
-                    .map(|(p, w)| WeightedPose {
-                        pose: *p,
-                        weight: *w,
-                    })
-                    .collect(),
-            );
-        }
-    }
 }
 
 /// Lower-triangular L with L L^T = c for a symmetric positive semi-definite 3x3 matrix.
 #[allow(clippy::needless_range_loop)] // index notation mirrors the textbook algorithm
 fn cholesky_psd(c: &[[f64; 3]; 3]) -> Result<[[f64; 3]; 3], LocalizerError> {
-    let bad = |why: &str| LocalizerError::InvalidParameter {
-        name: "covariance".into(),
-        expected: format!("a symmetric positive semi-definite 3x3 matrix ({why})"),
-        got: format!("{c:?}"),
+    let bad = |why: &str| {
+        LocalizerError::invalid(
+            "covariance",
+            format!("a symmetric positive semi-definite 3x3 matrix ({why})"),
+            format!("{c:?}"),
+        )
     };
     for r in 0..3 {
         for k in 0..3 {

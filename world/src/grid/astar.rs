@@ -141,7 +141,7 @@ thread_local! {
 /// The expansion is [`neighbours`]' (same moves, same order, same step lengths), written out
 /// with the popped cell's coordinates at hand: one integer division per expansion instead of
 /// one per heuristic evaluation, and each orthogonal neighbour's passability asked once for
-/// the diagonals too; the search state is a per-thread [`Scratch`]. The same grid gives the
+/// the diagonals too; the search state is a per-thread `Scratch`. The same grid gives the
 /// same path as the plain form (pinned by a test).
 pub fn astar(
     width: usize,
