@@ -26,30 +26,7 @@ pub(crate) enum Command {
         args: RunArgs,
     },
     /// Compare two summaries; exits 1 when NEW regressed beyond tolerance.
-    Compare {
-        /// Baseline: a summary.json or a results directory.
-        baseline: PathBuf,
-        /// New: a summary.json or a results directory.
-        new: PathBuf,
-        /// Tolerances from a YAML file (`rmse_share`, `rmse_floor_m`, `time_share`,
-        /// `time_floor_s`, `false_alarm_share`, `false_alarm_floor_per_min`, `cost_share`,
-        /// `alpha`); the flags below override it.
-        #[arg(long, value_name = "FILE.yaml")]
-        tolerances: Option<PathBuf>,
-        /// Allowed relative increase of the position RMSE (default 0.2).
-        #[arg(long)]
-        rmse_tolerance: Option<f64>,
-        /// Allowed relative increase of convergence, recovery and detection times (default
-        /// 0.5).
-        #[arg(long)]
-        time_tolerance: Option<f64>,
-        /// Allowed relative increase of the update time (not compared unless given).
-        #[arg(long)]
-        cost_tolerance: Option<f64>,
-        /// Also write the comparison as an HTML page: both side by side, regressions marked.
-        #[arg(long, value_name = "FILE.html")]
-        html: Option<PathBuf>,
-    },
+    Compare(CompareArgs),
     /// Write the report page `index.html` (and `plots/`) of a results directory.
     Report {
         /// The results directory (as `suite --out` writes it).
@@ -81,32 +58,7 @@ pub(crate) enum Command {
         command: MapCommand,
     },
     /// Print the scan a LiDAR at a pose would take, as JSON.
-    Scan {
-        /// Sensor x, metres.
-        #[arg(long, allow_hyphen_values = true)]
-        x: f64,
-        /// Sensor y, metres.
-        #[arg(long, allow_hyphen_values = true)]
-        y: f64,
-        /// Sensor heading, radians.
-        #[arg(long, allow_hyphen_values = true)]
-        yaw: f64,
-        /// `off` for a noise-free scan.
-        #[arg(long, default_value = "on")]
-        noise: String,
-        /// Door state overrides, `ID=open|closed`.
-        #[arg(long, value_name = "ID=open|closed", value_parser = door_override)]
-        door: Vec<(String, bool)>,
-        /// People placed at random free spots.
-        #[arg(long, default_value_t = 0)]
-        people: usize,
-        /// Seed for people and noise.
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// A locbench map file or a ROS map_server YAML (default: the Apartment).
-        #[arg(long)]
-        map: Option<PathBuf>,
-    },
+    Scan(ScanArgs),
     /// Score a trajectory produced elsewhere (TUM, MCAP, .db3 or a rosbag2 directory)
     /// against a trial's truth; it joins the results like any other localizer.
     Score {
@@ -128,6 +80,62 @@ pub(crate) enum Command {
         #[command(subcommand)]
         command: RobotCommand,
     },
+}
+
+/// `locbench compare BASELINE NEW`.
+#[derive(Args)]
+pub(crate) struct CompareArgs {
+    /// Baseline: a summary.json or a results directory.
+    pub baseline: PathBuf,
+    /// New: a summary.json or a results directory.
+    pub new: PathBuf,
+    /// Tolerances from a YAML file (`rmse_share`, `rmse_floor_m`, `time_share`,
+    /// `time_floor_s`, `false_alarm_share`, `false_alarm_floor_per_min`, `cost_share`,
+    /// `alpha`); the flags below override it.
+    #[arg(long, value_name = "FILE.yaml")]
+    pub tolerances: Option<PathBuf>,
+    /// Allowed relative increase of the position RMSE (default 0.2).
+    #[arg(long)]
+    pub rmse_tolerance: Option<f64>,
+    /// Allowed relative increase of convergence, recovery and detection times (default
+    /// 0.5).
+    #[arg(long)]
+    pub time_tolerance: Option<f64>,
+    /// Allowed relative increase of the update time (not compared unless given).
+    #[arg(long)]
+    pub cost_tolerance: Option<f64>,
+    /// Also write the comparison as an HTML page: both side by side, regressions marked.
+    #[arg(long, value_name = "FILE.html")]
+    pub html: Option<PathBuf>,
+}
+
+/// `locbench scan`.
+#[derive(Args)]
+pub(crate) struct ScanArgs {
+    /// Sensor x, metres.
+    #[arg(long, allow_hyphen_values = true)]
+    pub x: f64,
+    /// Sensor y, metres.
+    #[arg(long, allow_hyphen_values = true)]
+    pub y: f64,
+    /// Sensor heading, radians.
+    #[arg(long, allow_hyphen_values = true)]
+    pub yaw: f64,
+    /// `off` for a noise-free scan.
+    #[arg(long, default_value = "on")]
+    pub noise: String,
+    /// Door state overrides, `ID=open|closed`.
+    #[arg(long, value_name = "ID=open|closed", value_parser = door_override)]
+    pub door: Vec<(String, bool)>,
+    /// People placed at random free spots.
+    #[arg(long, default_value_t = 0)]
+    pub people: usize,
+    /// Seed for people and noise.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// A locbench map file or a ROS map_server YAML (default: the Apartment).
+    #[arg(long)]
+    pub map: Option<PathBuf>,
 }
 
 /// `locbench map ...`.
@@ -287,7 +295,7 @@ impl RunArgs {
 mod tests {
     use clap::Parser;
 
-    use super::{Cli, Command, door_override};
+    use super::{Cli, Command, ScanArgs, door_override};
 
     #[test]
     fn door_arguments_parse_and_bad_ones_are_refused() {
@@ -311,7 +319,7 @@ mod tests {
             "x=open",
         ])
         .unwrap();
-        let Some(Command::Scan { door, .. }) = cli.command else {
+        let Some(Command::Scan(ScanArgs { door, .. })) = cli.command else {
             panic!("not a scan");
         };
         assert_eq!(

@@ -16,10 +16,11 @@ use scenarios::visual::report::{ReportOptions, write_report};
 use scenarios::visual::{ReplayMode, ReplayWriter};
 
 use crate::cli::RunArgs;
+use crate::outcome::Outcome;
 
 /// Filters, sweeps and runs `scenarios` with the command line's options, then prints the
 /// scorecard (and writes the results directory unless `--no-write`).
-pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> Result<()> {
+pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> Result<Outcome> {
     if let Some(p) = &a.nav2_params {
         crate::nav2::add_nav2_localizer(&mut scenarios, p)?;
     }
@@ -30,8 +31,8 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
         }
     }
     for s in &a.sets {
-        let set = parse_set(s).map_err(anyhow::Error::msg)?;
-        scenarios = apply_set(scenarios, &set).map_err(anyhow::Error::msg)?;
+        let set = parse_set(s)?;
+        scenarios = apply_set(scenarios, &set)?;
     }
     if let Some(line) = &a.localizer_cmd {
         let spec = ExternalSpec::new(
@@ -190,13 +191,12 @@ pub(crate) fn run_scenarios(mut scenarios: Vec<LoadedScenario>, a: &RunArgs) -> 
     if !failed.is_empty() {
         eprint!("{failed}");
         if !a.allow_sim_failures {
-            anyhow::bail!(
-                "some trials could not be simulated (listed above; their runs are left out of \
-                 every score); pass --allow-sim-failures to accept that"
-            );
+            return Ok(Outcome::SimulationFailures(
+                summary.simulation_failures().len(),
+            ));
         }
     }
-    Ok(())
+    Ok(Outcome::Success)
 }
 
 /// The text of `summary.json` in a results directory, or of the file itself.
@@ -232,8 +232,8 @@ pub(crate) fn read_summaries_to_compare(base: &Path, new: &Path) -> Result<(Summ
         );
     }
     Ok((
-        Summary::from_json(&bt, &bf.display().to_string()).map_err(anyhow::Error::msg)?,
-        Summary::from_json(&nt, &nf.display().to_string()).map_err(anyhow::Error::msg)?,
+        Summary::from_json(&bt, &bf.display().to_string())?,
+        Summary::from_json(&nt, &nf.display().to_string())?,
     ))
 }
 

@@ -154,3 +154,264 @@ fn only_the_bridge_names_both_the_simulator_and_the_localizers() {
     }
     assert_none("files naming both localizers:: and world::/robots::", both);
 }
+
+/// A file longer than this many lines (its test module aside) is split by concept.
+const MAX_FILE_LINES: usize = 400;
+/// A function longer than this many lines is split into named steps.
+const MAX_FN_LINES: usize = 80;
+
+/// Product files over [`MAX_FILE_LINES`] not yet split, with their length when they were
+/// listed. The list only shrinks: a listed file may not grow, and one that fits is refused
+/// here until its entry goes.
+const LARGE_FILES: &[(&str, usize)] = &[
+    ("localizers/src/grid/belief.rs", 434),
+    ("localizers/src/proposal/from_sensor.rs", 448),
+    ("scenarios/src/external/localizer.rs", 408),
+    ("scenarios/src/spec/types.rs", 447),
+];
+
+/// Functions over [`MAX_FN_LINES`] not yet split: (file, function, length when listed). The
+/// same ratchet as [`LARGE_FILES`].
+const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
+    // Numeric kernels: one loop nest each over the grid or the particle set.
+    ("localizers/src/grid/belief.rs", "set_gaussian", 81),
+    ("localizers/src/grid/belief.rs", "correct", 113),
+    ("localizers/src/grid/estimate.rs", "dominant_mode", 97),
+    ("localizers/src/grid/motion.rs", "predict", 135),
+    ("localizers/src/pf/cluster.rs", "dominant_cluster", 104),
+    // To be split into named steps.
+    ("localizers/src/proposal/from_sensor.rs", "propose", 92),
+    ("localizers/src/grid/config.rs", "validate", 87),
+    ("localizers/src/grid/sensor.rs", "prepare", 82),
+    ("localizers/src/pf/config.rs", "validate", 101),
+    ("robots/src/drive/config.rs", "resolve", 81),
+    ("scenarios/src/external/localizer.rs", "update", 99),
+    ("scenarios/src/imported/score.rs", "score_external", 85),
+    ("scenarios/src/report/compare_paired.rs", "compare_runs", 94),
+    ("scenarios/src/report/parts.rs", "merge_parts", 138),
+    ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
+    ("scenarios/src/rosbag/writer.rs", "write_rosbag2", 117),
+    ("scenarios/src/runner/evaluate.rs", "replay_into", 115),
+    ("scenarios/src/runner/execute.rs", "run_simulation", 91),
+    ("scenarios/src/runner/prepare.rs", "prepare_unlocated", 96),
+    ("scenarios/src/spec/validate/task.rs", "validate_task", 106),
+    ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
+    ("scenarios/src/visual/charts/bars.rs", "draw", 116),
+    ("scenarios/src/visual/charts/cost.rs", "draw", 153),
+    ("scenarios/src/visual/charts/survival.rs", "draw", 84),
+    ("scenarios/src/visual/replay_data.rs", "replay_data", 189),
+    ("scenarios/src/visual/report/load.rs", "load", 81),
+    ("scenarios/src/visual/report/write.rs", "write_report", 165),
+    ("src/run.rs", "run_scenarios", 178),
+    (
+        "robots/src/navigation/follower.rs",
+        "command_with_rear",
+        117,
+    ),
+    (
+        "scenarios/src/spec/validate/events.rs",
+        "validate_events",
+        91,
+    ),
+    (
+        "scenarios/src/spec/validate/geometry.rs",
+        "validate_geometry",
+        122,
+    ),
+    (
+        "scenarios/src/spec/validate/localizer_entries.rs",
+        "validate_localizers",
+        88,
+    ),
+    (
+        "scenarios/src/spec/validate/route.rs",
+        "validate_route",
+        109,
+    ),
+    (
+        "scenarios/src/spec/validate/values.rs",
+        "validate_values",
+        95,
+    ),
+    (
+        "scenarios/src/visual/charts/error_plot.rs",
+        "draw_panel",
+        137,
+    ),
+    (
+        "scenarios/src/visual/report/compare_page.rs",
+        "write_compare_page",
+        115,
+    ),
+];
+
+/// The product source files: every crate's `src/` (not its tests, benches or examples), and
+/// the CLI's.
+fn product_files() -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for dir in [
+        "src",
+        "localizers/src",
+        "world/src",
+        "robots/src",
+        "scenarios/src",
+    ] {
+        out.extend(
+            rust_files(&root().join(dir))
+                .into_iter()
+                .filter(|f| !is_test_file(f)),
+        );
+    }
+    out
+}
+
+/// A file that holds only a test module (`tests.rs`, `*_tests.rs`).
+fn is_test_file(f: &Path) -> bool {
+    let name = f.file_name().unwrap().to_string_lossy();
+    name == "tests.rs" || name.ends_with("_tests.rs")
+}
+
+/// The lines of a file before its `#[cfg(test)]` module.
+fn product_lines(text: &str) -> Vec<&str> {
+    let lines: Vec<&str> = text.lines().collect();
+    let end = lines
+        .windows(2)
+        .position(|w| w[0].trim() == "#[cfg(test)]" && w[1].trim_start().starts_with("mod "))
+        .unwrap_or(lines.len());
+    lines[..end].to_vec()
+}
+
+/// The name of the function a line declares, if it does.
+fn declared_fn(line: &str) -> Option<&str> {
+    let mut rest = code(line).trim_start();
+    for q in [
+        "pub(crate) ",
+        "pub(super) ",
+        "pub ",
+        "const ",
+        "unsafe ",
+        "async ",
+    ] {
+        rest = rest.strip_prefix(q).unwrap_or(rest);
+    }
+    let rest = rest.strip_prefix("fn ")?;
+    let end = rest.find(|c: char| !(c.is_alphanumeric() || c == '_'))?;
+    Some(&rest[..end])
+}
+
+/// `(name, first line, length in lines)` of every function with a body: from its `fn` line
+/// to its closing brace. Braces are counted on code without comments; the format strings of
+/// this tree balance theirs.
+fn functions(lines: &[&str]) -> Vec<(String, usize, usize)> {
+    let mut out = Vec::new();
+    for (i, line) in lines.iter().enumerate() {
+        let Some(name) = declared_fn(line) else {
+            continue;
+        };
+        let (mut depth, mut opened) = (0i64, false);
+        for (j, l) in lines.iter().enumerate().skip(i) {
+            for c in code(l).chars() {
+                match c {
+                    '{' => {
+                        depth += 1;
+                        opened = true;
+                    }
+                    '}' => depth -= 1,
+                    ';' if !opened && depth == 0 => break,
+                    _ => {}
+                }
+            }
+            if !opened && code(l).trim_end().ends_with(';') {
+                break; // a declaration without a body (a trait's)
+            }
+            if opened && depth <= 0 {
+                out.push((name.to_string(), i + 1, j - i + 1));
+                break;
+            }
+        }
+    }
+    out
+}
+
+fn relative(f: &Path) -> String {
+    f.strip_prefix(root()).unwrap().display().to_string()
+}
+
+/// Guards the size limits: before they were checked, files grew past 500 lines and
+/// `simulate` to 294 lines doing a dozen jobs. New code must fit; the listed exceptions may
+/// not grow and leave the list when split.
+#[test]
+fn files_and_functions_stay_small() {
+    let mut bad = Vec::new();
+    let mut seen_files = Vec::new();
+    let mut seen_fns = Vec::new();
+    for f in product_files() {
+        let text = std::fs::read_to_string(&f).unwrap();
+        let lines = product_lines(&text);
+        let rel = relative(&f);
+        let known = LARGE_FILES.iter().find(|(p, _)| *p == rel);
+        match known {
+            Some(&(_, was)) if lines.len() > was => bad.push(format!(
+                "{rel}: {} lines, more than the {was} it was listed with",
+                lines.len()
+            )),
+            Some(_) if lines.len() <= MAX_FILE_LINES => bad.push(format!(
+                "{rel}: {} lines now fits; remove it from LARGE_FILES",
+                lines.len()
+            )),
+            None if lines.len() > MAX_FILE_LINES => bad.push(format!(
+                "{rel}: {} lines (limit {MAX_FILE_LINES}): split it by concept",
+                lines.len()
+            )),
+            _ => {}
+        }
+        if known.is_some() {
+            seen_files.push(rel.clone());
+        }
+        for (name, at, len) in functions(&lines) {
+            let known = LONG_FUNCTIONS
+                .iter()
+                .find(|(p, n, _)| *p == rel && *n == name);
+            match known {
+                Some(&(_, _, was)) if len > was => bad.push(format!(
+                    "{rel}:{at}: fn {name}: {len} lines, more than the {was} it was listed with"
+                )),
+                Some(_) if len <= MAX_FN_LINES => bad.push(format!(
+                    "{rel}:{at}: fn {name}: {len} lines now fits; remove it from LONG_FUNCTIONS"
+                )),
+                None if len > MAX_FN_LINES => bad.push(format!(
+                    "{rel}:{at}: fn {name}: {len} lines (limit {MAX_FN_LINES}): split it into \
+                     named steps"
+                )),
+                _ => {}
+            }
+            if known.is_some() {
+                seen_fns.push((rel.clone(), name));
+            }
+        }
+    }
+    for (p, _) in LARGE_FILES {
+        if !seen_files.iter().any(|s| s == p) {
+            bad.push(format!(
+                "LARGE_FILES names {p}, which is gone: remove the entry"
+            ));
+        }
+    }
+    for (p, n, _) in LONG_FUNCTIONS {
+        if !seen_fns.iter().any(|(sp, sn)| sp == p && sn == n) {
+            bad.push(format!("LONG_FUNCTIONS names {p}: fn {n}, which is gone"));
+        }
+    }
+    assert_none("size limits", bad);
+}
+
+/// The function counter itself, on a known text: a trait declaration has no body, a body's
+/// format-string braces balance, and the length runs from `fn` to the closing brace.
+#[test]
+fn the_function_counter_counts_what_it_should() {
+    let text = "trait T {\n    fn decl(&self);\n}\nfn f() {\n    let s = format!(\"{x}\");\n    if a {\n        b();\n    }\n}\n";
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(functions(&lines), vec![("f".to_string(), 4, 6)]);
+    let with_tests = "fn a() {}\n#[cfg(test)]\nmod tests {\n    fn b() {}\n}\n";
+    assert_eq!(product_lines(with_tests).len(), 1);
+}

@@ -272,7 +272,9 @@ localizers:
 
 /// A trial whose world cannot be simulated (a kidnap target 40 m away in a 12 m x 9 m
 /// apartment) is the harness's failure: named on stderr with its trial, seed and reason, in
-/// no localizer's denominator, and the run exits 2 unless `--allow-sim-failures`.
+/// no localizer's denominator, and the run exits 1 (runs failed; 2 is kept for bad input)
+/// unless `--allow-sim-failures`. It exited 2, like a bad input, before exit codes were
+/// decided in one place.
 #[test]
 fn a_simulation_failure_is_named_left_out_and_fails_the_run() {
     let d = tmp("simfail");
@@ -287,10 +289,11 @@ fn a_simulation_failure_is_named_left_out_and_fails_the_run() {
     .unwrap();
     let results = d.join("results");
     let out = locbench(&["run", "--quiet", "--out"], &[&results, &file]);
-    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
     let err = String::from_utf8_lossy(&out.stderr);
     for want in [
         "SIMULATION FAILURES (2 trials",
+        "2 trials could not be simulated",
         "far trial 0 (master seed 1): ",
         "far trial 1 (master seed 1): ",
         "no free kidnap target 40 m away",

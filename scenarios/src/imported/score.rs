@@ -193,7 +193,7 @@ pub fn score_external(
         source,
     })?;
     let old = Summary::from_json(&text, &summary_path.display().to_string())
-        .map_err(|why| layout(&summary_path, why))?;
+        .map_err(|why| layout(&summary_path, why.to_string()))?;
     let mut runs: Vec<RunResult> = old
         .runs
         .into_iter()

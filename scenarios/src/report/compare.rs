@@ -71,7 +71,7 @@ pub enum TolerancesError {
         /// Why.
         error: std::io::Error,
     },
-    /// It does not parse (unknown key, wrong type), or a value is out of range.
+    /// It does not parse (unknown key, wrong type).
     #[error("{file}: {message}")]
     Invalid {
         /// The file.
@@ -79,6 +79,31 @@ pub enum TolerancesError {
         /// What is wrong, with the line where the parser knows it.
         message: String,
     },
+    /// It parses, but a value is out of range.
+    #[error("{file}: {problem}")]
+    OutOfRange {
+        /// The file.
+        file: String,
+        /// Which value, and what was expected.
+        problem: ToleranceValueError,
+    },
+}
+
+/// A tolerance that cannot gate anything: negative, NaN or infinite, or a significance level
+/// outside (0, 1).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ToleranceValueError {
+    /// A share or floor that is negative or not finite.
+    #[error("`{key}`: expected a finite value >= 0, found {value}")]
+    NotFiniteNonNegative {
+        /// The tolerance's name (as in the file).
+        key: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// `alpha` outside (0, 1).
+    #[error("`alpha`: expected a significance in (0, 1), found {0}")]
+    Alpha(f64),
 }
 
 impl Tolerances {
@@ -95,12 +120,12 @@ impl Tolerances {
                 message: e.to_string(),
             })?;
         t.validate()
-            .map_err(|message| TolerancesError::Invalid { file, message })?;
+            .map_err(|problem| TolerancesError::OutOfRange { file, problem })?;
         Ok(t)
     }
 
     /// Refuses negative or non-finite tolerances and an `alpha` outside (0, 1).
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ToleranceValueError> {
         for (k, v) in [
             ("rmse_share", self.rmse_share),
             ("rmse_floor_m", self.rmse_floor_m),
@@ -111,14 +136,11 @@ impl Tolerances {
             ("cost_share", self.cost_share.unwrap_or(0.0)),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("`{k}`: expected a finite value >= 0, found {v}"));
+                return Err(ToleranceValueError::NotFiniteNonNegative { key: k, value: v });
             }
         }
         if !(self.alpha > 0.0 && self.alpha < 1.0) {
-            return Err(format!(
-                "`alpha`: expected a significance in (0, 1), found {}",
-                self.alpha
-            ));
+            return Err(ToleranceValueError::Alpha(self.alpha));
         }
         Ok(())
     }

@@ -6,25 +6,48 @@ use std::collections::BTreeMap;
 use crate::results::RunResult;
 use crate::results::Summary;
 
+/// Why part summaries cannot be joined.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum RunsMergeError {
+    /// Nothing to merge.
+    #[error("merge: no summaries given")]
+    NoParts,
+    /// A part of another job (another master seed).
+    #[error("merge: part {part} has master seed {seed}, part 1 has {first}")]
+    MasterSeed {
+        /// The part's position among the inputs, from 1.
+        part: usize,
+        /// Its master seed.
+        seed: u64,
+        /// The first part's.
+        first: u64,
+    },
+    /// A run present in two parts with different results.
+    #[error("merge: run {key} differs between parts")]
+    RunDiffers {
+        /// The run's key path.
+        key: String,
+    },
+}
+
 /// Merges part summaries. They must share the master seed; a run present in two parts must be
 /// identical in both (up to wall-clock figures).
-pub fn merge(parts: &[Summary]) -> Result<Summary, String> {
-    let first = parts.first().ok_or("merge: no summaries given")?;
+pub fn merge(parts: &[Summary]) -> Result<Summary, RunsMergeError> {
+    let first = parts.first().ok_or(RunsMergeError::NoParts)?;
     let mut runs: BTreeMap<String, RunResult> = BTreeMap::new();
     for (i, p) in parts.iter().enumerate() {
         if p.master_seed != first.master_seed {
-            return Err(format!(
-                "merge: part {} has master seed {}, part 1 has {}",
-                i + 1,
-                p.master_seed,
-                first.master_seed
-            ));
+            return Err(RunsMergeError::MasterSeed {
+                part: i + 1,
+                seed: p.master_seed,
+                first: first.master_seed,
+            });
         }
         for r in &p.runs {
             let k = r.key.path();
             if let Some(prev) = runs.get(&k) {
                 if prev.without_timing() != r.without_timing() {
-                    return Err(format!("merge: run {k} differs between parts"));
+                    return Err(RunsMergeError::RunDiffers { key: k });
                 }
             } else {
                 runs.insert(k, r.clone());
@@ -81,8 +104,16 @@ mod tests {
         let agg = whole.aggregate("s", "l").unwrap();
         // One run localized throughout (0.1 m), one never (0.5 m): 1 of 2.
         assert_eq!((agg.success.successes, agg.success.trials), (1, 2));
-        assert!(merge(&[summary(vec![run(0, 0.1)], 7), summary(vec![run(1, 0.5)], 8)]).is_err());
+        assert_eq!(
+            merge(&[summary(vec![run(0, 0.1)], 7), summary(vec![run(1, 0.5)], 8)]),
+            Err(RunsMergeError::MasterSeed {
+                part: 2,
+                seed: 8,
+                first: 7
+            })
+        );
         let e = merge(&[summary(vec![run(0, 0.1)], 7), summary(vec![run(0, 0.2)], 7)]).unwrap_err();
-        assert!(e.contains("s/0/l differs"), "{e}");
+        assert!(e.to_string().contains("s/0/l differs"), "{e}");
+        assert_eq!(merge(&[]), Err(RunsMergeError::NoParts));
     }
 }

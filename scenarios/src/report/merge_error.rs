@@ -1,6 +1,8 @@
 //! Why `locbench merge` refused its parts: each error names the missing part numbers, or the
 //! part directory that disagrees and both values.
 
+use super::merge::RunsMergeError;
+use crate::results::SummaryReadError;
 use std::path::PathBuf;
 
 /// Why parts cannot be merged.
@@ -23,8 +25,8 @@ pub enum MergeError {
         message: String,
     },
     /// A `summary.json` that is not one (the message names the file).
-    #[error("{0}")]
-    BadSummary(String),
+    #[error(transparent)]
+    BadSummary(#[from] SummaryReadError),
     /// A directory that is neither a part nor holds any.
     #[error(
         "{0}: no meta.json in it or in its subdirectories: not a part, nor a directory of parts"
@@ -91,8 +93,8 @@ pub enum MergeError {
         part: PathBuf,
     },
     /// The runs themselves disagree (the message says which).
-    #[error("{0}")]
-    Runs(String),
+    #[error(transparent)]
+    Runs(#[from] RunsMergeError),
 }
 
 fn list(v: &[u32]) -> String {

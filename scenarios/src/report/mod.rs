@@ -12,7 +12,7 @@ mod results_dir;
 pub mod scorecard;
 
 pub use crate::results::{Aggregate, SCHEMA_VERSION, Summary, aggregate};
-pub use compare::{Comparison, Tolerances, TolerancesError, compare};
+pub use compare::{Comparison, ToleranceValueError, Tolerances, TolerancesError, compare};
 pub use merge::merge;
 pub use parts::{MergeError, Part, check_out, find_parts, merge_parts, read_part};
 pub use progress::ProgressReporter;

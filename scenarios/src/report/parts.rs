@@ -4,6 +4,7 @@
 //! revisions are allowed), none interrupted. A refusal names the missing part numbers, or the
 //! part directory that disagrees with the first one and both values.
 
+use super::merge::RunsMergeError;
 use std::path::{Path, PathBuf};
 
 use super::merge::merge;
@@ -144,7 +145,7 @@ pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta),
         numbered.push((partition, p));
     }
     let Some(&(first_partition, first)) = numbered.first() else {
-        return Err(MergeError::Runs("merge: no parts given".into()));
+        return Err(MergeError::Runs(RunsMergeError::NoParts));
     };
     let count = first_partition.count;
     let same = |field, value: String, first_value: String, dir: &Path, hint| {

@@ -9,6 +9,7 @@
 //! - `runs`: [`RunResult`]s sorted by key;
 //! - `aggregates`: [`Aggregate`]s sorted by (scenario, localizer order of first appearance).
 
+use super::read_error::SummaryReadError;
 use serde::{Deserialize, Serialize};
 
 use super::aggregate::{Aggregate, aggregate};
@@ -89,27 +90,32 @@ impl Summary {
     }
 
     /// The `schema_version` of a `summary.json`'s text, without reading the rest.
-    pub fn schema_version_of(text: &str) -> Result<u32, String> {
+    pub fn schema_version_of(text: &str) -> Result<u32, serde_json::Error> {
         #[derive(Deserialize)]
         struct Version {
             schema_version: u32,
         }
-        serde_json::from_str::<Version>(text)
-            .map(|v| v.schema_version)
-            .map_err(|e| e.to_string())
+        serde_json::from_str::<Version>(text).map(|v| v.schema_version)
     }
 
-    /// Parses a `summary.json`, refusing other schema versions.
-    pub fn from_json(text: &str, file: &str) -> Result<Summary, String> {
-        let version = Summary::schema_version_of(text)
-            .map_err(|e| format!("{file}: not a locbench summary: {e}"))?;
+    /// Parses a `summary.json` (`file` names it in errors), refusing other schema versions.
+    pub fn from_json(text: &str, file: &str) -> Result<Summary, SummaryReadError> {
+        let version =
+            Summary::schema_version_of(text).map_err(|e| SummaryReadError::NotASummary {
+                file: file.into(),
+                reason: e.to_string(),
+            })?;
         if version != SCHEMA_VERSION {
-            return Err(format!(
-                "{file}: schema_version {version} is not supported (this locbench reads \
-                 {SCHEMA_VERSION})"
-            ));
+            return Err(SummaryReadError::Version {
+                file: file.into(),
+                found: version,
+                expected: SCHEMA_VERSION,
+            });
         }
-        serde_json::from_str(text).map_err(|e| format!("{file}: malformed summary: {e}"))
+        serde_json::from_str(text).map_err(|e| SummaryReadError::Malformed {
+            file: file.into(),
+            reason: e.to_string(),
+        })
     }
 
     /// The trials whose world could not be simulated, once each, in run order:

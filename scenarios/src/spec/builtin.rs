@@ -3,6 +3,7 @@
 use super::error::SpecError;
 use super::load::{LoadedScenario, load_str};
 use super::sweep::expand_file_sweeps;
+use super::sweep_error::SweepError;
 
 /// The built-in scenario files, in suite order.
 pub const BUILTIN: &[(&str, &str)] = &[
@@ -66,10 +67,14 @@ pub fn builtin(name: &str) -> Option<Result<LoadedScenario, SpecError>> {
         .map(|(n, text)| load_str(text, &format!("<builtin:{n}>"), None))
 }
 
-fn expanded(files: &[(&str, &str)]) -> Result<Vec<LoadedScenario>, String> {
+fn expanded(files: &[(&str, &str)]) -> Result<Vec<LoadedScenario>, SweepError> {
     let mut out = Vec::new();
     for (n, text) in files {
-        let sc = load_str(text, &format!("<builtin:{n}>"), None).map_err(|e| e.to_string())?;
+        let sc =
+            load_str(text, &format!("<builtin:{n}>"), None).map_err(|e| SweepError::Builtin {
+                name: (*n).to_string(),
+                source: Box::new(e),
+            })?;
         out.extend(expand_file_sweeps(sc)?);
     }
     Ok(out)
@@ -77,13 +82,13 @@ fn expanded(files: &[(&str, &str)]) -> Result<Vec<LoadedScenario>, String> {
 
 /// Every built-in scenario of the default suite with its sweeps expanded: the suite
 /// `locbench` runs.
-pub fn builtin_suite() -> Result<Vec<LoadedScenario>, String> {
+pub fn builtin_suite() -> Result<Vec<LoadedScenario>, SweepError> {
     expanded(BUILTIN)
 }
 
 /// The default suite and the sets beside it (`chapter`), sweeps expanded: what `--only`
 /// chooses from.
-pub fn builtin_all() -> Result<Vec<LoadedScenario>, String> {
+pub fn builtin_all() -> Result<Vec<LoadedScenario>, SweepError> {
     let mut all = expanded(BUILTIN)?;
     all.extend(expanded(CHAPTER)?);
     Ok(all)

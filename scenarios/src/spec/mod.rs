@@ -8,6 +8,7 @@ pub mod locate;
 pub mod nav2_file;
 pub mod scenario;
 pub mod sweep;
+pub mod sweep_error;
 pub mod types;
 pub mod validate;
 pub mod yaml_tree;
@@ -19,5 +20,6 @@ pub use load::{LoadedScenario, default_localizers, load_file, load_file_noted, l
 pub use nav2_file::{Nav2FileError, Nav2Params, parse_nav2_params, read_nav2_params};
 pub use scenario::ScenarioSpec;
 pub use sweep::{SetArg, apply_set, expand_file_sweeps, parse_set};
+pub use sweep_error::SweepError;
 pub use types::*;
 pub use validate::{FreeSpace, is_valid_label, validate_geometry, validate_values};

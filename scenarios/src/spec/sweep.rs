@@ -11,6 +11,7 @@
 use serde_json::Value;
 
 use super::load::LoadedScenario;
+use super::sweep_error::SweepError;
 use super::types::LocalizerEntry;
 
 /// One `key=v1,v2,...`.
@@ -23,25 +24,26 @@ pub struct SetArg {
 }
 
 /// Parses `key=v1,v2,...`.
-pub fn parse_set(arg: &str) -> Result<SetArg, String> {
+pub fn parse_set(arg: &str) -> Result<SetArg, SweepError> {
     let (key, vals) = arg
         .split_once('=')
-        .ok_or_else(|| format!("--set {arg:?}: expected key=value[,value...]"))?;
+        .ok_or_else(|| SweepError::NoEquals { arg: arg.into() })?;
     let key = key.trim();
     if key.is_empty() || key.split('.').any(str::is_empty) {
-        return Err(format!(
-            "--set {arg:?}: the key must be a dotted name like mcl.max_particles"
-        ));
+        return Err(SweepError::BadKey { arg: arg.into() });
     }
     let values = vals
         .split(',')
         .map(|v| {
-            serde_saphyr::from_str::<Value>(v.trim())
-                .map_err(|e| format!("--set {arg:?}: value {v:?}: {}", e.without_snippet()))
+            serde_saphyr::from_str::<Value>(v.trim()).map_err(|e| SweepError::BadValue {
+                arg: arg.into(),
+                value: v.into(),
+                reason: e.without_snippet().to_string(),
+            })
         })
         .collect::<Result<Vec<_>, _>>()?;
     if values.is_empty() || vals.trim().is_empty() {
-        return Err(format!("--set {arg:?}: no values"));
+        return Err(SweepError::NoValues { arg: arg.into() });
     }
     Ok(SetArg {
         key: key.to_string(),
@@ -49,12 +51,12 @@ pub fn parse_set(arg: &str) -> Result<SetArg, String> {
     })
 }
 
-fn set_path(v: &mut Value, path: &[&str], new: Value) -> Result<(), String> {
+fn set_path(v: &mut Value, path: &[&str], new: Value) -> Result<(), SweepError> {
     let mut cur = v;
     for (i, p) in path.iter().enumerate() {
-        let obj = cur
-            .as_object_mut()
-            .ok_or_else(|| format!("`{}` is not a mapping", path[..i].join(".")))?;
+        let obj = cur.as_object_mut().ok_or_else(|| SweepError::NotMapping {
+            path: path[..i].join("."),
+        })?;
         if i + 1 == path.len() {
             obj.insert((*p).to_string(), new);
             return Ok(());
@@ -83,22 +85,22 @@ fn append_label(name: &str, tag: &str) -> String {
     }
 }
 
-fn sweep_localizer(e: &LocalizerEntry, key: &str, v: &Value) -> Result<LocalizerEntry, String> {
+fn sweep_localizer(e: &LocalizerEntry, key: &str, v: &Value) -> Result<LocalizerEntry, SweepError> {
     let Some(spec) = &e.spec else {
-        return Err(format!(
-            "localizer `{}`: cannot set `{key}`: only a built-in localizer's `spec` can be swept",
-            e.name
-        ));
+        return Err(SweepError::NotBuiltin {
+            localizer: e.name.clone(),
+            key: key.into(),
+        });
     };
-    let mut j = serde_json::to_value(spec).map_err(|x| x.to_string())?;
+    let mut j = serde_json::to_value(spec).map_err(|x| SweepError::Serialize(x.to_string()))?;
     let path: Vec<&str> = key.split('.').collect();
     set_path(&mut j, &path, v.clone())?;
-    let spec = serde_json::from_value(j).map_err(|x| {
-        format!(
-            "localizer `{}`: cannot set `{key}` = {}: {x}",
-            e.name,
-            show(v)
-        )
+    let spec = serde_json::from_value(j).map_err(|x| SweepError::Rejected {
+        what: "localizer",
+        name: e.name.clone(),
+        key: key.into(),
+        value: show(v),
+        reason: x.to_string(),
     })?;
     Ok(LocalizerEntry::builtin(
         &append_label(&e.name, &format!("{key}={}", show(v))),
@@ -110,7 +112,7 @@ fn sweep_localizer(e: &LocalizerEntry, key: &str, v: &Value) -> Result<Localizer
 pub fn apply_set(
     scenarios: Vec<LoadedScenario>,
     set: &SetArg,
-) -> Result<Vec<LoadedScenario>, String> {
+) -> Result<Vec<LoadedScenario>, SweepError> {
     let (head, rest) = set.key.split_once('.').unwrap_or((set.key.as_str(), ""));
     let mut out = Vec::new();
     for sc in scenarios {
@@ -120,10 +122,9 @@ pub fn apply_set(
             .any(|l| l.name == head || l.name.starts_with(&format!("{head}[")));
         if is_localizer_key {
             if rest.is_empty() {
-                return Err(format!(
-                    "--set {}: name a parameter, e.g. {head}.max_particles",
-                    set.key
-                ));
+                return Err(SweepError::NoParameter {
+                    key: set.key.clone(),
+                });
             }
             let mut new_locs = Vec::new();
             for l in locs {
@@ -140,17 +141,17 @@ pub fn apply_set(
             out.push(sc);
         } else {
             for v in &set.values {
-                let mut j = serde_json::to_value(&sc.spec).map_err(|x| x.to_string())?;
+                let mut j = serde_json::to_value(&sc.spec)
+                    .map_err(|x| SweepError::Serialize(x.to_string()))?;
                 let path: Vec<&str> = set.key.split('.').collect();
                 set_path(&mut j, &path, v.clone())?;
                 let mut spec: super::scenario::ScenarioSpec =
-                    serde_json::from_value(j).map_err(|x| {
-                        format!(
-                            "scenario `{}`: cannot set `{}` = {}: {x}",
-                            sc.spec.name,
-                            set.key,
-                            show(v)
-                        )
+                    serde_json::from_value(j).map_err(|x| SweepError::Rejected {
+                        what: "scenario",
+                        name: sc.spec.name.clone(),
+                        key: set.key.clone(),
+                        value: show(v),
+                        reason: x.to_string(),
                     })?;
                 spec.name = append_label(&sc.spec.name, &format!("{}={}", set.key, show(v)));
                 let variant = LoadedScenario {
@@ -160,7 +161,7 @@ pub fn apply_set(
                     // The variant's value is not the file's: no location to point at.
                     text: None,
                 };
-                variant.validate().map_err(|e| e.to_string())?;
+                variant.validate().map_err(Box::new)?;
                 out.push(variant);
             }
         }
@@ -169,7 +170,7 @@ pub fn apply_set(
 }
 
 /// Expands a scenario's own `sweep:` block (keys in sorted order), then clears it.
-pub fn expand_file_sweeps(sc: LoadedScenario) -> Result<Vec<LoadedScenario>, String> {
+pub fn expand_file_sweeps(sc: LoadedScenario) -> Result<Vec<LoadedScenario>, SweepError> {
     let sets: Vec<SetArg> = sc
         .spec
         .sweep
@@ -230,9 +231,23 @@ mod tests {
     #[test]
     fn unknown_parameters_and_bad_values_are_refused() {
         let e = apply_set(vec![sc()], &parse_set("mcl.max_particle=3").unwrap()).unwrap_err();
-        assert!(e.contains("max_particle"), "{e}");
+        assert!(
+            matches!(
+                e,
+                SweepError::Rejected {
+                    what: "localizer",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("max_particle"), "{e}");
         let e = apply_set(vec![sc()], &parse_set("duration_s=-1").unwrap()).unwrap_err();
-        assert!(e.contains("duration_s"), "{e}");
-        assert!(parse_set("novalue").is_err());
+        assert!(matches!(e, SweepError::Invalid(_)), "{e}");
+        assert!(e.to_string().contains("duration_s"), "{e}");
+        assert!(matches!(
+            parse_set("novalue"),
+            Err(SweepError::NoEquals { .. })
+        ));
     }
 }

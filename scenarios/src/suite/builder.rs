@@ -25,8 +25,8 @@ use crate::report::{ResultsDir, ResultsDirError, ResultsDirOptions};
 use crate::results::Summary;
 use crate::runner::{RunOptions, prepare, run};
 use crate::spec::{
-    LoadedScenario, LocalizerEntry, SpecError, builtin_suite, expand_file_sweeps, is_valid_label,
-    load_file,
+    LoadedScenario, LocalizerEntry, SpecError, SweepError, builtin_suite, expand_file_sweeps,
+    is_valid_label, load_file,
 };
 
 /// Why a suite could not run.
@@ -36,8 +36,8 @@ pub enum SuiteError {
     #[error(transparent)]
     Spec(#[from] SpecError),
     /// A scenario's sweep or the built-in suite could not be expanded.
-    #[error("{0}")]
-    Sweep(String),
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
     /// A localizer added from code cannot be added.
     #[error("localizer `{name}`: {why}")]
     Localizer {
@@ -67,9 +67,7 @@ pub struct Suite {
 impl Suite {
     /// The built-in suite on the embedded Apartment.
     pub fn builtin() -> Result<Self, SuiteError> {
-        Ok(Self::from_scenarios(
-            builtin_suite().map_err(SuiteError::Sweep)?,
-        ))
+        Ok(Self::from_scenarios(builtin_suite()?))
     }
 
     /// Scenario files (each expanded by its own `sweep`).
@@ -79,7 +77,7 @@ impl Suite {
         let mut all = Vec::new();
         for f in files {
             let sc = load_file(f.as_ref())?;
-            all.extend(expand_file_sweeps(sc).map_err(SuiteError::Sweep)?);
+            all.extend(expand_file_sweeps(sc)?);
         }
         Ok(Self::from_scenarios(all))
     }

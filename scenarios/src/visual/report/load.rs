@@ -156,7 +156,7 @@ impl ResultsDir {
             Summary::from_json(&text, &summary_path.to_string_lossy()).map_err(|why| {
                 ReportError::Invalid {
                     path: summary_path.clone(),
-                    why,
+                    why: why.to_string(),
                 }
             })?;
         let mut missing = Vec::new();

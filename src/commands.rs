@@ -1,0 +1,129 @@
+//! What each subcommand does besides running scenarios (`run.rs`) and merging (`merge.rs`):
+//! one function per command, each a few library calls into `scenarios`, `world` or `robots`
+//! that returns how it ended. Exit codes are decided in `outcome.rs` only.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, bail};
+use scenarios::report::{Tolerances, compare};
+
+use crate::cli::{CompareArgs, ScanArgs};
+use crate::outcome::Outcome;
+use crate::run::read_summaries_to_compare;
+
+/// `locbench compare`: the tolerances from the file and the flags, the comparison printed (and
+/// drawn with `--html`); regressions are the outcome.
+pub(crate) fn compare_command(a: &CompareArgs) -> Result<Outcome> {
+    let mut t = match &a.tolerances {
+        Some(f) => Tolerances::from_yaml_file(f)?,
+        None => Tolerances::default(),
+    };
+    t.rmse_share = a.rmse_tolerance.unwrap_or(t.rmse_share);
+    t.time_share = a.time_tolerance.unwrap_or(t.time_share);
+    t.cost_share = a.cost_tolerance.or(t.cost_share);
+    t.validate()
+        .map_err(|e| anyhow::anyhow!("tolerances: {e}"))?;
+    let (b, n) = read_summaries_to_compare(&a.baseline, &a.new)?;
+    let c = compare(&b, &n, &t);
+    print!("{}", c.render());
+    if let Some(file) = &a.html {
+        scenarios::visual::report::write_compare_page(&b, &n, &c, file)?;
+        println!("comparison page: {}", file.display());
+    }
+    Ok(if c.regressions.is_empty() {
+        Outcome::Success
+    } else {
+        Outcome::Regressions
+    })
+}
+
+/// `locbench report`: the report page of a results directory, with the files it expected and
+/// did not find named.
+pub(crate) fn report_command(results: &Path, out: Option<PathBuf>, png: bool) -> Result<Outcome> {
+    let out = out.unwrap_or_else(|| results.to_path_buf());
+    let r = scenarios::visual::report::write_report(
+        results,
+        &out,
+        &scenarios::visual::report::ReportOptions {
+            png,
+            ..Default::default()
+        },
+    )?;
+    if !r.missing.is_empty() {
+        eprintln!(
+            "{}: {} expected files are missing (listed on the page), e.g. {}",
+            results.display(),
+            r.missing.len(),
+            r.missing[0]
+        );
+    }
+    println!("report: {}", r.index.display());
+    Ok(Outcome::Success)
+}
+
+/// `locbench map export`: the map in ROS map_server form.
+pub(crate) fn map_export(
+    map: Option<&Path>,
+    out: &Path,
+    resolution: f64,
+    doors: &[(String, bool)],
+) -> Result<Outcome> {
+    let (yaml, pgm) = world::commands::map_export(map, out, resolution, doors)?;
+    println!("{}\n{}", yaml.display(), pgm.display());
+    Ok(Outcome::Success)
+}
+
+/// `locbench map show`: the map as a PNG.
+pub(crate) fn map_show(
+    map: Option<&Path>,
+    out: &Path,
+    doors: &[(String, bool)],
+) -> Result<Outcome> {
+    world::commands::map_show(map, out, doors)?;
+    println!("{}", out.display());
+    Ok(Outcome::Success)
+}
+
+/// `locbench scan`: one scan at a pose, as JSON.
+pub(crate) fn scan_command(a: ScanArgs) -> Result<Outcome> {
+    if a.noise != "on" && a.noise != "off" {
+        bail!("--noise {:?}: expected on or off", a.noise);
+    }
+    let s = world::commands::scan(&world::commands::ScanRequest {
+        map: a.map,
+        pose: world::Pose2::new(a.x, a.y, a.yaw),
+        noise: a.noise == "on",
+        doors: a.door,
+        people: a.people,
+        seed: a.seed,
+    })?;
+    println!("{}", s.to_json());
+    Ok(Outcome::Success)
+}
+
+/// `locbench score`: a trajectory produced elsewhere scored against a trial's truth.
+pub(crate) fn score_command(
+    run_dir: &Path,
+    estimate: &Path,
+    topic: Option<&str>,
+    name: &str,
+) -> Result<Outcome> {
+    let s = scenarios::imported::score_external(run_dir, estimate, topic, name)?;
+    println!("{}", crate::run::describe_scored(&s));
+    Ok(Outcome::Success)
+}
+
+/// `locbench robot inspect`: what is derived from a URDF (or the built-in Rusty).
+pub(crate) fn robot_inspect(file: Option<&Path>, json: bool) -> Result<Outcome> {
+    let model = match file {
+        Some(f) => robots::RobotModel::from_urdf_file(f, &robots::UrdfOptions::default())?,
+        None => robots::RobotModel::rusty(),
+    };
+    let report = robots::inspect::report(&model);
+    if json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        println!("{report}");
+    }
+    Ok(Outcome::Success)
+}
