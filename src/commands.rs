@@ -4,12 +4,11 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Result, bail};
-use scenarios::report::{Tolerances, compare};
+use anyhow::{Context, Result, bail};
+use scenarios::report::{Summary, Tolerances, compare};
 
 use crate::cli::{CompareArgs, ScanArgs};
 use crate::outcome::Outcome;
-use crate::run::read_summaries_to_compare;
 
 /// `locbench compare`: the tolerances from the file and the flags, the comparison printed (and
 /// drawn with `--html`); regressions are the outcome.
@@ -109,7 +108,7 @@ pub(crate) fn score_command(
     name: &str,
 ) -> Result<Outcome> {
     let s = scenarios::imported::score_external(run_dir, estimate, topic, name)?;
-    println!("{}", crate::run::describe_scored(&s));
+    println!("{}", describe_scored(&s));
     Ok(Outcome::Success)
 }
 
@@ -126,4 +125,72 @@ pub(crate) fn robot_inspect(file: Option<&Path>, json: bool) -> Result<Outcome> 
         println!("{report}");
     }
     Ok(Outcome::Success)
+}
+
+/// The text of `summary.json` in a results directory, or of the file itself.
+fn summary_text(p: &Path) -> Result<(std::path::PathBuf, String)> {
+    let file = if p.is_dir() {
+        p.join("summary.json")
+    } else {
+        p.to_path_buf()
+    };
+    let text = std::fs::read_to_string(&file)
+        .with_context(|| format!("{}: cannot read", file.display()))?;
+    Ok((file, text))
+}
+
+/// Reads the two summaries `compare` is given, refusing two schema versions first: their
+/// fields mean different things (the scores of one version are not the other's), so a
+/// comparison across them would flag or hide changes the localizer did not make.
+pub(crate) fn read_summaries_to_compare(base: &Path, new: &Path) -> Result<(Summary, Summary)> {
+    let (bf, bt) = summary_text(base)?;
+    let (nf, nt) = summary_text(new)?;
+    if let (Ok(b), Ok(n)) = (
+        Summary::schema_version_of(&bt),
+        Summary::schema_version_of(&nt),
+    ) && b != n
+    {
+        bail!(
+            "cannot compare {} (schema_version {b}) with {} (schema_version {n}): the scores of \
+             two schema versions are not comparable; re-run the baseline with this locbench \
+             (schema_version {})",
+            bf.display(),
+            nf.display(),
+            scenarios::report::SCHEMA_VERSION
+        );
+    }
+    Ok((
+        Summary::from_json(&bt, &bf.display().to_string())?,
+        Summary::from_json(&nt, &nf.display().to_string())?,
+    ))
+}
+
+/// One line per figure of a `locbench score` result.
+pub(crate) fn describe_scored(s: &scenarios::imported::Scored) -> String {
+    let r = &s.result;
+    let opt = |v: Option<f64>, unit: &str| v.map_or("-".to_string(), |x| format!("{x:.3} {unit}"));
+    let mut out = format!(
+        "{} ({}): {} scans, position RMSE {}, heading RMSE {}, lost {:.1} s, success {}",
+        r.key.path(),
+        s.from,
+        r.steps,
+        opt(r.tracking.rmse_position_m, "m"),
+        opt(r.tracking.rmse_heading_deg, "deg"),
+        r.tracking.time_lost_s,
+        r.success()
+    );
+    if let Some(g) = r.global {
+        out += &format!(
+            "\nglobal: converged after {}",
+            opt(g.time_to_converge_s, "s")
+        );
+    }
+    if let Some(k) = r.kidnap {
+        out += &format!("\nkidnap: recovered after {}", opt(k.recovery_time_s, "s"));
+    }
+    out + &format!(
+        "\nwrote {} and {}",
+        s.run_dir.display(),
+        s.summary_path.display()
+    )
 }

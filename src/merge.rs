@@ -10,8 +10,6 @@ use anyhow::{Context, Result};
 use scenarios::report::files::write_atomic;
 use scenarios::report::{check_out, find_parts, merge_parts, read_part};
 
-use crate::run::copy_dir;
-
 fn write(path: &Path, json: Vec<u8>) -> Result<()> {
     write_atomic(path, &json).with_context(|| format!("{}: cannot write", path.display()))
 }
@@ -56,5 +54,21 @@ pub(crate) fn merge_command(out: &Path, inputs: &[PathBuf], allow_mixed: bool) -
     // The parts' replay pages came along with their runs; the report covers the whole job.
     let r = scenarios::visual::report::write_report(out, out, &Default::default())?;
     println!("report: {}", r.index.display());
+    Ok(())
+}
+
+/// Copies the directory tree `from` into `to` (for `merge`: the parts' per-run files).
+pub(crate) fn copy_dir(from: &Path, to: &Path) -> Result<()> {
+    std::fs::create_dir_all(to).with_context(|| format!("{}: cannot create", to.display()))?;
+    for e in std::fs::read_dir(from).with_context(|| format!("{}: cannot read", from.display()))? {
+        let e = e?;
+        let dest = to.join(e.file_name());
+        if e.file_type()?.is_dir() {
+            copy_dir(&e.path(), &dest)?;
+        } else {
+            std::fs::copy(e.path(), &dest)
+                .with_context(|| format!("{}: cannot copy", dest.display()))?;
+        }
+    }
     Ok(())
 }

@@ -118,6 +118,27 @@ pub fn check_out(out: &Path, inputs: &[PathBuf], parts: &[PathBuf]) -> Result<()
 /// Checks that `parts` are the complete, consistent parts of one job, and merges them into
 /// the whole run's summary and the merged directory's `meta.json`.
 pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta), MergeError> {
+    let numbered = numbered(parts)?;
+    let count = check_coverage(&numbered)?;
+    check_one_job(&numbered, allow_mixed)?;
+    let m0 = &numbered[0].1.meta;
+    let summaries: Vec<Summary> = parts.iter().map(|p| p.summary.clone()).collect();
+    let summary = merge(&summaries).map_err(MergeError::Runs)?;
+    let meta = Meta {
+        schema_version: m0.schema_version,
+        locbench_version: m0.locbench_version.clone(),
+        master_seed: m0.master_seed,
+        git_revision: summary.git_revision.clone(),
+        partition: None,
+        partition_source: None,
+        config_fingerprint: m0.config_fingerprint.clone(),
+        merged_from_parts: Some(count),
+    };
+    Ok((summary, meta))
+}
+
+/// Each part with its partition, refusing a directory that is no finished, consistent part.
+fn numbered(parts: &[Part]) -> Result<Vec<(Partition, &Part)>, MergeError> {
     let mut numbered = Vec::with_capacity(parts.len());
     for p in parts {
         let partition = p
@@ -144,26 +165,18 @@ pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta),
         }
         numbered.push((partition, p));
     }
-    let Some(&(first_partition, first)) = numbered.first() else {
+    if numbered.is_empty() {
         return Err(MergeError::Runs(RunsMergeError::NoParts));
-    };
+    }
+    Ok(numbered)
+}
+
+/// The parts cover 1..N of one N exactly once; returns N.
+fn check_coverage(numbered: &[(Partition, &Part)]) -> Result<u32, MergeError> {
+    let (first_partition, first) = numbered[0];
     let count = first_partition.count;
-    let same = |field, value: String, first_value: String, dir: &Path, hint| {
-        if value == first_value {
-            Ok(())
-        } else {
-            Err(MergeError::Mismatch(Box::new(Mismatch {
-                field,
-                dir: dir.to_path_buf(),
-                value,
-                first_dir: first.dir.clone(),
-                first_value,
-                hint,
-            })))
-        }
-    };
     let mut by_index: Vec<Option<&Path>> = vec![None; count as usize];
-    for &(partition, p) in &numbered {
+    for &(partition, p) in numbered {
         if partition.count != count {
             return Err(MergeError::Mismatch(Box::new(Mismatch {
                 field: "the part count",
@@ -197,38 +210,52 @@ pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta),
             given,
         });
     }
-    let (m0, mixed_hint) = (
-        &first.meta,
-        " (pass --allow-mixed to merge parts of different revisions)",
-    );
-    for &(_, p) in &numbered {
+    Ok(count)
+}
+
+/// Every part ran the same job as the first: master seed, configuration, version, schema
+/// and (unless `allow_mixed`) git revision.
+fn check_one_job(numbered: &[(Partition, &Part)], allow_mixed: bool) -> Result<(), MergeError> {
+    let first = numbered[0].1;
+    let m0 = &first.meta;
+    let mixed_hint = " (pass --allow-mixed to merge parts of different revisions)";
+    for &(_, p) in numbered {
         let m = &p.meta;
+        let same = |field, value: String, first_value: String, hint| {
+            if value == first_value {
+                return Ok(());
+            }
+            Err(MergeError::Mismatch(Box::new(Mismatch {
+                field,
+                dir: p.dir.clone(),
+                value,
+                first_dir: first.dir.clone(),
+                first_value,
+                hint,
+            })))
+        };
         same(
             "master seed",
             m.master_seed.to_string(),
             m0.master_seed.to_string(),
-            &p.dir,
             "",
         )?;
         same(
             "config fingerprint",
             m.config_fingerprint.clone(),
             m0.config_fingerprint.clone(),
-            &p.dir,
             " (the parts ran different scenarios or parameters)",
         )?;
         same(
             "locbench version",
             m.locbench_version.clone(),
             m0.locbench_version.clone(),
-            &p.dir,
             "",
         )?;
         same(
             "schema version",
             m.schema_version.to_string(),
             m0.schema_version.to_string(),
-            &p.dir,
             "",
         )?;
         if !allow_mixed {
@@ -236,24 +263,11 @@ pub fn merge_parts(parts: &[Part], allow_mixed: bool) -> Result<(Summary, Meta),
                 "git revision",
                 m.git_revision.clone(),
                 m0.git_revision.clone(),
-                &p.dir,
                 mixed_hint,
             )?;
         }
     }
-    let summaries: Vec<Summary> = parts.iter().map(|p| p.summary.clone()).collect();
-    let summary = merge(&summaries).map_err(MergeError::Runs)?;
-    let meta = Meta {
-        schema_version: m0.schema_version,
-        locbench_version: m0.locbench_version.clone(),
-        master_seed: m0.master_seed,
-        git_revision: summary.git_revision.clone(),
-        partition: None,
-        partition_source: None,
-        config_fingerprint: m0.config_fingerprint.clone(),
-        merged_from_parts: Some(count),
-    };
-    Ok((summary, meta))
+    Ok(())
 }
 
 #[cfg(test)]

@@ -5,9 +5,9 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::Instant;
 
-use localizers::{Diagnostics, Localizer, LocalizerSpec};
+use localizers::{Diagnostics, Estimate, Localizer, LocalizerSpec};
 
-use crate::log::{SensorLog, StartBelief};
+use crate::log::{SensorLog, StartBelief, Tick};
 use crate::rosbag::track::{TrackEstimate, TrackStep, thin_weighted};
 use crate::scoring::{FilterTelemetry, StepRecord};
 use crate::spec::RegionSpec;
@@ -117,96 +117,25 @@ pub fn replay_into(
 ) -> Replay {
     let mut steps = Vec::with_capacity(log.ticks.len());
     let mut track = Vec::with_capacity(if record.is_some() { log.ticks.len() } else { 0 });
-    let mut failure = None;
     let mut memory_bytes = None;
-    let r = catch_unwind(AssertUnwindSafe(|| match &log.start {
-        StartBelief::Init(i) => l.initialize(i),
-        StartBelief::Particles(p) => l.initialize_particles(p),
-    }));
-    match r {
-        Ok(Ok(())) => {}
-        Ok(Err(e)) => failure = Some(format!("could not initialize: {e}")),
-        Err(p) => failure = Some(format!("panicked while initializing: {}", panic_text(&*p))),
-    }
+    let mut failure = initialize(l, &log.start);
     let want_particles = !regions.is_empty();
     for tick in &log.ticks {
         if failure.is_some() {
             steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
             continue;
         }
-        let started = Instant::now();
-        let r = catch_unwind(AssertUnwindSafe(|| {
-            let d = l.update(&tick.odom_pose, &tick.scan, want_particles)?;
-            Ok::<_, localizers::LocalizerError>((d, l.estimate()))
-        }));
-        let update_ms = started.elapsed().as_secs_f64() * 1e3;
-        let (d, est) = match r {
-            Ok(Ok(v)) => v,
-            Ok(Err(e)) => {
-                failure = Some(format!("diverged at t = {:.2} s: {e}", tick.t));
-                steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
-                continue;
-            }
-            Err(p) => {
-                failure = Some(format!(
-                    "panicked at t = {:.2} s: {}",
-                    tick.t,
-                    panic_text(&*p)
-                ));
+        let (d, est, update_ms) = match update_once(l, tick, want_particles) {
+            Ok(v) => v,
+            Err(why) => {
+                failure = Some(why);
                 steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
                 continue;
             }
         };
-        if let Some(e) = &est
-            && !(e.pose.is_finite() && e.mass.is_finite())
-        {
-            failure = Some(format!(
-                "non-finite estimate at t = {:.2} s: {:?}",
-                tick.t, e.pose
-            ));
-            steps.push(StepRecord::without_estimate(tick.t, tick.true_pose));
-            continue;
-        }
-        steps.push(StepRecord {
-            t: tick.t,
-            true_pose: tick.true_pose,
-            estimate: est.map(|e| e.pose),
-            mass: est.map_or(0.0, |e| e.mass),
-            p_inject: d.p_inject,
-            lost_signal: d.lost_signal,
-            update_ms,
-            corrected: d.corrected,
-            particle_count: d.particle_count,
-            region_mass: if regions.is_empty() {
-                None
-            } else {
-                region_masses(&d, regions)
-            },
-            telemetry: FilterTelemetry {
-                ess: d.ess,
-                w_fast: d.w_fast,
-                w_slow: d.w_slow,
-                injected: d.injected,
-                rejected_beams: d.rejected_beams,
-            },
-        });
+        steps.push(step_record(tick, &d, est.as_ref(), update_ms, regions));
         if let Some(cap) = record {
-            track.push(TrackStep {
-                estimate: est.map(|e| TrackEstimate {
-                    pose: e.pose,
-                    covariance: e.covariance,
-                }),
-                particles: d
-                    .particles
-                    .as_ref()
-                    .map(|ps| thin_weighted(ps, cap))
-                    .or_else(|| {
-                        catch_unwind(AssertUnwindSafe(|| l.particles()))
-                            .ok()
-                            .flatten()
-                            .map(|ps| thin_weighted(&ps, cap))
-                    }),
-            });
+            track.push(track_step(l, &d, est.as_ref(), cap));
         }
         // The peak over the run, not the last value: an adaptive filter (KLD) is smallest
         // once converged, and a run's memory budget is its largest footprint.
@@ -222,6 +151,108 @@ pub fn replay_into(
         memory_bytes,
         stderr_tail: Vec::new(),
         track,
+    }
+}
+
+/// Starts `l` from the log's start belief; the failure text if it refuses or panics.
+fn initialize(l: &mut dyn Localizer, start: &StartBelief) -> Option<String> {
+    let r = catch_unwind(AssertUnwindSafe(|| match start {
+        StartBelief::Init(i) => l.initialize(i),
+        StartBelief::Particles(p) => l.initialize_particles(p),
+    }));
+    match r {
+        Ok(Ok(())) => None,
+        Ok(Err(e)) => Some(format!("could not initialize: {e}")),
+        Err(p) => Some(format!("panicked while initializing: {}", panic_text(&*p))),
+    }
+}
+
+/// One timed update and the estimate after it, or the failure text: an error, a panic or a
+/// non-finite estimate.
+fn update_once(
+    l: &mut dyn Localizer,
+    tick: &Tick,
+    want_particles: bool,
+) -> Result<(Diagnostics, Option<Estimate>, f64), String> {
+    let started = Instant::now();
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        let d = l.update(&tick.odom_pose, &tick.scan, want_particles)?;
+        Ok::<_, localizers::LocalizerError>((d, l.estimate()))
+    }));
+    let update_ms = started.elapsed().as_secs_f64() * 1e3;
+    let (d, est) = match r {
+        Ok(Ok(v)) => v,
+        Ok(Err(e)) => return Err(format!("diverged at t = {:.2} s: {e}", tick.t)),
+        Err(p) => {
+            return Err(format!(
+                "panicked at t = {:.2} s: {}",
+                tick.t,
+                panic_text(&*p)
+            ));
+        }
+    };
+    if let Some(e) = &est
+        && !(e.pose.is_finite() && e.mass.is_finite())
+    {
+        return Err(format!(
+            "non-finite estimate at t = {:.2} s: {:?}",
+            tick.t, e.pose
+        ));
+    }
+    Ok((d, est, update_ms))
+}
+
+/// What the scorers need of one update.
+fn step_record(
+    tick: &Tick,
+    d: &Diagnostics,
+    est: Option<&Estimate>,
+    update_ms: f64,
+    regions: &[RegionSpec],
+) -> StepRecord {
+    StepRecord {
+        t: tick.t,
+        true_pose: tick.true_pose,
+        estimate: est.map(|e| e.pose),
+        mass: est.map_or(0.0, |e| e.mass),
+        p_inject: d.p_inject,
+        lost_signal: d.lost_signal,
+        update_ms,
+        corrected: d.corrected,
+        particle_count: d.particle_count,
+        region_mass: if regions.is_empty() {
+            None
+        } else {
+            region_masses(d, regions)
+        },
+        telemetry: FilterTelemetry {
+            ess: d.ess,
+            w_fast: d.w_fast,
+            w_slow: d.w_slow,
+            injected: d.injected,
+            rejected_beams: d.rejected_beams,
+        },
+    }
+}
+
+/// The recorded estimate and at most `cap` particles of one update: the update's own, or
+/// asked of the localizer after the timed update (so recording changes no score).
+fn track_step(l: &dyn Localizer, d: &Diagnostics, est: Option<&Estimate>, cap: usize) -> TrackStep {
+    TrackStep {
+        estimate: est.map(|e| TrackEstimate {
+            pose: e.pose,
+            covariance: e.covariance,
+        }),
+        particles: d
+            .particles
+            .as_ref()
+            .map(|ps| thin_weighted(ps, cap))
+            .or_else(|| {
+                catch_unwind(AssertUnwindSafe(|| l.particles()))
+                    .ok()
+                    .flatten()
+                    .map(|ps| thin_weighted(&ps, cap))
+            }),
     }
 }
 

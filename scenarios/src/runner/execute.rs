@@ -15,6 +15,7 @@ use super::plan::{Job, Plan};
 use super::prepare::Prepared;
 use super::simulation::simulate;
 use crate::events::{Reporter, RunnerEvent, TrialOutcome, TrialRun};
+use crate::log::SensorLog;
 use crate::results::{
     Meta, Partition, PartitionSource, RunKey, RunResult, SCHEMA_VERSION, Summary, git_revision,
 };
@@ -178,46 +179,7 @@ fn run_simulation(
     let runs: Vec<TrialRun> = entries
         .par_iter()
         .map(|e| {
-            let key = RunKey {
-                scenario: s.name.clone(),
-                trial,
-                localizer: e.name.clone(),
-            };
-            let digest = config_digest(p, e, opts.master_seed);
-            let run = match &sim {
-                Ok(log) => {
-                    let rep = replay_entry(log, e, &key, seed, &s.regions, opts.record_particles);
-                    let mut r = RunResult::score(
-                        key,
-                        s.task.kind,
-                        e.kind(),
-                        digest,
-                        &rep.steps,
-                        rep.failure,
-                        rep.memory_bytes,
-                        log.kidnap_t,
-                        &s.criterion,
-                    );
-                    r.stderr_tail = rep.stderr_tail;
-                    TrialRun {
-                        result: r,
-                        steps: rep.steps,
-                        track: rep.track,
-                    }
-                }
-                Err(err) => TrialRun {
-                    result: RunResult::simulation_failed(
-                        key,
-                        s.task.kind,
-                        e.kind(),
-                        digest,
-                        err.clone(),
-                        &s.criterion,
-                    ),
-                    steps: Vec::new(),
-                    track: Vec::new(),
-                },
-            };
+            let run = run_localizer(p, e, trial, &sim, seed, opts);
             reporter.on_event(&RunnerEvent::RunFinished {
                 result: Box::new(run.result.clone()),
                 reused: false,
@@ -237,4 +199,57 @@ fn run_simulation(
         }),
     });
     results
+}
+
+/// One localizer's run of a trial: its replay of the log, scored, or the simulation's
+/// failure recorded against it.
+fn run_localizer(
+    p: &Prepared,
+    e: &LocalizerEntry,
+    trial: u32,
+    sim: &Result<SensorLog, String>,
+    seed: u64,
+    opts: &RunOptions,
+) -> TrialRun {
+    let s = &p.scenario.spec;
+    let key = RunKey {
+        scenario: s.name.clone(),
+        trial,
+        localizer: e.name.clone(),
+    };
+    let digest = config_digest(p, e, opts.master_seed);
+    match sim {
+        Ok(log) => {
+            let rep = replay_entry(log, e, &key, seed, &s.regions, opts.record_particles);
+            let mut r = RunResult::score(
+                key,
+                s.task.kind,
+                e.kind(),
+                digest,
+                &rep.steps,
+                rep.failure,
+                rep.memory_bytes,
+                log.kidnap_t,
+                &s.criterion,
+            );
+            r.stderr_tail = rep.stderr_tail;
+            TrialRun {
+                result: r,
+                steps: rep.steps,
+                track: rep.track,
+            }
+        }
+        Err(err) => TrialRun {
+            result: RunResult::simulation_failed(
+                key,
+                s.task.kind,
+                e.kind(),
+                digest,
+                err.clone(),
+                &s.criterion,
+            ),
+            steps: Vec::new(),
+            track: Vec::new(),
+        },
+    }
 }

@@ -59,6 +59,28 @@ pub fn prepare(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
 }
 
 fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
+    let map = scenario_map(sc)?;
+    let model = robot_model(sc)?;
+    let drive = checked_drive(sc, &model)?;
+    let mut w = world_with_doors(sc, &map)?;
+    validate_geometry(
+        &sc.spec,
+        &sc.source,
+        &WorldFree(&w),
+        model.footprint.reach(),
+    )?;
+    check_tour_region(sc, &mut w, &model)?;
+    Ok(Prepared {
+        scenario: sc.clone(),
+        map,
+        model,
+        drive,
+    })
+}
+
+/// The scenario's map, with its own friction zones first (the first zone containing a point
+/// wins).
+fn scenario_map(sc: &LoadedScenario) -> Result<MapSpec, SpecError> {
     let file = sc.source.as_str();
     let s = &sc.spec;
     let mut map = match &s.map {
@@ -68,7 +90,6 @@ fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
     };
     for (i, z) in s.friction_zones.iter().enumerate() {
         let rect = world::Rect::new(z.rect[0], z.rect[1], z.rect[2], z.rect[3]);
-        // Scenario zones come first: the first zone containing a point wins.
         map.friction_zones.insert(
             i,
             world::FrictionZone {
@@ -78,41 +99,57 @@ fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
             },
         );
     }
-    let model = match &s.robot.urdf {
-        None => RobotModel::rusty(),
+    Ok(map)
+}
+
+/// The robot the scenario names (its URDF), or Rusty.
+fn robot_model(sc: &LoadedScenario) -> Result<RobotModel, SpecError> {
+    match &sc.spec.robot.urdf {
+        None => Ok(RobotModel::rusty()),
         Some(p) => RobotModel::from_urdf_file(p, &UrdfOptions::default()).map_err(|e| {
             invalid(
-                file,
+                &sc.source,
                 At::default(),
                 "robot.urdf",
                 "a usable URDF",
                 e.to_string(),
             )
-        })?,
-    };
+        }),
+    }
+}
+
+/// The drive with the scenario's odometry calibration, checked by the drive itself now
+/// (every trial's spawn would otherwise fail on it).
+fn checked_drive(sc: &LoadedScenario, model: &RobotModel) -> Result<DriveConfig, SpecError> {
+    let s = &sc.spec;
     let mut drive = s.robot.drive.clone().unwrap_or_default();
     drive.odometry = robots::OdometryCalibration {
         wheel_radius_factor: s.odometry.wheel_radius_factor,
         wheel_separation_factor: s.odometry.wheel_separation_factor,
         ticks_per_rev: s.odometry.ticks_per_rev,
     };
-    // The drive's own checks, which every trial's spawn would otherwise fail on.
-    if let Err(e) = drive.resolve(&model) {
+    if let Err(e) = drive.resolve(model) {
         let field = match &e {
             robots::RobotError::InvalidConfig { field, .. } => format!("robot.drive.{field}"),
             _ => "robot.drive".into(),
         };
         return Err(invalid(
-            file,
+            &sc.source,
             At::default(),
             &field,
             "a drive this robot accepts",
             e.to_string(),
         ));
     }
-    let mut w = World::new(&map, WorldConfig::default())
+    Ok(drive)
+}
+
+/// The world of `map` with the scenario's door states, refusing a door the map lacks.
+fn world_with_doors(sc: &LoadedScenario, map: &MapSpec) -> Result<World, SpecError> {
+    let file = sc.source.as_str();
+    let mut w = World::new(map, WorldConfig::default())
         .map_err(|e| invalid(file, At::default(), "map", "a valid world", e.to_string()))?;
-    for (id, st) in &s.doors {
+    for (id, st) in &sc.spec.doors {
         w.set_door(id, st.is_open()).map_err(|e| {
             invalid(
                 file,
@@ -123,34 +160,39 @@ fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
             )
         })?;
     }
-    validate_geometry(s, file, &WorldFree(&w), model.footprint.reach())?;
-    if let (Some(tour), Some(start)) = (&s.route.random_tour, &s.start) {
-        // Every trial would fail the same way: refuse now.
-        let r = tour.clearance_m.max(model.footprint.reach());
-        let nav = w.nav_grid();
-        let cells = tour_region_cells(&nav, (start.value.x, start.value.y), r).len();
-        if region_too_small(&nav, cells) {
-            return Err(invalid(
-                file,
-                start.referenced.into(),
-                "start",
-                format!(
-                    "a start from which a random tour at clearance {r:.2} m can reach at least \
-                     {MIN_REGION_M2} m^2 of free space"
-                ),
-                format!(
-                    "({}, {}) in a pocket of {:.2} m^2",
-                    start.value.x,
-                    start.value.y,
-                    region_area_m2(&nav, cells)
-                ),
-            ));
-        }
+    Ok(w)
+}
+
+/// A random tour needs room: a start in a pocket would fail every trial the same way, so it
+/// is refused now.
+fn check_tour_region(
+    sc: &LoadedScenario,
+    w: &mut World,
+    model: &RobotModel,
+) -> Result<(), SpecError> {
+    let s = &sc.spec;
+    let (Some(tour), Some(start)) = (&s.route.random_tour, &s.start) else {
+        return Ok(());
+    };
+    let r = tour.clearance_m.max(model.footprint.reach());
+    let nav = w.nav_grid();
+    let cells = tour_region_cells(&nav, (start.value.x, start.value.y), r).len();
+    if !region_too_small(&nav, cells) {
+        return Ok(());
     }
-    Ok(Prepared {
-        scenario: sc.clone(),
-        map,
-        model,
-        drive,
-    })
+    Err(invalid(
+        &sc.source,
+        start.referenced.into(),
+        "start",
+        format!(
+            "a start from which a random tour at clearance {r:.2} m can reach at least \
+             {MIN_REGION_M2} m^2 of free space"
+        ),
+        format!(
+            "({}, {}) in a pocket of {:.2} m^2",
+            start.value.x,
+            start.value.y,
+            region_area_m2(&nav, cells)
+        ),
+    ))
 }
