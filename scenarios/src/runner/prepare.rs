@@ -122,7 +122,7 @@ fn robot_model(sc: &LoadedScenario) -> Result<RobotModel, SpecError> {
 /// (every trial's spawn would otherwise fail on it).
 fn checked_drive(sc: &LoadedScenario, model: &RobotModel) -> Result<DriveConfig, SpecError> {
     let s = &sc.spec;
-    let mut drive = s.robot.drive.clone().unwrap_or_default();
+    let mut drive = s.robot.drive.clone().unwrap_or_default().to_robots();
     drive.odometry = robots::OdometryCalibration {
         wheel_radius_factor: s.odometry.wheel_radius_factor,
         wheel_separation_factor: s.odometry.wheel_separation_factor,

@@ -1,7 +1,9 @@
 //! Scenario files: the format, its validation, sweeps and the built-in suite.
 
 pub mod builtin;
+pub mod drive;
 pub mod error;
+pub mod lidar;
 pub mod load;
 pub mod localizer_spec;
 pub mod locate;
@@ -15,7 +17,9 @@ pub mod yaml_tree;
 
 pub use crate::results::TaskKind;
 pub use builtin::{BUILTIN, CHAPTER, builtin, builtin_all, builtin_suite};
+pub use drive::{DriveSpec, OdometrySpec};
 pub use error::{At, SpecError};
+pub use lidar::{LidarNoiseSpec, LidarSpec};
 pub use load::{LoadedScenario, default_localizers, load_file, load_file_noted, load_str};
 pub use nav2_file::{Nav2FileError, Nav2Params, parse_nav2_params, read_nav2_params};
 pub use scenario::ScenarioSpec;

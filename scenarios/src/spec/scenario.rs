@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
 
 use super::error::SpecError;
+use super::lidar::LidarSpec;
 use super::localizer_spec::take_buffered_detail;
 use super::types::{
     CrowdSpec, DoorState, EventSpec, FrictionZoneSpec, LocalizerEntry, LocalizerMapSpec, MapSource,
@@ -54,7 +55,7 @@ pub struct ScenarioSpec {
     /// The LiDAR (the world crate's spec: beams, angle_min/max in rad, range_min/max in m,
     /// rate_hz, noise {sigma_hit, p_rand, p_max}).
     #[serde(default)]
-    pub lidar: world::LidarSpec,
+    pub lidar: LidarSpec,
     /// Start pose; `None` starts at the route's first waypoint (facing the second), or at a
     /// seeded random free pose for a random tour.
     #[serde(default)]

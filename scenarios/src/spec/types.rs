@@ -1,6 +1,7 @@
 //! The parts of a scenario file. Every struct refuses unknown keys; units are in the names
 //! (`_s`, `_m`, `_deg`, `_mps`) except where a ROS message fixes them (LiDAR angles in rad).
 
+use super::drive::DriveSpec;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -63,10 +64,11 @@ pub struct RobotSpec {
     /// A URDF file; `None` is the built-in Rusty.
     #[serde(default)]
     pub urdf: Option<PathBuf>,
-    /// Motor, tyre and encoder parameters (the robots crate's `DriveConfig`); its `odometry`
-    /// part is replaced by the scenario's `odometry` block.
+    /// Motor, tyre and encoder parameters (the file's own [`DriveSpec`], mapped onto the robots
+    /// crate's `DriveConfig` in one place); its `odometry` part is replaced by the scenario's
+    /// `odometry` block.
     #[serde(default)]
-    pub drive: Option<robots::DriveConfig>,
+    pub drive: Option<DriveSpec>,
 }
 
 /// Odometry calibration error: what the encoders' integration believes about the wheels,

@@ -68,6 +68,8 @@ struct Streams {
 /// and what has been recorded.
 struct Simulation<'a> {
     spec: &'a ScenarioSpec,
+    /// The scenario's LiDAR as the world casts it.
+    lidar: world::LidarSpec,
     world: World,
     robot: Robot,
     driver: Driver,
@@ -151,6 +153,7 @@ impl<'a> Simulation<'a> {
         events.sort_by(|a, b| a.at_s.value.total_cmp(&b.at_s.value));
         Ok(Simulation {
             spec: s,
+            lidar: s.lidar.to_world(),
             world,
             robot,
             driver,
@@ -285,7 +288,7 @@ impl<'a> Simulation<'a> {
         let mut scan = self.world.scan(
             sensor_pose,
             inverted,
-            &self.spec.lidar,
+            &self.lidar,
             Some(self.robot.body()),
             &mut self.streams.lidar,
         )?;

@@ -42,7 +42,7 @@ pub fn validate_values(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
             dt.to_string(),
         ));
     }
-    if let Err(e) = s.lidar.validate(file) {
+    if let Err(e) = s.lidar.to_world().validate(file) {
         return Err(invalid(file, none, "lidar", "a valid LiDAR", e.to_string()));
     }
     positive(file, none, "crowd.speed_mps", s.crowd.speed_mps)?;
