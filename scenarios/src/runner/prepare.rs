@@ -123,11 +123,7 @@ fn robot_model(sc: &LoadedScenario) -> Result<RobotModel, SpecError> {
 fn checked_drive(sc: &LoadedScenario, model: &RobotModel) -> Result<DriveConfig, SpecError> {
     let s = &sc.spec;
     let mut drive = s.robot.drive.clone().unwrap_or_default().to_robots();
-    drive.odometry = robots::OdometryCalibration {
-        wheel_radius_factor: s.odometry.wheel_radius_factor,
-        wheel_separation_factor: s.odometry.wheel_separation_factor,
-        ticks_per_rev: s.odometry.ticks_per_rev,
-    };
+    drive.odometry = s.odometry.to_robots();
     if let Err(e) = drive.resolve(model) {
         let field = match &e {
             robots::RobotError::InvalidConfig { field, .. } => format!("robot.drive.{field}"),

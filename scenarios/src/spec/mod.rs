@@ -17,7 +17,7 @@ pub mod yaml_tree;
 
 pub use crate::results::TaskKind;
 pub use builtin::{BUILTIN, CHAPTER, builtin, builtin_all, builtin_suite};
-pub use drive::{DriveSpec, OdometrySpec};
+pub use drive::DriveSpec;
 pub use error::{At, SpecError};
 pub use lidar::{LidarNoiseSpec, LidarSpec};
 pub use load::{LoadedScenario, default_localizers, load_file, load_file_noted, load_str};

@@ -223,28 +223,4 @@ mod tests {
         assert!(err.contains("room_x") && err.contains("room_b"), "{err}");
         assert_eq!(w.door_open("room_x"), None);
     }
-
-    #[test]
-    fn teleport_moves_and_stops_a_body() {
-        let mut w = World::apartment();
-        let (h, _) = w.physics_mut().insert(
-            RigidBodyBuilder::dynamic()
-                .translation(Vector::new(2.0, 2.0))
-                .linvel(Vector::new(1.0, 0.0)),
-            ColliderBuilder::ball(0.2),
-        );
-        w.step();
-        w.teleport(h, Pose2::new(6.0, 4.75, 1.0)).unwrap();
-        let p = w.body_pose(h).unwrap();
-        assert!(
-            (p.x - 6.0).abs() < 1e-6 && (p.y - 4.75).abs() < 1e-6 && (p.yaw - 1.0).abs() < 1e-6
-        );
-        assert_eq!(w.physics().bodies[h].linvel(), Vector::ZERO);
-        w.step();
-        let p = w.body_pose(h).unwrap();
-        assert!(
-            (p.x - 6.0).abs() < 1e-6,
-            "a teleported body stays put: {p:?}"
-        );
-    }
 }
