@@ -167,7 +167,7 @@ const LARGE_FILES: &[(&str, usize)] = &[
     ("localizers/src/grid/belief.rs", 434),
     ("localizers/src/proposal/from_sensor.rs", 448),
     ("scenarios/src/external/localizer.rs", 408),
-    ("scenarios/src/spec/types.rs", 447),
+    ("scenarios/src/spec/types.rs", 426),
 ];
 
 /// Functions over [`MAX_FN_LINES`] not yet split: (file, function, length when listed). The
@@ -190,7 +190,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("scenarios/src/report/compare_paired.rs", "compare_runs", 94),
     ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
     ("scenarios/src/rosbag/writer.rs", "write_rosbag2", 117),
-    ("scenarios/src/spec/validate/task.rs", "validate_task", 106),
     ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
     ("scenarios/src/visual/charts/bars.rs", "draw", 116),
     ("scenarios/src/visual/charts/cost.rs", "draw", 153),
@@ -204,29 +203,9 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
         117,
     ),
     (
-        "scenarios/src/spec/validate/events.rs",
-        "validate_events",
-        91,
-    ),
-    (
-        "scenarios/src/spec/validate/geometry.rs",
-        "validate_geometry",
-        122,
-    ),
-    (
         "scenarios/src/spec/validate/localizer_entries.rs",
         "validate_localizers",
         88,
-    ),
-    (
-        "scenarios/src/spec/validate/route.rs",
-        "validate_route",
-        109,
-    ),
-    (
-        "scenarios/src/spec/validate/values.rs",
-        "validate_values",
-        95,
     ),
     (
         "scenarios/src/visual/charts/error_plot.rs",

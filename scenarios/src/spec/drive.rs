@@ -6,8 +6,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::types::OdometrySpec;
-
 fn d_max_acceleration() -> f64 {
     1.5
 }
@@ -144,7 +142,30 @@ impl DriveSpec {
     }
 }
 
-// The scenario's `odometry:` block and the drive's `odometry` entry are the one type.
+/// Odometry calibration error: what the encoders' integration believes about the wheels,
+/// relative to the URDF's true values.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OdometrySpec {
+    /// Believed wheel radius / true radius (1.01 = odometry thinks wheels are 1% larger).
+    pub wheel_radius_factor: f64,
+    /// Believed wheel separation / true separation.
+    pub wheel_separation_factor: f64,
+    /// Encoder ticks per wheel revolution.
+    pub ticks_per_rev: u32,
+}
+
+impl Default for OdometrySpec {
+    fn default() -> Self {
+        Self {
+            wheel_radius_factor: 1.0,
+            wheel_separation_factor: 1.0,
+            ticks_per_rev: 4096,
+        }
+    }
+}
+
+// The scenario's `odometry:` block and the drive's `odometry` entry are this one type.
 impl OdometrySpec {
     /// The robots crate's odometry calibration with these values.
     pub fn to_robots(&self) -> robots::OdometryCalibration {

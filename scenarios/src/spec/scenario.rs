@@ -8,12 +8,13 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 use serde_saphyr::Spanned;
 
+use super::drive::OdometrySpec;
 use super::error::SpecError;
 use super::lidar::LidarSpec;
 use super::localizer_spec::take_buffered_detail;
 use super::types::{
     CrowdSpec, DoorState, EventSpec, FrictionZoneSpec, LocalizerEntry, LocalizerMapSpec, MapSource,
-    OdometrySpec, PhysicsSpec, PoseSpec, RegionSpec, RobotSpec, RouteSpec, TaskSpec,
+    PhysicsSpec, PoseSpec, RegionSpec, RobotSpec, RouteSpec, TaskSpec,
 };
 use crate::scoring::LocalizedCriterion;
 

@@ -71,29 +71,6 @@ pub struct RobotSpec {
     pub drive: Option<DriveSpec>,
 }
 
-/// Odometry calibration error: what the encoders' integration believes about the wheels,
-/// relative to the URDF's true values.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct OdometrySpec {
-    /// Believed wheel radius / true radius (1.01 = odometry thinks wheels are 1% larger).
-    pub wheel_radius_factor: f64,
-    /// Believed wheel separation / true separation.
-    pub wheel_separation_factor: f64,
-    /// Encoder ticks per wheel revolution.
-    pub ticks_per_rev: u32,
-}
-
-impl Default for OdometrySpec {
-    fn default() -> Self {
-        Self {
-            wheel_radius_factor: 1.0,
-            wheel_separation_factor: 1.0,
-            ticks_per_rev: 4096,
-        }
-    }
-}
-
 /// The physics simulation's settings a scenario may change.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]

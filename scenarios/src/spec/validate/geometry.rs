@@ -51,56 +51,92 @@ pub fn validate_geometry(
             ),
         ));
     }
-    if let Some(w) = &s.route.waypoints {
-        let pts = &w.value;
-        for (i, p) in pts.iter().enumerate() {
-            if !world.is_free(p[0], p[1], 0.0) {
-                return Err(invalid(
-                    file,
-                    at(w),
-                    &format!("route.waypoints[{i}]"),
-                    "a waypoint in free space",
-                    format!("{p:?} inside an obstacle"),
-                ));
-            }
+    validate_waypoints_free(s, file, world, robot_radius, jitter)?;
+    validate_events_free(s, file, world)?;
+    for (field, doors) in [
+        ("doors", &s.doors),
+        ("localizer_map.doors", &s.localizer_map.doors),
+    ] {
+        if let Some(id) = doors.keys().find(|id| !world.has_door(id)) {
+            return Err(invalid(
+                file,
+                At::default(),
+                &format!("{field}.{id}"),
+                "a door of the map",
+                id.clone(),
+            ));
         }
-        let mut segs: Vec<([f64; 2], [f64; 2], usize)> = pts
-            .windows(2)
-            .enumerate()
-            .map(|(i, w)| (w[0], w[1], i))
-            .collect();
-        if let Some(p) = &s.start {
-            segs.insert(0, ([p.value.x, p.value.y], pts[0], usize::MAX));
-            // From the edge of the jitter disc too (16 directions): the drive to the first
-            // waypoint starts anywhere in it.
-            if jitter > 0.0 {
-                for k in 0..16 {
-                    let a = std::f64::consts::TAU * f64::from(k) / 16.0;
-                    let from = [p.value.x + jitter * a.cos(), p.value.y + jitter * a.sin()];
-                    segs.insert(0, (from, pts[0], usize::MAX));
-                }
-            }
+    }
+    Ok(())
+}
+
+/// Every waypoint is free and every segment keeps `robot_radius` from solids, the first one
+/// from anywhere in the start's jitter disc (its edge sampled in 16 directions).
+fn validate_waypoints_free(
+    s: &ScenarioSpec,
+    file: &str,
+    world: &dyn FreeSpace,
+    robot_radius: f64,
+    jitter: f64,
+) -> Result<(), SpecError> {
+    let Some(w) = &s.route.waypoints else {
+        return Ok(());
+    };
+    let pts = &w.value;
+    for (i, p) in pts.iter().enumerate() {
+        if !world.is_free(p[0], p[1], 0.0) {
+            return Err(invalid(
+                file,
+                at(w),
+                &format!("route.waypoints[{i}]"),
+                "a waypoint in free space",
+                format!("{p:?} inside an obstacle"),
+            ));
         }
-        for (a, b, i) in segs {
-            if let Some(hit) = first_blocked(world, a, b, robot_radius) {
-                let field = if i == usize::MAX {
-                    "route.waypoints[0]".to_string()
-                } else {
-                    format!("route.waypoints[{}]", i + 1)
-                };
-                return Err(invalid(
-                    file,
-                    at(w),
-                    &field,
-                    "a straight segment from the previous point through free space",
-                    format!(
-                        "{a:?} -> {b:?} passes through a wall or obstacle near ({:.2}, {:.2})",
-                        hit[0], hit[1]
-                    ),
-                ));
+    }
+    let mut segs: Vec<([f64; 2], [f64; 2], usize)> = pts
+        .windows(2)
+        .enumerate()
+        .map(|(i, w)| (w[0], w[1], i))
+        .collect();
+    if let Some(p) = &s.start {
+        segs.insert(0, ([p.value.x, p.value.y], pts[0], usize::MAX));
+        if jitter > 0.0 {
+            for k in 0..16 {
+                let a = std::f64::consts::TAU * f64::from(k) / 16.0;
+                let from = [p.value.x + jitter * a.cos(), p.value.y + jitter * a.sin()];
+                segs.insert(0, (from, pts[0], usize::MAX));
             }
         }
     }
+    for (a, b, i) in segs {
+        if let Some(hit) = first_blocked(world, a, b, robot_radius) {
+            let field = if i == usize::MAX {
+                "route.waypoints[0]".to_string()
+            } else {
+                format!("route.waypoints[{}]", i + 1)
+            };
+            return Err(invalid(
+                file,
+                at(w),
+                &field,
+                "a straight segment from the previous point through free space",
+                format!(
+                    "{a:?} -> {b:?} passes through a wall or obstacle near ({:.2}, {:.2})",
+                    hit[0], hit[1]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Every door an event switches exists, and every appearing person's route is free.
+fn validate_events_free(
+    s: &ScenarioSpec,
+    file: &str,
+    world: &dyn FreeSpace,
+) -> Result<(), SpecError> {
     for (i, e) in s.events.iter().enumerate() {
         if let Some(d) = &e.door
             && !world.has_door(d)
@@ -125,20 +161,6 @@ pub fn validate_geometry(
                     ));
                 }
             }
-        }
-    }
-    for (field, doors) in [
-        ("doors", &s.doors),
-        ("localizer_map.doors", &s.localizer_map.doors),
-    ] {
-        if let Some(id) = doors.keys().find(|id| !world.has_door(id)) {
-            return Err(invalid(
-                file,
-                At::default(),
-                &format!("{field}.{id}"),
-                "a door of the map",
-                id.clone(),
-            ));
         }
     }
     Ok(())

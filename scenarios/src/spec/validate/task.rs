@@ -3,7 +3,7 @@
 use crate::results::TaskKind;
 use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::scenario::ScenarioSpec;
-use crate::spec::types::Seeding;
+use crate::spec::types::{Seeding, TaskSpec};
 
 use super::common::at;
 
@@ -54,7 +54,6 @@ pub(super) fn validate_seeding(file: &str, a: At, sd: Seeding) -> Result<(), Spe
 /// The task's times, distances and seeding fit the run.
 pub(super) fn validate_task(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
     let t = &s.task;
-    let dur = s.duration_s.value;
     let none = At::default();
     if !(t.initial_sigma_xy_m.is_finite() && t.initial_sigma_xy_m >= 0.0) {
         return Err(invalid(
@@ -107,6 +106,12 @@ pub(super) fn validate_task(s: &ScenarioSpec, file: &str) -> Result<(), SpecErro
         )?;
         return Ok(());
     }
+    validate_kidnap(t, s.duration_s.value, file)
+}
+
+/// A kidnapped task: exactly one of a kidnap time and a window, inside the run, and a
+/// distance >= 0.
+fn validate_kidnap(t: &TaskSpec, dur: f64, file: &str) -> Result<(), SpecError> {
     match (&t.kidnap_at_s, &t.kidnap_window_s) {
         (Some(k), None) => {
             if !(k.value.is_finite() && k.value > 0.0 && k.value < dur) {
@@ -134,7 +139,7 @@ pub(super) fn validate_task(s: &ScenarioSpec, file: &str) -> Result<(), SpecErro
         _ => {
             return Err(invalid(
                 file,
-                none,
+                At::default(),
                 "task",
                 "exactly one of `kidnap_at_s` and `kidnap_window_s` for a kidnapped task",
                 if t.kidnap_at_s.is_some() {

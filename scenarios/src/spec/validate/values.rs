@@ -42,6 +42,15 @@ pub fn validate_values(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
             dt.to_string(),
         ));
     }
+    validate_sensing_and_robot(s, file)?;
+    validate_areas_and_criterion(s, file)?;
+    validate_localizers(s, file)?;
+    Ok(())
+}
+
+/// The LiDAR, the crowd's speed and the odometry's calibration.
+fn validate_sensing_and_robot(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
+    let none = At::default();
     if let Err(e) = s.lidar.to_world().validate(file) {
         return Err(invalid(file, none, "lidar", "a valid LiDAR", e.to_string()));
     }
@@ -67,6 +76,13 @@ pub fn validate_values(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
             "0",
         ));
     }
+    Ok(())
+}
+
+/// Friction zones and regions are rectangles, frictions >= 0, the localizer's map
+/// resolution and the localized criterion positive.
+fn validate_areas_and_criterion(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
+    let none = At::default();
     for (i, z) in s.friction_zones.iter().enumerate() {
         rect_ok(file, &format!("friction_zones[{i}].rect"), z.rect)?;
         if !(z.friction.is_finite() && z.friction >= 0.0) {
@@ -102,6 +118,5 @@ pub fn validate_values(s: &ScenarioSpec, file: &str) -> Result<(), SpecError> {
         c.max_heading_error_deg,
     )?;
     positive(file, none, "criterion.hold_s", c.hold_s)?;
-    validate_localizers(s, file)?;
     Ok(())
 }
