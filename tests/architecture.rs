@@ -186,8 +186,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("localizers/src/pf/config.rs", "validate", 101),
     ("robots/src/drive/config.rs", "resolve", 81),
     ("scenarios/src/external/localizer.rs", "update", 99),
-    ("scenarios/src/imported/score.rs", "score_external", 85),
-    ("scenarios/src/report/compare_paired.rs", "compare_runs", 94),
     ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
     ("scenarios/src/rosbag/writer.rs", "write_rosbag2", 117),
     ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
@@ -195,17 +193,11 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("scenarios/src/visual/charts/cost.rs", "draw", 153),
     ("scenarios/src/visual/charts/survival.rs", "draw", 84),
     ("scenarios/src/visual/replay_data.rs", "replay_data", 189),
-    ("scenarios/src/visual/report/load.rs", "load", 81),
     ("scenarios/src/visual/report/write.rs", "write_report", 165),
     (
         "robots/src/navigation/follower.rs",
         "command_with_rear",
         117,
-    ),
-    (
-        "scenarios/src/spec/validate/localizer_entries.rs",
-        "validate_localizers",
-        88,
     ),
     (
         "scenarios/src/visual/charts/error_plot.rs",

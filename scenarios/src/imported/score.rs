@@ -12,6 +12,7 @@ use super::trial::{TRIAL_FILE, TrialError, TrialRecord};
 use crate::report::files::{timeseries_csv, tum, write_atomic};
 use crate::results::Summary;
 use crate::results::{RunKey, RunResult};
+use crate::scoring::StepRecord;
 use crate::seed::stable_hash;
 use crate::trajectory::{TrajectoryError, read_trajectory};
 
@@ -42,6 +43,14 @@ pub enum ScoreError {
         path: PathBuf,
         /// The error.
         source: std::io::Error,
+    },
+    /// A result could not be serialized (written as an error, never as an empty file).
+    #[error("{path}: cannot serialize: {source}")]
+    Serialize {
+        /// The file it was for.
+        path: PathBuf,
+        /// The error.
+        source: serde_json::Error,
     },
 }
 
@@ -175,18 +184,46 @@ pub fn score_external(
         fresh as f64 / records.len() as f64
     };
     let dir = trial_dir.join(name);
-    let write = |path: PathBuf, bytes: &[u8]| {
-        write_atomic(&path, bytes).map_err(|source| ScoreError::Io { path, source })
-    };
-    let csv = timeseries_csv(&records, &trial.criterion, &trial.event_descriptions());
+    write_run_files(&dir, &records, &trial, &result)?;
+    let summary_path = add_to_summary(&root, &result)?;
+    Ok(Scored {
+        result,
+        from: read.from,
+        run_dir: dir,
+        summary_path,
+    })
+}
+
+fn write(path: PathBuf, bytes: &[u8]) -> Result<(), ScoreError> {
+    write_atomic(&path, bytes).map_err(|source| ScoreError::Io { path, source })
+}
+
+fn write_json<T: serde::Serialize>(path: PathBuf, value: &T) -> Result<(), ScoreError> {
+    match serde_json::to_vec_pretty(value) {
+        Ok(bytes) => write(path, &bytes),
+        Err(source) => Err(ScoreError::Serialize { path, source }),
+    }
+}
+
+/// The run's files beside the built-in localizers': its series, the two TUM files and
+/// `result.json`.
+fn write_run_files(
+    dir: &Path,
+    records: &[StepRecord],
+    trial: &TrialRecord,
+    result: &RunResult,
+) -> Result<(), ScoreError> {
+    let csv = timeseries_csv(records, &trial.criterion, &trial.event_descriptions());
     write(dir.join("timeseries.csv"), csv.as_bytes())?;
-    let (truth, est) = tum(&records);
+    let (truth, est) = tum(records);
     write(dir.join("truth.tum"), truth.as_bytes())?;
     write(dir.join("estimate.tum"), est.as_bytes())?;
-    write(
-        dir.join("result.json"),
-        &serde_json::to_vec_pretty(&result).unwrap_or_default(),
-    )?;
+    write_json(dir.join("result.json"), result)
+}
+
+/// Adds `result` to the results directory's `summary.json` (replacing a run of the same key)
+/// with its aggregates recomputed; returns the summary's path.
+fn add_to_summary(root: &Path, result: &RunResult) -> Result<PathBuf, ScoreError> {
     let summary_path = root.join("summary.json");
     let text = std::fs::read_to_string(&summary_path).map_err(|source| ScoreError::Io {
         path: summary_path.clone(),
@@ -201,14 +238,6 @@ pub fn score_external(
         .collect();
     runs.push(result.clone());
     let new = Summary::from_runs(runs, old.master_seed, old.git_revision, old.partition);
-    write(
-        summary_path.clone(),
-        &serde_json::to_vec_pretty(&new).unwrap_or_default(),
-    )?;
-    Ok(Scored {
-        result,
-        from: read.from,
-        run_dir: dir,
-        summary_path,
-    })
+    write_json(summary_path.clone(), &new)?;
+    Ok(summary_path)
 }

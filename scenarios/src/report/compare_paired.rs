@@ -148,44 +148,56 @@ pub(super) fn compare_runs(
         ));
     }
     for q in quantities(t) {
-        let both: Vec<(f64, f64)> = pairs
-            .iter()
-            .filter_map(|(b, n)| Some(((q.get)(b)?, (q.get)(n)?)))
-            .filter(|(b, n)| b.is_finite() && n.is_finite())
-            .collect();
-        let Some(base_mean) =
-            (!both.is_empty()).then(|| both.iter().map(|p| p.0).sum::<f64>() / both.len() as f64)
-        else {
-            continue;
-        };
-        let tol = (q.share * base_mean.abs()).max(q.floor);
-        let diffs: Vec<f64> = both.iter().map(|(b, n)| n - b).collect();
-        if both.len() < MIN_QUANTITY_PAIRS {
-            let mean = diffs.iter().sum::<f64>() / diffs.len() as f64;
-            if mean > tol {
-                c.undecided.push(format!(
-                    "{id}: {} {mean:+.3} {} over only {} paired trial(s) (tolerance {tol:.3}): too \
-                     few trials to decide",
-                    q.what,
-                    q.unit,
-                    both.len()
-                ));
-            }
-            continue;
-        }
-        let Some(m) = mean_diff(&diffs) else { continue };
-        let text = format!(
-            "{id}: {} {:+.3} {} [{:+.3}, {:+.3}] over {} paired trials (baseline mean {:.3}, \
-             tolerance {tol:.3})",
-            q.what, m.mean, q.unit, m.lo, m.hi, m.n, base_mean
-        );
-        if m.lo > tol {
-            c.regressions.push(text);
-        } else if m.hi < -tol {
-            c.improvements.push(text);
-        }
+        compare_quantity(c, id, &pairs, &q);
     }
     true
+}
+
+/// One quantity over the paired trials: a regression when the mean difference's interval lies
+/// above the tolerance, an improvement when below; with too few pairs, a worsening beyond the
+/// tolerance is listed as undecided.
+fn compare_quantity(
+    c: &mut Comparison,
+    id: &str,
+    pairs: &[(&RunResult, &RunResult)],
+    q: &Quantity,
+) {
+    let both: Vec<(f64, f64)> = pairs
+        .iter()
+        .filter_map(|(b, n)| Some(((q.get)(b)?, (q.get)(n)?)))
+        .filter(|(b, n)| b.is_finite() && n.is_finite())
+        .collect();
+    let Some(base_mean) =
+        (!both.is_empty()).then(|| both.iter().map(|p| p.0).sum::<f64>() / both.len() as f64)
+    else {
+        return;
+    };
+    let tol = (q.share * base_mean.abs()).max(q.floor);
+    let diffs: Vec<f64> = both.iter().map(|(b, n)| n - b).collect();
+    if both.len() < MIN_QUANTITY_PAIRS {
+        let mean = diffs.iter().sum::<f64>() / diffs.len() as f64;
+        if mean > tol {
+            c.undecided.push(format!(
+                "{id}: {} {mean:+.3} {} over only {} paired trial(s) (tolerance {tol:.3}): too \
+                 few trials to decide",
+                q.what,
+                q.unit,
+                both.len()
+            ));
+        }
+        return;
+    }
+    let Some(m) = mean_diff(&diffs) else { return };
+    let text = format!(
+        "{id}: {} {:+.3} {} [{:+.3}, {:+.3}] over {} paired trials (baseline mean {:.3}, \
+         tolerance {tol:.3})",
+        q.what, m.mean, q.unit, m.lo, m.hi, m.n, base_mean
+    );
+    if m.lo > tol {
+        c.regressions.push(text);
+    } else if m.hi < -tol {
+        c.improvements.push(text);
+    }
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! parameters checked by the localizer itself ([`localizers::LocalizerSpec::validate`]), so
 //! a value the localizer would refuse at build time is refused before the first simulation.
 
+use crate::external::ExternalSpec;
 use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::scenario::ScenarioSpec;
 
@@ -42,29 +43,7 @@ pub(super) fn validate_localizers(s: &ScenarioSpec, file: &str) -> Result<(), Sp
             ));
         }
         if let Some(x) = &l.external {
-            if x.command.is_empty() || x.command[0].is_empty() {
-                return Err(invalid(
-                    file,
-                    none,
-                    &format!("localizers[{i}].external.command"),
-                    "a program and its arguments, e.g. [python3, my_loc.py]",
-                    format!("{:?}", x.command),
-                ));
-            }
-            for (key, v) in [
-                ("timeout_s", x.timeout_s),
-                ("startup_timeout_s", x.startup_timeout_s),
-            ] {
-                if !(v.is_finite() && v > 0.0 && v <= 86_400.0) {
-                    return Err(invalid(
-                        file,
-                        none,
-                        &format!("localizers[{i}].external.{key}"),
-                        "a time limit in (0, 86400] seconds",
-                        v.to_string(),
-                    ));
-                }
-            }
+            validate_external(x, i, file)?;
         }
         if ls[..i].iter().any(|o| o.name == l.name) {
             return Err(invalid(
@@ -92,6 +71,35 @@ pub(super) fn validate_localizers(s: &ScenarioSpec, file: &str) -> Result<(), Sp
                 ),
             };
             return Err(invalid(file, none, &field, &expected, found));
+        }
+    }
+    Ok(())
+}
+
+/// An external localizer's command names a program, and its time limits are in (0, 1 day].
+fn validate_external(x: &ExternalSpec, i: usize, file: &str) -> Result<(), SpecError> {
+    let none = At::default();
+    if x.command.is_empty() || x.command[0].is_empty() {
+        return Err(invalid(
+            file,
+            none,
+            &format!("localizers[{i}].external.command"),
+            "a program and its arguments, e.g. [python3, my_loc.py]",
+            format!("{:?}", x.command),
+        ));
+    }
+    for (key, v) in [
+        ("timeout_s", x.timeout_s),
+        ("startup_timeout_s", x.startup_timeout_s),
+    ] {
+        if !(v.is_finite() && v > 0.0 && v <= 86_400.0) {
+            return Err(invalid(
+                file,
+                none,
+                &format!("localizers[{i}].external.{key}"),
+                "a time limit in (0, 86400] seconds",
+                v.to_string(),
+            ));
         }
     }
     Ok(())

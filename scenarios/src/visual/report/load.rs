@@ -125,40 +125,42 @@ fn rel(root: &Path, p: &Path) -> String {
         .replace('\\', "/")
 }
 
+/// The `summary.json` of `dir`, refusing a directory without one and another schema version
+/// (named as such rather than as a bad field).
+fn read_summary(dir: &Path) -> Result<Summary, ReportError> {
+    let summary_path = dir.join("summary.json");
+    if !summary_path.is_file() {
+        return Err(ReportError::NotResults {
+            path: dir.to_path_buf(),
+        });
+    }
+    let text = std::fs::read_to_string(&summary_path).map_err(|source| ReportError::Io {
+        path: summary_path.clone(),
+        source,
+    })?;
+    // The version first, so another schema is named as such rather than as a bad field.
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| ReportError::Invalid {
+        path: summary_path.clone(),
+        why: e.to_string(),
+    })?;
+    let found = v.get("schema_version").and_then(serde_json::Value::as_u64);
+    if found != Some(u64::from(SCHEMA_VERSION)) {
+        return Err(ReportError::Schema {
+            path: summary_path,
+            found: found.unwrap_or(0),
+            expected: SCHEMA_VERSION,
+        });
+    }
+    Summary::from_json(&text, &summary_path.to_string_lossy()).map_err(|why| ReportError::Invalid {
+        path: summary_path.clone(),
+        why: why.to_string(),
+    })
+}
+
 impl ResultsDir {
     /// Loads `dir`.
     pub fn load(dir: &Path) -> Result<ResultsDir, ReportError> {
-        let summary_path = dir.join("summary.json");
-        if !summary_path.is_file() {
-            return Err(ReportError::NotResults {
-                path: dir.to_path_buf(),
-            });
-        }
-        let text = std::fs::read_to_string(&summary_path).map_err(|source| ReportError::Io {
-            path: summary_path.clone(),
-            source,
-        })?;
-        // The version first, so another schema is named as such rather than as a bad field.
-        let v: serde_json::Value =
-            serde_json::from_str(&text).map_err(|e| ReportError::Invalid {
-                path: summary_path.clone(),
-                why: e.to_string(),
-            })?;
-        let found = v.get("schema_version").and_then(serde_json::Value::as_u64);
-        if found != Some(u64::from(SCHEMA_VERSION)) {
-            return Err(ReportError::Schema {
-                path: summary_path,
-                found: found.unwrap_or(0),
-                expected: SCHEMA_VERSION,
-            });
-        }
-        let summary =
-            Summary::from_json(&text, &summary_path.to_string_lossy()).map_err(|why| {
-                ReportError::Invalid {
-                    path: summary_path.clone(),
-                    why: why.to_string(),
-                }
-            })?;
+        let summary = read_summary(dir)?;
         let mut missing = Vec::new();
         let mut series = Vec::with_capacity(summary.runs.len());
         let mut replays = Vec::with_capacity(summary.runs.len());
