@@ -166,7 +166,6 @@ const MAX_FN_LINES: usize = 80;
 const LARGE_FILES: &[(&str, usize)] = &[
     ("localizers/src/grid/belief.rs", 434),
     ("localizers/src/proposal/from_sensor.rs", 448),
-    ("scenarios/src/external/localizer.rs", 408),
     ("scenarios/src/spec/types.rs", 426),
 ];
 
@@ -181,11 +180,8 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("localizers/src/pf/cluster.rs", "dominant_cluster", 104),
     // To be split into named steps.
     ("localizers/src/proposal/from_sensor.rs", "propose", 92),
-    ("localizers/src/grid/config.rs", "validate", 87),
     ("localizers/src/grid/sensor.rs", "prepare", 82),
-    ("localizers/src/pf/config.rs", "validate", 101),
     ("robots/src/drive/config.rs", "resolve", 81),
-    ("scenarios/src/external/localizer.rs", "update", 99),
     ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
     ("scenarios/src/rosbag/writer.rs", "write_rosbag2", 117),
     ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),

@@ -146,20 +146,13 @@ impl GridConfig {
 
     /// Checks every field; the error names the field and what was expected.
     pub fn validate(&self) -> Result<(), LocalizerError> {
-        let pos = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(LocalizerError::invalid(name, "a finite value > 0", v))
-            }
-        };
-        let nonneg = |name: &str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(LocalizerError::invalid(name, "a finite value >= 0", v))
-            }
-        };
+        self.validate_grid_and_models()?;
+        self.validate_beams_and_lost_signal()
+    }
+
+    /// The cell sizes (headings an integer division of the circle), the motion and beam
+    /// mixture parameters and the thresholds, non-negative where they may be 0.
+    fn validate_grid_and_models(&self) -> Result<(), LocalizerError> {
         pos("xy_resolution", self.xy_resolution)?;
         pos("yaw_resolution", self.yaw_resolution)?;
         let bins = 2.0 * PI / self.yaw_resolution;
@@ -191,6 +184,12 @@ impl GridConfig {
                 self.z_rand,
             ));
         }
+        Ok(())
+    }
+
+    /// The likelihood field's kernel, the beam subsample, the kidnap floor and the lost
+    /// signal's mode parameters.
+    fn validate_beams_and_lost_signal(&self) -> Result<(), LocalizerError> {
         pos("sigma_hit", self.sigma_hit)?;
         pos("laser_likelihood_max_dist", self.laser_likelihood_max_dist)?;
         pos("kernel_sigmas", self.kernel_sigmas)?;
@@ -231,6 +230,24 @@ impl GridConfig {
             ));
         }
         Ok(())
+    }
+}
+
+/// `v` is finite and > 0.
+fn pos(name: &str, v: f64) -> Result<(), LocalizerError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(LocalizerError::invalid(name, "a finite value > 0", v))
+    }
+}
+
+/// `v` is finite and >= 0.
+fn nonneg(name: &str, v: f64) -> Result<(), LocalizerError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(LocalizerError::invalid(name, "a finite value >= 0", v))
     }
 }
 

@@ -77,6 +77,15 @@ impl Default for FilterConfig {
 impl FilterConfig {
     /// Refuses bad values, naming the parameter.
     pub fn validate(&self) -> Result<(), LocalizerError> {
+        self.validate_particle_counts()?;
+        self.motion.validate()?;
+        self.validate_gating()?;
+        self.validate_range_test_and_resampling()?;
+        self.validate_cluster()
+    }
+
+    /// `max_particles`, KLD's bounds and `min_particles`, and the ESS ratio.
+    fn validate_particle_counts(&self) -> Result<(), LocalizerError> {
         if self.max_particles == 0 {
             return Err(LocalizerError::invalid(
                 "max_particles",
@@ -110,7 +119,11 @@ impl FilterConfig {
                 r,
             ));
         }
-        self.motion.validate()?;
+        Ok(())
+    }
+
+    /// The tempering exponent and the update thresholds.
+    fn validate_gating(&self) -> Result<(), LocalizerError> {
         if !(self.kappa.is_finite() && self.kappa >= 1.0) {
             return Err(LocalizerError::invalid(
                 "kappa",
@@ -132,6 +145,11 @@ impl FilterConfig {
                 self.update_min_a,
             ));
         }
+        Ok(())
+    }
+
+    /// The range test's threshold and sample, the resampling interval and `alpha5`.
+    fn validate_range_test_and_resampling(&self) -> Result<(), LocalizerError> {
         if let Some(rt) = &self.range_test {
             if !(rt.chi_rej > 0.0 && rt.chi_rej <= 1.0) {
                 return Err(LocalizerError::invalid(
@@ -160,6 +178,11 @@ impl FilterConfig {
         {
             return Err(LocalizerError::invalid("alpha5", "a finite value >= 0", a5));
         }
+        Ok(())
+    }
+
+    /// The estimate's cluster bins.
+    fn validate_cluster(&self) -> Result<(), LocalizerError> {
         let c = &self.cluster;
         if !(c.bin_xy.is_finite() && c.bin_xy > 0.0) {
             return Err(LocalizerError::invalid(

@@ -11,10 +11,9 @@ use localizers::{
 };
 
 use super::error::ExternalError;
+use super::messages::{cloud_of, estimate_of, pose_msg, tick_message};
 use super::process::LocalizerProcess;
-use super::protocol::{
-    FromLocalizer, InitMsg, MountMsg, PROTOCOL_VERSION, PoseMsg, RunMsg, ScanMsg, ToLocalizer,
-};
+use super::protocol::{FromLocalizer, InitMsg, MountMsg, PROTOCOL_VERSION, RunMsg, ToLocalizer};
 use super::spec::ExternalSpec;
 
 /// The map files written for one process, removed with it.
@@ -23,14 +22,6 @@ struct TempMapDir(PathBuf);
 impl Drop for TempMapDir {
     fn drop(&mut self) {
         let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
-fn pose_msg(p: &Pose2) -> PoseMsg {
-    PoseMsg {
-        x: p.x,
-        y: p.y,
-        yaw: p.theta,
     }
 }
 
@@ -191,6 +182,27 @@ impl ExternalLocalizer {
         self.failure.get_or_insert(text).clone()
     }
 
+    /// Sends a tick and waits for its answer, recording the process's CPU time for it (wall
+    /// time where `/proc` is missing).
+    fn timed_exchange(
+        &mut self,
+        msg: &ToLocalizer,
+        phase: &str,
+    ) -> Result<FromLocalizer, LocalizerError> {
+        let cpu0 = self.process.cpu_ns();
+        let wall = std::time::Instant::now();
+        let answer = self
+            .exchange(msg, phase, self.tick_timeout)
+            .map_err(LocalizerError::Diverged)?;
+        let wall_ms = wall.elapsed().as_secs_f64() * 1e3;
+        let cpu_ms = match (cpu0, self.process.cpu_ns()) {
+            (Some(a), Some(b)) => b.saturating_sub(a) as f64 / 1e6,
+            _ => wall_ms,
+        };
+        self.cpu_ms.push(cpu_ms);
+        Ok(answer)
+    }
+
     fn exchange(
         &mut self,
         msg: &ToLocalizer,
@@ -304,43 +316,18 @@ impl Localizer for ExternalLocalizer {
     ) -> Result<Diagnostics, LocalizerError> {
         let seq = self.seq;
         self.seq += 1;
-        let phase = format!("tick {seq}");
         let Some(&stamp) = self.stamps.get(seq as usize) else {
             let e = ExternalError::Protocol {
                 expected: format!("at most {} ticks", self.stamps.len()),
                 got: format!("tick {seq}"),
             };
-            return Err(LocalizerError::Diverged(self.fail(&phase, e)));
+            return Err(LocalizerError::Diverged(
+                self.fail(&format!("tick {seq}"), e),
+            ));
         };
         let phase = format!("tick {seq} (t = {stamp:.2} s)");
-        let msg = ToLocalizer::Tick {
-            seq,
-            stamp,
-            odom: pose_msg(odom_pose),
-            scan: ScanMsg {
-                angle_min: scan.angle_min,
-                angle_increment: scan.angle_increment,
-                range_min: scan.range_min,
-                range_max: scan.range_max,
-                ranges: scan
-                    .ranges
-                    .iter()
-                    .map(|&r| r.is_finite().then_some(r))
-                    .collect(),
-            },
-            want_particles,
-        };
-        let cpu0 = self.process.cpu_ns();
-        let wall = std::time::Instant::now();
-        let answer = self
-            .exchange(&msg, &phase, self.tick_timeout)
-            .map_err(LocalizerError::Diverged)?;
-        let wall_ms = wall.elapsed().as_secs_f64() * 1e3;
-        let cpu_ms = match (cpu0, self.process.cpu_ns()) {
-            (Some(a), Some(b)) => b.saturating_sub(a) as f64 / 1e6,
-            _ => wall_ms,
-        };
-        self.cpu_ms.push(cpu_ms);
+        let msg = tick_message(seq, stamp, odom_pose, scan, want_particles);
+        let answer = self.timed_exchange(&msg, &phase)?;
         match answer {
             FromLocalizer::None { seq: s } if s == seq => {
                 self.estimate = None;
@@ -356,26 +343,13 @@ impl Localizer for ExternalLocalizer {
                 particle_count,
                 particles,
             } if s == seq => {
-                let cov = covariance.unwrap_or([0.0; 9]);
-                self.estimate = Some(Estimate {
-                    pose: Pose2::new(pose.x, pose.y, localizers::normalize_angle(pose.yaw)),
-                    covariance: std::array::from_fn(|r| std::array::from_fn(|c| cov[r * 3 + c])),
-                    mass: mass.unwrap_or(1.0),
-                });
-                let n = particles.as_ref().map(Vec::len);
-                let cloud: Option<Vec<WeightedPose>> = particles.map(|ps| {
-                    ps.iter()
-                        .map(|p| WeightedPose {
-                            pose: Pose2::new(p[0], p[1], p[2]),
-                            weight: p[3],
-                        })
-                        .collect()
-                });
+                self.estimate = Some(estimate_of(&pose, covariance, mass));
+                let cloud = particles.as_deref().map(cloud_of);
                 if cloud.is_some() {
                     self.last_particles.clone_from(&cloud);
                 }
                 Ok(Diagnostics {
-                    particle_count: particle_count.or(n).unwrap_or(0),
+                    particle_count: particle_count.or(cloud.as_ref().map(Vec::len)).unwrap_or(0),
                     lost_signal: lost.unwrap_or(false),
                     corrected: corrected.unwrap_or(true),
                     particles: cloud.filter(|_| want_particles),

@@ -4,6 +4,7 @@
 
 mod error;
 mod localizer;
+mod messages;
 mod process;
 pub mod protocol;
 mod run;
