@@ -181,7 +181,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     // To be split into named steps.
     ("localizers/src/proposal/from_sensor.rs", "propose", 92),
     ("localizers/src/grid/sensor.rs", "prepare", 82),
-    ("robots/src/drive/config.rs", "resolve", 81),
     ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
     ("scenarios/src/rosbag/writer.rs", "write_rosbag2", 117),
     ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
@@ -190,11 +189,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("scenarios/src/visual/charts/survival.rs", "draw", 84),
     ("scenarios/src/visual/replay_data.rs", "replay_data", 189),
     ("scenarios/src/visual/report/write.rs", "write_report", 165),
-    (
-        "robots/src/navigation/follower.rs",
-        "command_with_rear",
-        117,
-    ),
     (
         "scenarios/src/visual/charts/error_plot.rs",
         "draw_panel",

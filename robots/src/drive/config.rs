@@ -133,57 +133,31 @@ pub struct ResolvedDrive {
     pub solver_iterations: usize,
 }
 
+/// The source named in a drive configuration's errors (it comes from code or a scenario file,
+/// which names itself around the error).
+const SRC: &str = "<drive config>";
+
+/// `v`, when finite and > 0.
+fn positive(src: &str, field: &'static str, v: f64) -> Result<f64, RobotError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(RobotError::invalid(src, field, "a finite value > 0", v))
+    }
+}
+
 impl DriveConfig {
     /// Checks ranges and fills the robot-relative defaults.
     pub fn resolve(&self, model: &RobotModel) -> Result<ResolvedDrive, RobotError> {
-        const SRC: &str = "<drive config>";
-        let positive = |field: &'static str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(RobotError::invalid(SRC, field, "a finite value > 0", v))
-            }
-        };
-        positive("max_acceleration", self.max_acceleration)?;
-        positive("max_wheel_speed", self.max_wheel_speed)?;
-        positive("peak_acceleration", self.peak_acceleration)?;
-        positive("wheel_inertia_fraction", self.wheel_inertia_fraction)?;
-        if !(self.caster_rolling_resistance.is_finite() && self.caster_rolling_resistance >= 0.0) {
-            return Err(RobotError::invalid(
-                SRC,
-                "caster_rolling_resistance",
-                "a finite coefficient >= 0",
-                self.caster_rolling_resistance,
-            ));
-        }
-        if !(self.body_friction.is_finite() && self.body_friction >= 0.0) {
-            return Err(RobotError::invalid(
-                SRC,
-                "body_friction",
-                "a finite coefficient >= 0",
-                self.body_friction,
-            ));
-        }
-        if self.solver_iterations == 0 {
-            return Err(RobotError::invalid(
-                SRC,
-                "solver_iterations",
-                "at least 1",
-                0,
-            ));
-        }
-        if let Some(c) = self.longitudinal_stiffness {
-            positive("longitudinal_stiffness", c)?;
-        }
-        self.odometry.validate(SRC)?;
+        self.check_ranges()?;
         let r = model.wheel_radius;
         let m = model.mass;
         let max_torque = match self.max_wheel_torque {
-            Some(t) => positive("max_wheel_torque", t)?,
+            Some(t) => positive(SRC, "max_wheel_torque", t)?,
             None => m * self.peak_acceleration * r / 2.0,
         };
         let wheel_inertia = match self.wheel_inertia {
-            Some(j) => positive("wheel_inertia", j)?,
+            Some(j) => positive(SRC, "wheel_inertia", j)?,
             None => self.wheel_inertia_fraction * m * r * r,
         };
         let fraction = match self.drive_load_fraction {
@@ -215,5 +189,42 @@ impl DriveConfig {
             longitudinal_stiffness: self.longitudinal_stiffness,
             solver_iterations: self.solver_iterations,
         })
+    }
+
+    /// Every limit and coefficient in range, and the odometry's calibration.
+    fn check_ranges(&self) -> Result<(), RobotError> {
+        positive(SRC, "max_acceleration", self.max_acceleration)?;
+        positive(SRC, "max_wheel_speed", self.max_wheel_speed)?;
+        positive(SRC, "peak_acceleration", self.peak_acceleration)?;
+        positive(SRC, "wheel_inertia_fraction", self.wheel_inertia_fraction)?;
+        if !(self.caster_rolling_resistance.is_finite() && self.caster_rolling_resistance >= 0.0) {
+            return Err(RobotError::invalid(
+                SRC,
+                "caster_rolling_resistance",
+                "a finite coefficient >= 0",
+                self.caster_rolling_resistance,
+            ));
+        }
+        if !(self.body_friction.is_finite() && self.body_friction >= 0.0) {
+            return Err(RobotError::invalid(
+                SRC,
+                "body_friction",
+                "a finite coefficient >= 0",
+                self.body_friction,
+            ));
+        }
+        if self.solver_iterations == 0 {
+            return Err(RobotError::invalid(
+                SRC,
+                "solver_iterations",
+                "at least 1",
+                0,
+            ));
+        }
+        if let Some(c) = self.longitudinal_stiffness {
+            positive(SRC, "longitudinal_stiffness", c)?;
+        }
+        self.odometry.validate(SRC)?;
+        Ok(())
     }
 }

@@ -163,43 +163,10 @@ impl RouteFollower {
         dt: f64,
     ) -> Twist {
         let c = self.config.clone();
-        if let Some(mut b) = self.backing {
-            if b.reversing {
-                let moved = (pose.x - b.from.0).hypot(pose.y - b.from.1);
-                // The time bound ends a back-off that cannot make its distance (pushed, or
-                // wheels slipping): twice the nominal duration plus the time to reach the speed.
-                let limit = 2.0 * c.back_off_distance / c.back_off_speed
-                    + c.back_off_speed / c.max_accel.min(c.max_decel);
-                if moved < c.back_off_distance && free_behind > c.stop_distance && b.elapsed < limit
-                {
-                    b.elapsed += dt;
-                    self.backing = Some(b);
-                    self.state = FollowerState::BackingOff;
-                    let back = Twist {
-                        v: -c.back_off_speed,
-                        omega: 0.0,
-                    };
-                    return self.ramp(back, dt);
-                }
-                b.reversing = false;
-            }
-            if b.held < c.back_off_pause {
-                b.held += dt;
-                self.backing = Some(b);
-                self.state = FollowerState::BackingOff;
-                return self.ramp(Twist::default(), dt);
-            }
-            self.backing = None;
-            self.state = FollowerState::Following;
+        if let Some(twist) = self.continue_back_off(&c, pose, free_behind, dt) {
+            return twist;
         }
-        if !self.started {
-            self.path.insert(0, (pose.x, pose.y));
-            // Repeated points (a looped route's first waypoint again at each lap, a start on
-            // the first waypoint) would make zero-length segments, on which the hairpin test
-            // cannot see the path turn back.
-            self.path.dedup();
-            self.started = true;
-        }
+        self.start_once(pose);
         let end = *self.path.last().expect("the start is in the path");
         let to_end = (end.0 - pose.x).hypot(end.1 - pose.y);
         if self.state == FollowerState::Finished
@@ -237,28 +204,10 @@ impl RouteFollower {
             self.waited = 0.0; // moving on: the next wait starts afresh
             FollowerState::Following
         };
-        if self.state == FollowerState::Blocked {
-            self.blocked_time += dt;
-            self.waited += dt;
-            if self.waited >= c.max_blocked_wait {
-                self.waited = 0.0;
-                self.back_offs += 1;
-                self.backing = Some(BackOff {
-                    from: (pose.x, pose.y),
-                    elapsed: 0.0,
-                    reversing: true,
-                    held: 0.0,
-                });
-                self.state = FollowerState::BackingOff;
-                return self.ramp(Twist::default(), dt);
-            }
-            // Something is close straight ahead. If the path bends away from it (a corner
-            // waypoint near a wall), turn towards the goal point on the spot; if the goal point
-            // is straight ahead, the obstacle is on the path: wait.
-            if alpha.abs() > BLOCKED_TURN_ANGLE {
-                let omega = c.max_yaw_rate.copysign(alpha) * (alpha.abs() / 1.5).min(1.0);
-                return self.ramp(Twist { v: 0.0, omega }, dt);
-            }
+        if self.state == FollowerState::Blocked
+            && let Some(twist) = self.while_blocked(&c, pose, alpha, dt)
+        {
+            return twist;
         }
         let v = v.clamp(
             self.last.v - c.max_decel * dt,
@@ -271,6 +220,89 @@ impl RouteFollower {
             },
             dt,
         )
+    }
+
+    /// A back-off in progress: reversing until it has made its distance, hit something behind
+    /// or run out of time, then holding still for `back_off_pause`. `None` once it is over.
+    fn continue_back_off(
+        &mut self,
+        c: &FollowerConfig,
+        pose: Pose2,
+        free_behind: f64,
+        dt: f64,
+    ) -> Option<Twist> {
+        let mut b = self.backing?;
+        if b.reversing {
+            let moved = (pose.x - b.from.0).hypot(pose.y - b.from.1);
+            // The time bound ends a back-off that cannot make its distance (pushed, or
+            // wheels slipping): twice the nominal duration plus the time to reach the speed.
+            let limit = 2.0 * c.back_off_distance / c.back_off_speed
+                + c.back_off_speed / c.max_accel.min(c.max_decel);
+            if moved < c.back_off_distance && free_behind > c.stop_distance && b.elapsed < limit {
+                b.elapsed += dt;
+                self.backing = Some(b);
+                self.state = FollowerState::BackingOff;
+                let back = Twist {
+                    v: -c.back_off_speed,
+                    omega: 0.0,
+                };
+                return Some(self.ramp(back, dt));
+            }
+            b.reversing = false;
+        }
+        if b.held < c.back_off_pause {
+            b.held += dt;
+            self.backing = Some(b);
+            self.state = FollowerState::BackingOff;
+            return Some(self.ramp(Twist::default(), dt));
+        }
+        self.backing = None;
+        self.state = FollowerState::Following;
+        None
+    }
+
+    /// The first command puts the robot's own position at the head of the path.
+    fn start_once(&mut self, pose: Pose2) {
+        if self.started {
+            return;
+        }
+        self.path.insert(0, (pose.x, pose.y));
+        // Repeated points (a looped route's first waypoint again at each lap, a start on the
+        // first waypoint) would make zero-length segments, on which the hairpin test cannot
+        // see the path turn back.
+        self.path.dedup();
+        self.started = true;
+    }
+
+    /// Blocked ahead: after `max_blocked_wait` a back-off starts; before it, a goal point off
+    /// to the side (a corner waypoint near a wall) is turned towards on the spot. `None` when
+    /// the obstacle is on the path and the robot just waits (slowing to a stop).
+    fn while_blocked(
+        &mut self,
+        c: &FollowerConfig,
+        pose: Pose2,
+        alpha: f64,
+        dt: f64,
+    ) -> Option<Twist> {
+        self.blocked_time += dt;
+        self.waited += dt;
+        if self.waited >= c.max_blocked_wait {
+            self.waited = 0.0;
+            self.back_offs += 1;
+            self.backing = Some(BackOff {
+                from: (pose.x, pose.y),
+                elapsed: 0.0,
+                reversing: true,
+                held: 0.0,
+            });
+            self.state = FollowerState::BackingOff;
+            return Some(self.ramp(Twist::default(), dt));
+        }
+        if alpha.abs() > BLOCKED_TURN_ANGLE {
+            let omega = c.max_yaw_rate.copysign(alpha) * (alpha.abs() / 1.5).min(1.0);
+            return Some(self.ramp(Twist { v: 0.0, omega }, dt));
+        }
+        None
     }
 
     /// Moves `segment` forward past segments the robot has passed; returns the distance along
