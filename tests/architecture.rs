@@ -188,7 +188,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("scenarios/src/visual/charts/cost.rs", "draw", 153),
     ("scenarios/src/visual/charts/survival.rs", "draw", 84),
     ("scenarios/src/visual/replay_data.rs", "replay_data", 189),
-    ("scenarios/src/visual/report/write.rs", "write_report", 165),
     (
         "scenarios/src/visual/charts/error_plot.rs",
         "draw_panel",

@@ -126,6 +126,28 @@ pub fn write_report(
         written: Vec::new(),
     };
     let (scenarios, localizers) = names(&d);
+    let mut body = header(&d, scenarios.len(), localizers.len());
+    body.push_str("<h2>Scorecard</h2><p class=\"note\">Click a header to sort; a cell opens the runs behind it.</p>");
+    body.push_str(&scorecard(&d));
+    success_section(&mut body, &mut w, &d)?;
+    survival_section(&mut body, &mut w, &d, &scenarios)?;
+    error_section(&mut body, &mut w, &d, opts)?;
+    cost_section(&mut body, &mut w, &d, localizers.len())?;
+    body.push_str("<h2>Runs</h2>");
+    body.push_str(&runs_tables(&d));
+    let page = page(&body, &d, &scenarios, &localizers);
+    let index = out.join(REPORT_FILE);
+    write_atomic(&index, page.as_bytes()).map_err(io(&index))?;
+    Ok(ReportOutput {
+        index,
+        charts: w.written,
+        missing: d.missing,
+    })
+}
+
+/// The title line (runs, scenarios, localizers, seed, revision, partition, interruption) and
+/// the lists of missing files and of trials that could not be simulated.
+fn header(d: &ResultsDir, scenarios: usize, localizers: usize) -> String {
     let s = &d.summary;
     let mut body = String::new();
     let _ = write!(
@@ -133,8 +155,8 @@ pub fn write_report(
         "<h1>locbench results</h1><p class=\"meta\">{} runs of {} scenario(s) x {} localizer(s), \
 master seed {}, git {}, locbench {}{}{}</p>",
         s.runs.len(),
-        scenarios.len(),
-        localizers.len(),
+        scenarios,
+        localizers,
         s.master_seed,
         esc(&s.git_revision),
         esc(&s.locbench_version),
@@ -175,18 +197,34 @@ simulated</b>: the harness's failures, not the localizers', left out of every fi
         }
         body.push_str("</ul></div>");
     }
-    body.push_str("<h2>Scorecard</h2><p class=\"note\">Click a header to sort; a cell opens the runs behind it.</p>");
-    body.push_str(&scorecard(&d));
+    body
+}
 
+/// The success-rate bars of every (scenario, localizer).
+fn success_section(
+    body: &mut String,
+    w: &mut Writer<'_>,
+    d: &ResultsDir,
+) -> Result<(), ReportError> {
+    let s = &d.summary;
     body.push_str("<h2>Success rates</h2><div class=\"charts\">");
     let h = 160 + 26 * s.aggregates.len().min(60) as u32;
-    let svg = w.chart("success", &Chart::Bars(success_bars(&d)), 980, h.max(360))?;
-    figure(&mut body, &svg, "plots/success.svg");
+    let svg = w.chart("success", &Chart::Bars(success_bars(d)), 980, h.max(360))?;
+    figure(body, &svg, "plots/success.svg");
     body.push_str("</div>");
+    Ok(())
+}
 
+/// One Kaplan-Meier plot per scenario with recovery or convergence times.
+fn survival_section(
+    body: &mut String,
+    w: &mut Writer<'_>,
+    d: &ResultsDir,
+    scenarios: &[String],
+) -> Result<(), ReportError> {
     let mut surv = String::new();
-    for sc in &scenarios {
-        if let Some(p) = survival(&d, sc) {
+    for sc in scenarios {
+        if let Some(p) = survival(d, sc) {
             let stem = format!("survival_{}", file_stem(sc));
             let svg = w.chart(&stem, &Chart::Survival(p), 640, 400)?;
             figure(&mut surv, &svg, &format!("plots/{stem}.svg"));
@@ -198,7 +236,17 @@ simulated</b>: the harness's failures, not the localizers', left out of every fi
         body.push_str("</div>");
     }
 
-    // Error over time: every trial to plots/, failed trials inline first.
+    Ok(())
+}
+
+/// Error over time: every trial's plot to `plots/`, trials with a failed run inline first.
+fn error_section(
+    body: &mut String,
+    w: &mut Writer<'_>,
+    d: &ResultsDir,
+    opts: &ReportOptions,
+) -> Result<(), ReportError> {
+    let s = &d.summary;
     let mut trials: Vec<(String, u32, bool)> = Vec::new();
     for r in &s.runs {
         match trials
@@ -214,7 +262,7 @@ simulated</b>: the harness's failures, not the localizers', left out of every fi
     let mut listed = String::new();
     let mut shown = 0;
     for (sc, t, failed) in &trials {
-        let Some(p) = error_plot(&d, sc, *t) else {
+        let Some(p) = error_plot(d, sc, *t) else {
             continue;
         };
         let stem = format!("error/{}_{t}", file_stem(sc));
@@ -242,15 +290,27 @@ simulated</b>: the harness's failures, not the localizers', left out of every fi
         }
     }
 
+    Ok(())
+}
+
+/// The update-time and memory chart of every localizer.
+fn cost_section(
+    body: &mut String,
+    w: &mut Writer<'_>,
+    d: &ResultsDir,
+    localizers: usize,
+) -> Result<(), ReportError> {
     body.push_str("<h2>Cost</h2><div class=\"charts\">");
-    let h = 120 + 40 * localizers.len() as u32;
-    let svg = w.chart("cost", &Chart::Cost(cost(&d)), 900, h.max(260))?;
-    figure(&mut body, &svg, "plots/cost.svg");
+    let h = 120 + 40 * localizers as u32;
+    let svg = w.chart("cost", &Chart::Cost(cost(d)), 900, h.max(260))?;
+    figure(body, &svg, "plots/cost.svg");
     body.push_str("</div>");
+    Ok(())
+}
 
-    body.push_str("<h2>Runs</h2>");
-    body.push_str(&runs_tables(&d));
-
+/// The whole page around `body`, with the data the page's script and its tests read.
+fn page(body: &str, d: &ResultsDir, scenarios: &[String], localizers: &[String]) -> String {
+    let s = &d.summary;
     let data = serde_json::json!({
         "scenarios": scenarios,
         "localizers": localizers,
@@ -260,7 +320,7 @@ simulated</b>: the harness's failures, not the localizers', left out of every fi
     let data = serde_json::to_string(&data)
         .unwrap_or_else(|_| "{}".into())
         .replace('<', "\\u003c");
-    let page = format!(
+    format!(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
 <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
 <title>locbench results</title><style>{STYLE}</style>{font}</head><body>{body}\
@@ -268,12 +328,5 @@ simulated</b>: the harness's failures, not the localizers', left out of every fi
 <script id=\"locbench-data\" type=\"application/json\">{data}</script>\
 <script>{SCRIPT}</script></body></html>\n",
         font = svg_font_face(),
-    );
-    let index = out.join(REPORT_FILE);
-    write_atomic(&index, page.as_bytes()).map_err(io(&index))?;
-    Ok(ReportOutput {
-        index,
-        charts: w.written,
-        missing: d.missing,
-    })
+    )
 }
