@@ -193,11 +193,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
         "draw_panel",
         137,
     ),
-    (
-        "scenarios/src/visual/report/compare_page.rs",
-        "write_compare_page",
-        115,
-    ),
 ];
 
 /// The product source files: every crate's `src/` (not its tests, benches or examples), and

@@ -56,6 +56,36 @@ pub fn write_compare_page(
             why: e.to_string(),
         })
     };
+    let mut body = verdict_section(baseline, candidate, comparison);
+    side_by_side(&mut body, baseline, candidate, comparison);
+    body.push_str("</tbody></table><h2>Success rates</h2><div class=\"charts\">");
+    let _ = write!(
+        body,
+        "<div class=\"chart\">{}</div><div class=\"chart\">{}</div></div>",
+        chart(baseline, "Baseline")?,
+        chart(candidate, "Candidate")?
+    );
+    let state = serde_json::json!({
+        "regressions": comparison.regressions.len(),
+        "improvements": comparison.improvements.len(),
+        "compared": comparison.compared,
+    });
+    let page = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+<title>locbench comparison</title><style>{STYLE}</style>{font}</head><body>{body}\
+<pre id=\"locbench-state\" hidden>{state}</pre></body></html>\n",
+        font = svg_font_face(),
+        state = esc(&state.to_string()),
+    );
+    write_atomic(file, page.as_bytes()).map_err(|source| ReportError::Io {
+        path: file.to_path_buf(),
+        source,
+    })
+}
+
+/// The title line (both sides' revisions, seeds and runs) and the verdict with every
+/// regression and improvement.
+fn verdict_section(baseline: &Summary, candidate: &Summary, comparison: &Comparison) -> String {
     let mut body = String::new();
     let _ = write!(
         body,
@@ -88,6 +118,17 @@ pub fn write_compare_page(
     for r in &comparison.improvements {
         let _ = write!(body, "<li>better: {}</li>", esc(r));
     }
+    body
+}
+
+/// The table of every (scenario, localizer) of either side, its row marked as a regression
+/// or an improvement.
+fn side_by_side(
+    body: &mut String,
+    baseline: &Summary,
+    candidate: &Summary,
+    comparison: &Comparison,
+) {
     body.push_str(
         "</ul><h2>Side by side</h2><table id=\"comparison\"><thead><tr><th>scenario</th>\
 <th>localizer</th><th>success (baseline)</th><th>success (candidate)</th><th>failures</th>\
@@ -127,27 +168,4 @@ pub fn write_compare_page(
             cell(n, time),
         );
     }
-    body.push_str("</tbody></table><h2>Success rates</h2><div class=\"charts\">");
-    let _ = write!(
-        body,
-        "<div class=\"chart\">{}</div><div class=\"chart\">{}</div></div>",
-        chart(baseline, "Baseline")?,
-        chart(candidate, "Candidate")?
-    );
-    let state = serde_json::json!({
-        "regressions": comparison.regressions.len(),
-        "improvements": comparison.improvements.len(),
-        "compared": comparison.compared,
-    });
-    let page = format!(
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
-<title>locbench comparison</title><style>{STYLE}</style>{font}</head><body>{body}\
-<pre id=\"locbench-state\" hidden>{state}</pre></body></html>\n",
-        font = svg_font_face(),
-        state = esc(&state.to_string()),
-    );
-    write_atomic(file, page.as_bytes()).map_err(|source| ReportError::Io {
-        path: file.to_path_buf(),
-        source,
-    })
 }
