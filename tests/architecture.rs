@@ -185,7 +185,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("scenarios/src/rosbag/writer.rs", "write_rosbag2", 117),
     ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
     ("scenarios/src/visual/charts/bars.rs", "draw", 116),
-    ("scenarios/src/visual/charts/cost.rs", "draw", 153),
     ("scenarios/src/visual/charts/survival.rs", "draw", 84),
     ("scenarios/src/visual/replay_data.rs", "replay_data", 189),
     (

@@ -95,55 +95,10 @@ pub fn draw<DB: DrawingBackend>(
     if !(lo.is_finite() && hi.is_finite()) {
         return layout::no_data(&plot, "no data");
     }
-    let log = lo > 0.0 && hi / lo > 100.0;
-    let tx = |v: f64| if log { v.log10() } else { v };
-    let (tlo, thi) = (tx(lo), tx(hi));
-    let span = thi - tlo;
-    let pad = if span > 0.0 {
-        span * 0.05
-    } else if log {
-        0.3
-    } else {
-        (lo.abs() * 0.1).max(1e-3)
-    };
-    let x0 = if !log && lo >= 0.0 && lo <= 0.5 * hi {
-        0.0
-    } else {
-        tlo - pad
-    };
-    let x1 = thi + pad;
-
-    let (bold, light, step) = if log {
-        let (e0, e1) = (x0.floor() as i32, x1.ceil() as i32);
-        let bold: Vec<f64> = (e0..=e1)
-            .map(f64::from)
-            .filter(|e| (x0..=x1).contains(e))
-            .collect();
-        let light: Vec<f64> = (e0..=e1)
-            .flat_map(|e| (2..10).map(move |m| f64::from(e) + f64::from(m).log10()))
-            .filter(|e| (x0..=x1).contains(e))
-            .collect();
-        (bold, light, 0.0)
-    } else {
-        let (ticks, step) = axis::nice_ticks(x0, x1, 7);
-        (ticks, Vec::new(), step)
-    };
-
+    let (log, x0, x1) = x_range(lo, hi);
+    let (bold, light, step) = x_ticks(log, x0, x1);
     let n = chart.rows.len();
-    let (w, _) = plot.dim_in_pixel();
-    let label_max = (w as f64 * 0.35) as u32;
-    let widest = chart
-        .rows
-        .iter()
-        .map(|r| font::text_width(&r.label, TICK_SIZE))
-        .max()
-        .unwrap_or(0);
-    let label_area = (widest + 16).clamp(40, label_max.max(40));
-    let row_labels: Vec<String> = chart
-        .rows
-        .iter()
-        .map(|r| font::fit_text(&r.label, TICK_SIZE, label_area.saturating_sub(14)))
-        .collect();
+    let (label_area, row_labels) = row_labels(chart, plot.dim_in_pixel().0);
     let y_keys: Vec<f64> = (0..n).map(|i| i as f64 + 0.5).collect();
     let mut cc = ChartBuilder::on(&plot)
         .margin_left(MARGIN)
@@ -156,8 +111,6 @@ pub fn draw<DB: DrawingBackend>(
             TickAxis::new(x0, x1, bold).with_light(light),
             TickAxis::new(0.0, n as f64, y_keys),
         )?;
-    // Row i is drawn at the top: y centre n - 1 - i + 0.5.
-    let y_of = |i: usize| (n - 1 - i) as f64 + 0.5;
     let x_fmt = |x: &f64| {
         if log {
             axis::format_compact(10f64.powf(*x))
@@ -193,7 +146,83 @@ pub fn draw<DB: DrawingBackend>(
         .y_label_formatter(&y_fmt)
         .draw()?;
 
-    let pa = cc.plotting_area();
+    draw_boxes(cc.plotting_area(), chart, &stats, log, x0)?;
+    Ok(())
+}
+
+/// Whether the axis is logarithmic (more than two decades) and its range in axis units,
+/// padded 5 % (from 0 on a linear axis whose data starts near it).
+fn x_range(lo: f64, hi: f64) -> (bool, f64, f64) {
+    let log = lo > 0.0 && hi / lo > 100.0;
+    let tx = |v: f64| if log { v.log10() } else { v };
+    let (tlo, thi) = (tx(lo), tx(hi));
+    let span = thi - tlo;
+    let pad = if span > 0.0 {
+        span * 0.05
+    } else if log {
+        0.3
+    } else {
+        (lo.abs() * 0.1).max(1e-3)
+    };
+    let x0 = if !log && lo >= 0.0 && lo <= 0.5 * hi {
+        0.0
+    } else {
+        tlo - pad
+    };
+    let x1 = thi + pad;
+    (log, x0, x1)
+}
+
+/// The bold and light ticks (decades and their multiples on a log axis) and the linear step.
+fn x_ticks(log: bool, x0: f64, x1: f64) -> (Vec<f64>, Vec<f64>, f64) {
+    if log {
+        let (e0, e1) = (x0.floor() as i32, x1.ceil() as i32);
+        let bold: Vec<f64> = (e0..=e1)
+            .map(f64::from)
+            .filter(|e| (x0..=x1).contains(e))
+            .collect();
+        let light: Vec<f64> = (e0..=e1)
+            .flat_map(|e| (2..10).map(move |m| f64::from(e) + f64::from(m).log10()))
+            .filter(|e| (x0..=x1).contains(e))
+            .collect();
+        (bold, light, 0.0)
+    } else {
+        let (ticks, step) = axis::nice_ticks(x0, x1, 7);
+        (ticks, Vec::new(), step)
+    }
+}
+
+/// The width of the label column (at most 35 % of `width` pixels) and each row's label
+/// fitted into it.
+fn row_labels(chart: &CostPlot, width: u32) -> (u32, Vec<String>) {
+    let label_max = (width as f64 * 0.35) as u32;
+    let widest = chart
+        .rows
+        .iter()
+        .map(|r| font::text_width(&r.label, TICK_SIZE))
+        .max()
+        .unwrap_or(0);
+    let label_area = (widest + 16).clamp(40, label_max.max(40));
+    let row_labels: Vec<String> = chart
+        .rows
+        .iter()
+        .map(|r| font::fit_text(&r.label, TICK_SIZE, label_area.saturating_sub(14)))
+        .collect();
+    (label_area, row_labels)
+}
+
+/// One box per row (whiskers p5-p95, box q1-q3, the median as a bar), or "no data".
+fn draw_boxes<DB: DrawingBackend>(
+    pa: &DrawingArea<DB, Cartesian2d<TickAxis, TickAxis>>,
+    chart: &CostPlot,
+    stats: &[Option<BoxStats>],
+    log: bool,
+    x0: f64,
+) -> Result<(), ChartError> {
+    let n = chart.rows.len();
+    let tx = |v: f64| if log { v.log10() } else { v };
+    // Row i is drawn at the top: y centre n - 1 - i + 0.5.
+    let y_of = |i: usize| (n - 1 - i) as f64 + 0.5;
     for (i, st) in stats.iter().enumerate() {
         let yc = y_of(i);
         let Some(s) = st else {
