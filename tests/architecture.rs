@@ -184,14 +184,7 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
     ("scenarios/src/rosbag/writer.rs", "write_rosbag2", 117),
     ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
-    ("scenarios/src/visual/charts/bars.rs", "draw", 116),
-    ("scenarios/src/visual/charts/survival.rs", "draw", 84),
     ("scenarios/src/visual/replay_data.rs", "replay_data", 189),
-    (
-        "scenarios/src/visual/charts/error_plot.rs",
-        "draw_panel",
-        137,
-    ),
 ];
 
 /// The product source files: every crate's `src/` (not its tests, benches or examples), and

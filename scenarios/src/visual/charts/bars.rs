@@ -123,48 +123,62 @@ pub fn draw<DB: DrawingBackend>(
 
     let pa = cc.plotting_area();
     for (g, group) in chart.groups.iter().enumerate() {
-        let mut bars: Vec<(usize, &Bar)> = group
-            .bars
-            .iter()
-            .filter(|b| b.rate.is_finite())
-            .map(|b| {
-                let i = labels.iter().position(|l| *l == b.label).unwrap_or(0);
-                (i, b)
-            })
-            .collect();
-        bars.sort_by_key(|(i, _)| *i);
-        if bars.is_empty() {
+        draw_group(pa, chart, &labels, g, group, group_px)?;
+    }
+    Ok(())
+}
+
+/// The bars of group `g` (one per localizer, in label order) with their Wilson intervals and
+/// run counts where they fit, or "no data".
+fn draw_group<DB: DrawingBackend>(
+    pa: &DrawingArea<DB, Cartesian2d<TickAxis, TickAxis>>,
+    chart: &SuccessBars,
+    labels: &[String],
+    g: usize,
+    group: &BarGroup,
+    group_px: f64,
+) -> Result<(), ChartError> {
+    let mut bars: Vec<(usize, &Bar)> = group
+        .bars
+        .iter()
+        .filter(|b| b.rate.is_finite())
+        .map(|b| {
+            let i = labels.iter().position(|l| *l == b.label).unwrap_or(0);
+            (i, b)
+        })
+        .collect();
+    bars.sort_by_key(|(i, _)| *i);
+    if bars.is_empty() {
+        let style =
+            font::style(SMALL_SIZE, palette::MUTED).pos(Pos::new(HPos::Center, VPos::Bottom));
+        pa.draw(&Text::new("no data", (g as f64 + 0.5, 0.03), style))?;
+        return Ok(());
+    }
+    let slot = 0.8 / bars.len() as f64;
+    let bar_px = (slot * 0.88 * group_px) as u32;
+    for (j, (ci, bar)) in bars.iter().enumerate() {
+        let color = palette::series_color(&chart.palette, &bar.label, *ci);
+        let x0 = g as f64 + 0.1 + j as f64 * slot + slot * 0.06;
+        let x1 = x0 + slot * 0.88;
+        let xc = (x0 + x1) / 2.0;
+        let rate = bar.rate.clamp(0.0, 1.0);
+        pa.draw(&Rectangle::new([(x0, 0.0), (x1, rate)], color.filled()))?;
+        let mut top = rate;
+        if bar.lo.is_finite() && bar.hi.is_finite() {
+            let lo = bar.lo.clamp(0.0, 1.0).min(bar.hi.clamp(0.0, 1.0));
+            let hi = bar.hi.clamp(0.0, 1.0).max(lo);
+            let cap = slot * 0.18;
+            let ink = palette::INK.stroke_width(2);
+            pa.draw(&PathElement::new(vec![(xc, lo), (xc, hi)], ink))?;
+            pa.draw(&PathElement::new(vec![(xc - cap, lo), (xc + cap, lo)], ink))?;
+            pa.draw(&PathElement::new(vec![(xc - cap, hi), (xc + cap, hi)], ink))?;
+            top = top.max(hi);
+        }
+        let count = format!("n={}", bar.n);
+        if font::text_width(&count, SMALL_SIZE) <= bar_px + 4 {
             let style =
                 font::style(SMALL_SIZE, palette::MUTED).pos(Pos::new(HPos::Center, VPos::Bottom));
-            pa.draw(&Text::new("no data", (g as f64 + 0.5, 0.03), style))?;
-            continue;
-        }
-        let slot = 0.8 / bars.len() as f64;
-        let bar_px = (slot * 0.88 * group_px) as u32;
-        for (j, (ci, bar)) in bars.iter().enumerate() {
-            let color = palette::series_color(&chart.palette, &bar.label, *ci);
-            let x0 = g as f64 + 0.1 + j as f64 * slot + slot * 0.06;
-            let x1 = x0 + slot * 0.88;
-            let xc = (x0 + x1) / 2.0;
-            let rate = bar.rate.clamp(0.0, 1.0);
-            pa.draw(&Rectangle::new([(x0, 0.0), (x1, rate)], color.filled()))?;
-            let mut top = rate;
-            if bar.lo.is_finite() && bar.hi.is_finite() {
-                let lo = bar.lo.clamp(0.0, 1.0).min(bar.hi.clamp(0.0, 1.0));
-                let hi = bar.hi.clamp(0.0, 1.0).max(lo);
-                let cap = slot * 0.18;
-                let ink = palette::INK.stroke_width(2);
-                pa.draw(&PathElement::new(vec![(xc, lo), (xc, hi)], ink))?;
-                pa.draw(&PathElement::new(vec![(xc - cap, lo), (xc + cap, lo)], ink))?;
-                pa.draw(&PathElement::new(vec![(xc - cap, hi), (xc + cap, hi)], ink))?;
-                top = top.max(hi);
-            }
-            let count = format!("n={}", bar.n);
-            if font::text_width(&count, SMALL_SIZE) <= bar_px + 4 {
-                let style = font::style(SMALL_SIZE, palette::MUTED)
-                    .pos(Pos::new(HPos::Center, VPos::Bottom));
-                pa.draw(&Text::new(count, (xc, top + 0.015), style))?;
-            }
+            pa.draw(&Text::new(count, (xc, top + 0.015), style))?;
         }
     }
     Ok(())

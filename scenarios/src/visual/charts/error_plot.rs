@@ -138,6 +138,15 @@ pub fn draw<DB: DrawingBackend>(
     layout::label_strip(&strip, &labels, MARKER_ROWS)
 }
 
+/// The long axis description where it fits in `height` pixels, else the short one fitted.
+fn axis_description(long: &str, short: &str, height: u32) -> String {
+    if font::text_width(long, AXIS_DESC_SIZE) <= height {
+        long.to_string()
+    } else {
+        font::fit_text(short, AXIS_DESC_SIZE, height)
+    }
+}
+
 /// Draws the position (or, with `heading`, the heading) panel; returns the
 /// backend x pixel of each marker. Only the heading panel shows the time axis.
 fn draw_panel<DB: DrawingBackend>(
@@ -166,24 +175,9 @@ fn draw_panel<DB: DrawingBackend>(
         .dim_in_pixel()
         .1
         .saturating_sub(if heading { 50 } else { 12 });
-    let y_desc = if font::text_width(long, AXIS_DESC_SIZE) <= plot_h {
-        long.to_string()
-    } else {
-        font::fit_text(short, AXIS_DESC_SIZE, plot_h)
-    };
+    let y_desc = axis_description(long, short, plot_h);
     let show_x = heading;
-    let values: Vec<&[Option<f64>]> = chart
-        .series
-        .iter()
-        .map(|s| {
-            if heading {
-                &s.heading_deg
-            } else {
-                &s.position_m
-            }
-        })
-        .map(Vec::as_slice)
-        .collect();
+    let values = panel_values(chart, heading);
     let all = values.iter().flat_map(|v| v.iter().flatten().copied());
     let y_max = axis::y_limit(all, thr);
     let (x_keys, x_step) = axis::nice_ticks(t0, t1, 10);
@@ -223,6 +217,27 @@ fn draw_panel<DB: DrawingBackend>(
     mesh.draw()?;
 
     let pa = cc.plotting_area();
+    draw_band_and_clip_note(pa, &values, thr, unit, y_max, (t0, t1))?;
+    let marker_x = chart
+        .markers
+        .iter()
+        .map(|m| cc.backend_coord(&(m.t, 0.0)).0)
+        .collect();
+    draw_markers(pa, chart, y_max)?;
+    draw_series(pa, chart, &values, y_max)?;
+    Ok(marker_x)
+}
+
+/// The localized criterion's band up to `thr` with its label, and a note when values above
+/// `y_max` are drawn at the top edge.
+fn draw_band_and_clip_note<DB: DrawingBackend>(
+    pa: &DrawingArea<DB, Cartesian2d<TickAxis, TickAxis>>,
+    values: &[&[Option<f64>]],
+    thr: f64,
+    unit: &str,
+    y_max: f64,
+    (t0, t1): (f64, f64),
+) -> Result<(), ChartError> {
     if thr.is_finite() && thr > 0.0 {
         let band_top = thr.min(y_max);
         let edge = palette::BAND_EDGE;
@@ -250,12 +265,16 @@ fn draw_panel<DB: DrawingBackend>(
         let style = font::style(SMALL_SIZE, palette::MUTED).pos(Pos::new(HPos::Left, VPos::Top));
         pa.draw(&(EmptyElement::at((t0, y_max)) + Text::new(note, (6, 4), style)))?;
     }
-    let mut marker_x = Vec::with_capacity(chart.markers.len());
-    for m in &chart.markers {
-        marker_x.push(cc.backend_coord(&(m.t, 0.0)).0);
-        if !m.t.is_finite() {
-            continue;
-        }
+    Ok(())
+}
+
+/// A dashed vertical line at each marker (kidnaps, doors, people) with a finite time.
+fn draw_markers<DB: DrawingBackend>(
+    pa: &DrawingArea<DB, Cartesian2d<TickAxis, TickAxis>>,
+    chart: &ErrorPlot,
+    y_max: f64,
+) -> Result<(), ChartError> {
+    for m in chart.markers.iter().filter(|m| m.t.is_finite()) {
         let style = palette::marker_color(&m.kind).stroke_width(1);
         pa.draw(&DashedPathElement::new(
             vec![(m.t, 0.0), (m.t, y_max)],
@@ -264,6 +283,32 @@ fn draw_panel<DB: DrawingBackend>(
             style,
         ))?;
     }
+    Ok(())
+}
+
+/// Each series' heading or position errors.
+fn panel_values(chart: &ErrorPlot, heading: bool) -> Vec<&[Option<f64>]> {
+    chart
+        .series
+        .iter()
+        .map(|s| {
+            if heading {
+                &s.heading_deg
+            } else {
+                &s.position_m
+            }
+        })
+        .map(Vec::as_slice)
+        .collect()
+}
+
+/// Each series as lines through its runs of values (a lone value as a dot).
+fn draw_series<DB: DrawingBackend>(
+    pa: &DrawingArea<DB, Cartesian2d<TickAxis, TickAxis>>,
+    chart: &ErrorPlot,
+    values: &[&[Option<f64>]],
+    y_max: f64,
+) -> Result<(), ChartError> {
     for (i, series) in values.iter().enumerate() {
         let label = chart.series.get(i).map_or("", |s| s.label.as_str());
         let color = palette::series_color(&chart.palette, label, i);
@@ -275,7 +320,7 @@ fn draw_panel<DB: DrawingBackend>(
             }
         }
     }
-    Ok(marker_x)
+    Ok(())
 }
 
 #[cfg(test)]

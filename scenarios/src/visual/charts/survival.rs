@@ -85,6 +85,20 @@ pub fn survival_at(km: &[(f64, f64)], t: f64) -> f64 {
         .map_or(1.0, |(_, s)| *s)
 }
 
+/// The Kaplan-Meier estimate `km` as a step curve from 1 at `start`, level until `end`.
+fn step_path(km: &[(f64, f64)], start: f64, end: f64) -> Vec<(f64, f64)> {
+    let mut path = Vec::with_capacity(km.len() * 2 + 1);
+    let mut prev = 1.0;
+    path.push((start, prev));
+    for &(t, s) in km.iter().skip(1) {
+        path.push((t, prev));
+        path.push((t, s));
+        prev = s;
+    }
+    path.push((end, prev));
+    path
+}
+
 /// Draws `chart` on `area`: one step curve per entry, censorings as `+`.
 pub fn draw<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -148,16 +162,10 @@ pub fn draw<DB: DrawingBackend>(
             continue;
         };
         let end = axis::finite_range(curve.samples.iter().map(|s| s.0)).map_or(start, |r| r.1);
-        let mut path = Vec::with_capacity(km.len() * 2 + 1);
-        let mut prev = 1.0;
-        path.push((start, prev));
-        for &(t, s) in km.iter().skip(1) {
-            path.push((t, prev));
-            path.push((t, s));
-            prev = s;
-        }
-        path.push((end, prev));
-        pa.draw(&PathElement::new(path, color.stroke_width(2)))?;
+        pa.draw(&PathElement::new(
+            step_path(&km, start, end),
+            color.stroke_width(2),
+        ))?;
         let tick = color.stroke_width(2);
         for &(t, _) in curve.samples.iter().filter(|(t, e)| !*e && t.is_finite()) {
             let s = survival_at(&km, t);
