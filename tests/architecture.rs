@@ -182,7 +182,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("localizers/src/proposal/from_sensor.rs", "propose", 92),
     ("localizers/src/grid/sensor.rs", "prepare", 82),
     ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
-    ("scenarios/src/rosbag/writer.rs", "write_rosbag2", 117),
     ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
     ("scenarios/src/visual/replay_data.rs", "replay_data", 189),
 ];

@@ -14,7 +14,7 @@ use std::path::Path;
 
 use localizers::{CellState, Pose2};
 
-use super::encode::BagFile;
+use super::encode::{BagFile, TopicId};
 use super::error::RosbagError;
 use super::messages::{
     Clock, Covariance6, Header, LaserScan, MapMetaData, OccupancyGrid, Odometry, Pose, PoseStamped,
@@ -161,29 +161,73 @@ pub fn write_rosbag2(dir: &Path, log: &SensorLog, tracks: &[Track]) -> Result<()
     let file_name = format!("{stem}_0.mcap");
     let mcap_path = dir.join(&file_name);
     let mut bag = BagFile::create(&mcap_path)?;
-    use Durability::{TransientLocal, Volatile};
-    let clock = bag.topic("/clock", "rosgraph_msgs/msg/Clock", Volatile)?;
-    let tf = bag.topic("/tf", "tf2_msgs/msg/TFMessage", Volatile)?;
-    let tf_static = bag.topic("/tf_static", "tf2_msgs/msg/TFMessage", TransientLocal)?;
-    let map = bag.topic("/map", "nav_msgs/msg/OccupancyGrid", TransientLocal)?;
-    let odom = bag.topic("/odom", "nav_msgs/msg/Odometry", Volatile)?;
-    let scan = bag.topic("/scan", "sensor_msgs/msg/LaserScan", Volatile)?;
-    let truth = bag.topic("/ground_truth", "geometry_msgs/msg/PoseStamped", Volatile)?;
-    let events = bag.topic(
-        "/locbench/events",
-        "visualization_msgs/msg/MarkerArray",
-        Volatile,
-    )?;
-    let mut track_topics = Vec::new();
-    for (pose, particles) in &names {
-        let p = bag.topic(
-            pose,
-            "geometry_msgs/msg/PoseWithCovarianceStamped",
+    let topics = Topics::open(&mut bag, &names)?;
+    write_static(&mut bag, &topics, log)?;
+    let mut marker_id = 0;
+    for i in 0..log.ticks.len() {
+        write_tick(&mut bag, &topics, log, tracks, i, &mut marker_id)?;
+    }
+    let (topics, first, last) = bag.finish()?;
+    let yaml = metadata_yaml(&file_name, first, last, &topics);
+    let meta = dir.join("metadata.yaml");
+    crate::report::files::write_atomic(&meta, yaml.as_bytes()).map_err(io(&meta))
+}
+
+/// The bag's topics, opened in the order `ros2 bag info` lists them.
+struct Topics {
+    clock: TopicId,
+    tf: TopicId,
+    tf_static: TopicId,
+    map: TopicId,
+    odom: TopicId,
+    scan: TopicId,
+    truth: TopicId,
+    events: TopicId,
+    /// Each track's estimate and particle topics.
+    tracks: Vec<(TopicId, TopicId)>,
+}
+
+impl Topics {
+    fn open(bag: &mut BagFile, names: &[(String, String)]) -> Result<Topics, RosbagError> {
+        use Durability::{TransientLocal, Volatile};
+        let clock = bag.topic("/clock", "rosgraph_msgs/msg/Clock", Volatile)?;
+        let tf = bag.topic("/tf", "tf2_msgs/msg/TFMessage", Volatile)?;
+        let tf_static = bag.topic("/tf_static", "tf2_msgs/msg/TFMessage", TransientLocal)?;
+        let map = bag.topic("/map", "nav_msgs/msg/OccupancyGrid", TransientLocal)?;
+        let odom = bag.topic("/odom", "nav_msgs/msg/Odometry", Volatile)?;
+        let scan = bag.topic("/scan", "sensor_msgs/msg/LaserScan", Volatile)?;
+        let truth = bag.topic("/ground_truth", "geometry_msgs/msg/PoseStamped", Volatile)?;
+        let events = bag.topic(
+            "/locbench/events",
+            "visualization_msgs/msg/MarkerArray",
             Volatile,
         )?;
-        let c = bag.topic(particles, "geometry_msgs/msg/PoseArray", Volatile)?;
-        track_topics.push((p, c));
+        let mut track_topics = Vec::new();
+        for (pose, particles) in names {
+            let p = bag.topic(
+                pose,
+                "geometry_msgs/msg/PoseWithCovarianceStamped",
+                Volatile,
+            )?;
+            let c = bag.topic(particles, "geometry_msgs/msg/PoseArray", Volatile)?;
+            track_topics.push((p, c));
+        }
+        Ok(Topics {
+            clock,
+            tf,
+            tf_static,
+            map,
+            odom,
+            scan,
+            truth,
+            events,
+            tracks: track_topics,
+        })
     }
+}
+
+/// The laser's mount on `/tf_static` and the map on `/map`, both at the first tick.
+fn write_static(bag: &mut BagFile, topics: &Topics, log: &SensorLog) -> Result<(), RosbagError> {
     let t0 = log.ticks.first().map_or(0.0, |k| k.t);
     let m = log.mount;
     let mount_tf = TfMessage {
@@ -196,64 +240,72 @@ pub fn write_rosbag2(dir: &Path, log: &SensorLog, tracks: &[Track]) -> Result<()
             },
         }],
     };
-    bag.write(tf_static, ns(t0), &mount_tf)?;
-    bag.write(map, ns(t0), &occupancy_grid(&log.map, t0))?;
-    let mut marker_id = 0;
-    for (i, tick) in log.ticks.iter().enumerate() {
-        let (t, at) = (tick.t, ns(tick.t));
-        let prev = i.checked_sub(1).map(|j| &log.ticks[j]);
-        let dt = prev.map_or(0.0, |p| t - p.t);
-        let o = tick.odom_pose;
-        bag.write(
-            clock,
-            at,
-            &Clock {
-                clock: Time::from_secs(t),
-            },
-        )?;
-        let odom_tf = TransformStamped {
-            header: header(t, ODOM_FRAME),
-            child_frame_id: BASE_FRAME.to_string(),
-            transform: Transform {
-                translation: v3(o.x, o.y, 0.0),
-                rotation: Quaternion::from_yaw(o.theta),
-            },
-        };
-        bag.write(
-            tf,
-            at,
-            &TfMessage {
-                transforms: vec![odom_tf],
-            },
-        )?;
-        let twist = prev.map_or(twist_between(&o, &o, 0.0), |p| {
-            twist_between(&p.odom_pose, &o, dt)
-        });
-        bag.write(odom, at, &odometry(t, &o, twist))?;
-        let scan_time = if dt > 0.0 { dt } else { 0.1 };
-        bag.write(scan, at, &laser_scan(t, &tick.scan, scan_time))?;
-        let p = tick.true_pose;
-        let gt = PoseStamped {
-            header: header(t, MAP_FRAME),
-            pose: Pose::planar(p.x, p.y, p.theta),
-        };
-        bag.write(truth, at, &gt)?;
-        if !tick.events.is_empty() {
-            let arr = event_markers(t, &tick.true_pose, &tick.events, &mut marker_id);
-            bag.write(events, at, &arr)?;
+    bag.write(topics.tf_static, ns(t0), &mount_tf)?;
+    bag.write(topics.map, ns(t0), &occupancy_grid(&log.map, t0))?;
+    Ok(())
+}
+
+/// Tick `i`: the clock, odom -> base_link, the odometry, the scan, the ground truth, the
+/// events since the last tick, and each track's estimate and particles.
+fn write_tick(
+    bag: &mut BagFile,
+    topics: &Topics,
+    log: &SensorLog,
+    tracks: &[Track],
+    i: usize,
+    marker_id: &mut i32,
+) -> Result<(), RosbagError> {
+    let tick = &log.ticks[i];
+    let (t, at) = (tick.t, ns(tick.t));
+    let prev = i.checked_sub(1).map(|j| &log.ticks[j]);
+    let dt = prev.map_or(0.0, |p| t - p.t);
+    let o = tick.odom_pose;
+    bag.write(
+        topics.clock,
+        at,
+        &Clock {
+            clock: Time::from_secs(t),
+        },
+    )?;
+    let odom_tf = TransformStamped {
+        header: header(t, ODOM_FRAME),
+        child_frame_id: BASE_FRAME.to_string(),
+        transform: Transform {
+            translation: v3(o.x, o.y, 0.0),
+            rotation: Quaternion::from_yaw(o.theta),
+        },
+    };
+    bag.write(
+        topics.tf,
+        at,
+        &TfMessage {
+            transforms: vec![odom_tf],
+        },
+    )?;
+    let twist = prev.map_or(twist_between(&o, &o, 0.0), |p| {
+        twist_between(&p.odom_pose, &o, dt)
+    });
+    bag.write(topics.odom, at, &odometry(t, &o, twist))?;
+    let scan_time = if dt > 0.0 { dt } else { 0.1 };
+    bag.write(topics.scan, at, &laser_scan(t, &tick.scan, scan_time))?;
+    let p = tick.true_pose;
+    let gt = PoseStamped {
+        header: header(t, MAP_FRAME),
+        pose: Pose::planar(p.x, p.y, p.theta),
+    };
+    bag.write(topics.truth, at, &gt)?;
+    if !tick.events.is_empty() {
+        let arr = event_markers(t, &tick.true_pose, &tick.events, marker_id);
+        bag.write(topics.events, at, &arr)?;
+    }
+    for (tr, (pose_topic, cloud_topic)) in tracks.iter().zip(&topics.tracks) {
+        let step = &tr.steps[i];
+        if let Some(e) = &step.estimate {
+            bag.write(*pose_topic, at, &estimate_msg(t, e))?;
         }
-        for (tr, (pose_topic, cloud_topic)) in tracks.iter().zip(&track_topics) {
-            let step = &tr.steps[i];
-            if let Some(e) = &step.estimate {
-                bag.write(*pose_topic, at, &estimate_msg(t, e))?;
-            }
-            if let Some(ps) = &step.particles {
-                bag.write(*cloud_topic, at, &particle_msg(t, ps))?;
-            }
+        if let Some(ps) = &step.particles {
+            bag.write(*cloud_topic, at, &particle_msg(t, ps))?;
         }
     }
-    let (topics, first, last) = bag.finish()?;
-    let yaml = metadata_yaml(&file_name, first, last, &topics);
-    let meta = dir.join("metadata.yaml");
-    crate::report::files::write_atomic(&meta, yaml.as_bytes()).map_err(io(&meta))
+    Ok(())
 }
