@@ -183,7 +183,6 @@ const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     ("localizers/src/grid/sensor.rs", "prepare", 82),
     ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
     ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
-    ("scenarios/src/visual/replay_data.rs", "replay_data", 189),
 ];
 
 /// The product source files: every crate's `src/` (not its tests, benches or examples), and
