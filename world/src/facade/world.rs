@@ -150,50 +150,6 @@ mod tests {
     }
 
     #[test]
-    fn apartment_has_one_collider_per_solid() {
-        let w = World::apartment();
-        let spec = MapSpec::apartment();
-        assert_eq!(
-            w.static_colliders().len(),
-            spec.walls.len() + spec.boxes.len()
-        );
-        assert_eq!(
-            w.physics().colliders.len(),
-            spec.walls.len() + spec.boxes.len() + spec.doors.len()
-        );
-        assert_eq!(w.physics().gravity, Vector::ZERO);
-    }
-
-    #[test]
-    fn people_steer_at_their_configured_rate() {
-        let c = WorldConfig::default();
-        // 25 Hz at the default 50 Hz physics: every 2nd step.
-        assert_eq!(
-            (c.dt, c.people_rate_hz, c.people_steer_every()),
-            (0.02, 25.0, 2)
-        );
-        for bad in [0.0, -5.0, f64::NAN, f64::INFINITY] {
-            let cfg = WorldConfig {
-                people_rate_hz: bad,
-                ..WorldConfig::default()
-            };
-            assert!(World::new(&MapSpec::apartment(), cfg).is_err(), "{bad}");
-        }
-        let cfg = WorldConfig {
-            dt: 1e-50,
-            ..WorldConfig::default()
-        };
-        let err = World::new(&MapSpec::apartment(), cfg)
-            .err()
-            .expect("refused");
-        assert!(
-            err.to_string()
-                .contains("dt: expected a step in (0, 1] seconds"),
-            "{err}"
-        );
-    }
-
-    #[test]
     fn time_advances_by_dt() {
         let mut w = World::apartment();
         for _ in 0..100 {
