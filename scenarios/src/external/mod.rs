@@ -2,6 +2,7 @@
 //! its stdin and stdout (`docs/EXTERNAL_PROTOCOL.md`), run once per run and scored exactly like
 //! a built-in localizer.
 
+mod command_error;
 mod error;
 mod localizer;
 mod messages;
@@ -10,6 +11,7 @@ pub mod protocol;
 mod run;
 mod spec;
 
+pub use command_error::CommandError;
 pub use error::ExternalError;
 pub use localizer::ExternalLocalizer;
 pub use process::{LocalizerProcess, STDERR_TAIL_LINES};

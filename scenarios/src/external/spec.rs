@@ -7,6 +7,7 @@
 //!     external: {command: [python3, my_loc.py, --flag], timeout_s: 30}
 //! ```
 
+use super::command_error::CommandError;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -64,9 +65,9 @@ impl ExternalSpec {
 
     /// Where the program is, or why it cannot be started: the check made before anything
     /// runs, so a typo in a command is refused rather than scored as a failure.
-    pub fn resolve_program(&self) -> Result<PathBuf, String> {
+    pub fn resolve_program(&self) -> Result<PathBuf, CommandError> {
         let Some(program) = self.command.first().filter(|p| !p.is_empty()) else {
-            return Err("an empty command".into());
+            return Err(CommandError::Empty);
         };
         let p = Path::new(program);
         if program.contains('/') {
@@ -77,19 +78,19 @@ impl ExternalSpec {
             return if full.is_file() {
                 Ok(full)
             } else {
-                Err(format!("{} (no such file)", full.display()))
+                Err(CommandError::NoSuchFile(full))
             };
         }
         let path = std::env::var_os("PATH").unwrap_or_default();
         std::env::split_paths(&path)
             .map(|d| d.join(p))
             .find(|c| c.is_file())
-            .ok_or_else(|| format!("{program:?} (not found on PATH)"))
+            .ok_or_else(|| CommandError::NotOnPath(program.clone()))
     }
 
     /// Splits a command line as a POSIX shell would for the simple cases a `--localizer-cmd`
     /// needs: words separated by blanks, `'...'` and `"..."` quoting, `\` escaping.
-    pub fn split_command_line(line: &str) -> Result<Vec<String>, String> {
+    pub fn split_command_line(line: &str) -> Result<Vec<String>, CommandError> {
         let mut words = Vec::new();
         let mut cur = String::new();
         let mut in_word = false;
@@ -102,7 +103,12 @@ impl ExternalSpec {
                         match chars.next() {
                             Some('\'') => break,
                             Some(ch) => cur.push(ch),
-                            None => return Err(format!("{line:?}: unterminated '")),
+                            None => {
+                                return Err(CommandError::Unterminated {
+                                    line: line.into(),
+                                    quote: '\'',
+                                });
+                            }
                         }
                     }
                 }
@@ -113,10 +119,19 @@ impl ExternalSpec {
                             Some('"') => break,
                             Some('\\') => match chars.next() {
                                 Some(ch) => cur.push(ch),
-                                None => return Err(format!("{line:?}: trailing \\")),
+                                None => {
+                                    return Err(CommandError::TrailingBackslash {
+                                        line: line.into(),
+                                    });
+                                }
                             },
                             Some(ch) => cur.push(ch),
-                            None => return Err(format!("{line:?}: unterminated \"")),
+                            None => {
+                                return Err(CommandError::Unterminated {
+                                    line: line.into(),
+                                    quote: '"',
+                                });
+                            }
                         }
                     }
                 }
@@ -124,7 +139,9 @@ impl ExternalSpec {
                     in_word = true;
                     match chars.next() {
                         Some(ch) => cur.push(ch),
-                        None => return Err(format!("{line:?}: trailing \\")),
+                        None => {
+                            return Err(CommandError::TrailingBackslash { line: line.into() });
+                        }
                     }
                 }
                 c if c.is_whitespace() => {
@@ -143,7 +160,7 @@ impl ExternalSpec {
             words.push(cur);
         }
         if words.is_empty() {
-            return Err("an empty command".into());
+            return Err(CommandError::Empty);
         }
         Ok(words)
     }
@@ -158,8 +175,14 @@ mod tests {
         let w = ExternalSpec::split_command_line(r#"python3 'my loc.py' --name "a \"b\"" x\ y"#)
             .unwrap();
         assert_eq!(w, ["python3", "my loc.py", "--name", "a \"b\"", "x y"]);
-        assert!(ExternalSpec::split_command_line("  ").is_err());
-        assert!(ExternalSpec::split_command_line("python3 'open").is_err());
+        assert_eq!(
+            ExternalSpec::split_command_line("  "),
+            Err(CommandError::Empty)
+        );
+        assert!(matches!(
+            ExternalSpec::split_command_line("python3 'open"),
+            Err(CommandError::Unterminated { quote: '\'', .. })
+        ));
     }
 
     #[test]
@@ -167,14 +190,12 @@ mod tests {
         let sh = ExternalSpec::new(vec!["sh".into(), "-c".into(), "true".into()]);
         assert!(sh.resolve_program().is_ok());
         let typo = ExternalSpec::new(vec!["no-such-program-locbench".into()]);
-        assert!(
-            typo.resolve_program()
-                .unwrap_err()
-                .contains("not found on PATH")
-        );
+        let e = typo.resolve_program().unwrap_err();
+        assert!(matches!(e, CommandError::NotOnPath(_)), "{e}");
+        assert!(e.to_string().contains("not found on PATH"), "{e}");
         let mut rel = ExternalSpec::new(vec!["./missing.py".into()]);
         rel.cwd = Some(PathBuf::from("/nonexistent-dir"));
-        let e = rel.resolve_program().unwrap_err();
+        let e = rel.resolve_program().unwrap_err().to_string();
         assert!(e.contains("/nonexistent-dir/./missing.py"), "{e}");
     }
 }

@@ -140,7 +140,7 @@ pub fn finish(
                     At::default(),
                     &format!("localizers[{i}].external.command"),
                     "a program that exists",
-                    why,
+                    why.to_string(),
                 ));
             }
         }
