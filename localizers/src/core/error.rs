@@ -39,3 +39,30 @@ impl LocalizerError {
         }
     }
 }
+
+/// `v` is finite and > 0, or the error naming `name`.
+pub(crate) fn check_positive(name: &str, v: f64) -> Result<(), LocalizerError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(LocalizerError::invalid(name, "a finite value > 0", v))
+    }
+}
+
+/// `v` is finite and >= 0, or the error naming `name`.
+pub(crate) fn check_non_negative(name: &str, v: f64) -> Result<(), LocalizerError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(LocalizerError::invalid(name, "a finite value >= 0", v))
+    }
+}
+
+/// `v` is a weight in [0, 1], or the error naming `name`.
+pub(crate) fn check_weight(name: &str, v: f64) -> Result<(), LocalizerError> {
+    if v.is_finite() && (0.0..=1.0).contains(&v) {
+        Ok(())
+    } else {
+        Err(LocalizerError::invalid(name, "a weight in [0, 1]", v))
+    }
+}

@@ -11,6 +11,7 @@ mod scan;
 
 pub use distance_field::DistanceField;
 pub use error::LocalizerError;
+pub(crate) use error::{check_non_negative, check_positive, check_weight};
 pub use grid_map::{CellState, OccupancyGrid};
 pub use grid_raycast::cast;
 pub use localizer::{Diagnostics, Estimate, Initialization, Localizer, WeightedPose};

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use crate::core::LocalizerError;
+use crate::core::{LocalizerError, check_non_negative, check_positive};
 
 /// Configuration of [`super::GridLocalizer`]. Every field has a default (the chapter's fine
 /// operating point, 0.15 m x 5 deg, with Nav2's sensor and motion defaults), so a YAML spec
@@ -153,8 +153,8 @@ impl GridConfig {
     /// The cell sizes (headings an integer division of the circle), the motion and beam
     /// mixture parameters and the thresholds, non-negative where they may be 0.
     fn validate_grid_and_models(&self) -> Result<(), LocalizerError> {
-        pos("xy_resolution", self.xy_resolution)?;
-        pos("yaw_resolution", self.yaw_resolution)?;
+        check_positive("xy_resolution", self.xy_resolution)?;
+        check_positive("yaw_resolution", self.yaw_resolution)?;
         let bins = 2.0 * PI / self.yaw_resolution;
         if bins.round() < 1.0 || (2.0 * PI / bins.round() - self.yaw_resolution).abs() > 1e-6 {
             return Err(LocalizerError::invalid(
@@ -175,7 +175,7 @@ impl GridConfig {
             ("prune_below", self.prune_below),
             ("mode_threshold", self.mode_threshold),
         ] {
-            nonneg(n, v)?;
+            check_non_negative(n, v)?;
         }
         if self.z_hit + self.z_rand <= 0.0 || self.z_rand <= 0.0 {
             return Err(LocalizerError::invalid(
@@ -190,9 +190,9 @@ impl GridConfig {
     /// The likelihood field's kernel, the beam subsample, the kidnap floor and the lost
     /// signal's mode parameters.
     fn validate_beams_and_lost_signal(&self) -> Result<(), LocalizerError> {
-        pos("sigma_hit", self.sigma_hit)?;
-        pos("laser_likelihood_max_dist", self.laser_likelihood_max_dist)?;
-        pos("kernel_sigmas", self.kernel_sigmas)?;
+        check_positive("sigma_hit", self.sigma_hit)?;
+        check_positive("laser_likelihood_max_dist", self.laser_likelihood_max_dist)?;
+        check_positive("kernel_sigmas", self.kernel_sigmas)?;
         if self.max_beams < 2 {
             return Err(LocalizerError::invalid(
                 "max_beams",
@@ -221,7 +221,7 @@ impl GridConfig {
                 self.mode_threshold,
             ));
         }
-        pos("lost_mode_spread", self.lost_mode_spread)?;
+        check_positive("lost_mode_spread", self.lost_mode_spread)?;
         if !(self.lost_mode_mass.is_finite() && (0.0..=1.0).contains(&self.lost_mode_mass)) {
             return Err(LocalizerError::invalid(
                 "lost_mode_mass",
@@ -230,24 +230,6 @@ impl GridConfig {
             ));
         }
         Ok(())
-    }
-}
-
-/// `v` is finite and > 0.
-fn pos(name: &str, v: f64) -> Result<(), LocalizerError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(LocalizerError::invalid(name, "a finite value > 0", v))
-    }
-}
-
-/// `v` is finite and >= 0.
-fn nonneg(name: &str, v: f64) -> Result<(), LocalizerError> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(())
-    } else {
-        Err(LocalizerError::invalid(name, "a finite value >= 0", v))
     }
 }
 

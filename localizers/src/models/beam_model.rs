@@ -14,10 +14,10 @@ use crate::core::Pose2;
 use crate::core::cast;
 use crate::core::{LaserScan, SensorMount};
 
-use super::likelihood_field::{check_positive, check_weight};
 use super::normal::{normal_cdf, normal_pdf};
 use super::prepared_scan::{BeamKind, PreparedScan};
 use super::sensor_model::SensorModel;
+use crate::core::{check_positive, check_weight};
 
 /// Parameters of the beam model, Nav2 names, metres.
 #[derive(Debug, Clone, Copy, PartialEq)]

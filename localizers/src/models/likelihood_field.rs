@@ -31,10 +31,10 @@
 use std::sync::{Arc, Mutex};
 
 use crate::core::DistanceField;
-use crate::core::LocalizerError;
 use crate::core::OccupancyGrid;
 use crate::core::Pose2;
 use crate::core::{LaserScan, SensorMount};
+use crate::core::{LocalizerError, check_positive, check_weight};
 
 use super::beam_skip::{BeamSkipOutcome, BeamSkipParams};
 use super::lf_kernel::LfTable;
@@ -90,22 +90,6 @@ impl Default for LikelihoodFieldParams {
             aggregation: Aggregation::Product,
             beam_skip: None,
         }
-    }
-}
-
-pub(crate) fn check_positive(name: &str, v: f64) -> Result<(), LocalizerError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(LocalizerError::invalid(name, "a finite value > 0", v))
-    }
-}
-
-pub(crate) fn check_weight(name: &str, v: f64) -> Result<(), LocalizerError> {
-    if v.is_finite() && (0.0..=1.0).contains(&v) {
-        Ok(())
-    } else {
-        Err(LocalizerError::invalid(name, "a weight in [0, 1]", v))
     }
 }
 

@@ -14,7 +14,7 @@
 //!   control coordinates (rot1, trans, rot2), which is what Mixture-MCL's weights need.
 
 use crate::core::FilterRng;
-use crate::core::LocalizerError;
+use crate::core::{LocalizerError, check_non_negative};
 use crate::core::{OdometryControl, Pose2, normalize_angle};
 
 use super::normal::sample_standard_normal_pair;
@@ -53,9 +53,7 @@ impl OdometryMotionParams {
             ("alpha3", self.alpha3),
             ("alpha4", self.alpha4),
         ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(LocalizerError::invalid(name, "a finite value >= 0", v));
-            }
+            check_non_negative(name, v)?;
         }
         Ok(())
     }

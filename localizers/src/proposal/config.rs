@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::core::LocalizerError;
+use crate::core::{LocalizerError, check_non_negative, check_positive, check_weight};
 
 /// How the [`FromSensor`](super::from_sensor::FromSensor) proposal samples, scores and keeps
 /// candidate poses. All lengths in metres, angles in radians.
@@ -96,29 +96,8 @@ impl Default for FromSensorConfig {
 impl FromSensorConfig {
     /// Refuses parameters outside their valid range, naming the parameter.
     pub fn validate(&self) -> Result<(), LocalizerError> {
-        let unit = |name: &str, v: f64| {
-            if (0.0..=1.0).contains(&v) {
-                Ok(())
-            } else {
-                Err(LocalizerError::invalid(name, "a weight in [0, 1]", v))
-            }
-        };
-        let positive = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(LocalizerError::invalid(name, "a finite value > 0", v))
-            }
-        };
-        let non_negative = |name: &str, v: f64| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(())
-            } else {
-                Err(LocalizerError::invalid(name, "a finite value >= 0", v))
-            }
-        };
-        unit("z_hit", self.z_hit)?;
-        unit("z_rand", self.z_rand)?;
+        check_weight("z_hit", self.z_hit)?;
+        check_weight("z_rand", self.z_rand)?;
         if ((self.z_hit + self.z_rand) - 1.0).abs() > 1e-9 {
             return Err(LocalizerError::invalid(
                 "z_hit + z_rand",
@@ -126,12 +105,12 @@ impl FromSensorConfig {
                 self.z_hit + self.z_rand,
             ));
         }
-        positive("sigma_hit", self.sigma_hit)?;
-        positive("laser_likelihood_max_dist", self.laser_likelihood_max_dist)?;
-        positive("band_cells", self.band_cells)?;
-        positive("occlusion_jump", self.occlusion_jump)?;
-        non_negative("heading_step", self.heading_step)?;
-        positive("kappa", self.kappa)?;
+        check_positive("sigma_hit", self.sigma_hit)?;
+        check_positive("laser_likelihood_max_dist", self.laser_likelihood_max_dist)?;
+        check_positive("band_cells", self.band_cells)?;
+        check_positive("occlusion_jump", self.occlusion_jump)?;
+        check_non_negative("heading_step", self.heading_step)?;
+        check_positive("kappa", self.kappa)?;
         if !(0.0..0.5).contains(&self.trim_fraction) {
             return Err(LocalizerError::invalid(
                 "trim_fraction",
@@ -139,8 +118,8 @@ impl FromSensorConfig {
                 self.trim_fraction,
             ));
         }
-        non_negative("jitter_xy", self.jitter_xy)?;
-        non_negative("jitter_theta", self.jitter_theta)?;
+        check_non_negative("jitter_xy", self.jitter_xy)?;
+        check_non_negative("jitter_theta", self.jitter_theta)?;
         for (name, v) in [
             ("max_beams", self.max_beams),
             ("heading_beams", self.heading_beams),

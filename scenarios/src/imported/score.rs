@@ -9,7 +9,8 @@ use std::path::{Path, PathBuf};
 
 use super::sample::{estimates_at_ticks, steps};
 use super::trial::{TRIAL_FILE, TrialError, TrialRecord};
-use crate::report::files::{timeseries_csv, tum, write_atomic};
+use crate::report::files::{timeseries_csv, tum};
+use crate::report::{ResultsDirError, write_file, write_pretty};
 use crate::results::Summary;
 use crate::results::{RunKey, RunResult};
 use crate::scoring::StepRecord;
@@ -44,14 +45,10 @@ pub enum ScoreError {
         /// The error.
         source: std::io::Error,
     },
-    /// A result could not be serialized (written as an error, never as an empty file).
-    #[error("{path}: cannot serialize: {source}")]
-    Serialize {
-        /// The file it was for.
-        path: PathBuf,
-        /// The error.
-        source: serde_json::Error,
-    },
+    /// Writing a result or the summary failed (a write, or a value that cannot be
+    /// serialized, which is never written as an empty file).
+    #[error(transparent)]
+    Write(#[from] ResultsDirError),
 }
 
 /// What `score` did.
@@ -194,17 +191,6 @@ pub fn score_external(
     })
 }
 
-fn write(path: PathBuf, bytes: &[u8]) -> Result<(), ScoreError> {
-    write_atomic(&path, bytes).map_err(|source| ScoreError::Io { path, source })
-}
-
-fn write_json<T: serde::Serialize>(path: PathBuf, value: &T) -> Result<(), ScoreError> {
-    match serde_json::to_vec_pretty(value) {
-        Ok(bytes) => write(path, &bytes),
-        Err(source) => Err(ScoreError::Serialize { path, source }),
-    }
-}
-
 /// The run's files beside the built-in localizers': its series, the two TUM files and
 /// `result.json`.
 fn write_run_files(
@@ -214,11 +200,11 @@ fn write_run_files(
     result: &RunResult,
 ) -> Result<(), ScoreError> {
     let csv = timeseries_csv(records, &trial.criterion, &trial.event_descriptions());
-    write(dir.join("timeseries.csv"), csv.as_bytes())?;
+    write_file(&dir.join("timeseries.csv"), csv.as_bytes())?;
     let (truth, est) = tum(records);
-    write(dir.join("truth.tum"), truth.as_bytes())?;
-    write(dir.join("estimate.tum"), est.as_bytes())?;
-    write_json(dir.join("result.json"), result)
+    write_file(&dir.join("truth.tum"), truth.as_bytes())?;
+    write_file(&dir.join("estimate.tum"), est.as_bytes())?;
+    Ok(write_pretty(&dir.join("result.json"), result)?)
 }
 
 /// Adds `result` to the results directory's `summary.json` (replacing a run of the same key)
@@ -238,6 +224,6 @@ fn add_to_summary(root: &Path, result: &RunResult) -> Result<PathBuf, ScoreError
         .collect();
     runs.push(result.clone());
     let new = Summary::from_runs(runs, old.master_seed, old.git_revision, old.partition);
-    write_json(summary_path.clone(), &new)?;
+    write_pretty(&summary_path, &new)?;
     Ok(summary_path)
 }

@@ -19,4 +19,5 @@ pub use progress::ProgressReporter;
 pub use results_dir::{
     BAG_DIR, ResultsDir, ResultsDirError, ResultsDirOptions, run_dir, trial_dir, write_bag,
 };
+pub(crate) use results_dir::{write_file, write_pretty};
 pub use scorecard::{ScorecardPrinter, scorecard};

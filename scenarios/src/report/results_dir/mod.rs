@@ -12,3 +12,4 @@ pub use bag::write_bag;
 pub use error::ResultsDirError;
 pub use layout::{BAG_DIR, run_dir, trial_dir};
 pub use writer::{ResultsDir, ResultsDirOptions};
+pub(crate) use writer::{write_file, write_pretty};

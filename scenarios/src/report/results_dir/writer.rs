@@ -143,7 +143,8 @@ impl Reporter for ResultsDir {
     }
 }
 
-fn write_file(path: &Path, bytes: &[u8]) -> Result<(), ResultsDirError> {
+/// Writes `bytes` to `path` atomically.
+pub(crate) fn write_file(path: &Path, bytes: &[u8]) -> Result<(), ResultsDirError> {
     write_atomic(path, bytes).map_err(|source| ResultsDirError::Io {
         path: path.to_path_buf(),
         source,
@@ -164,7 +165,9 @@ fn write_json(path: &Path, value: &impl Serialize) -> Result<(), ResultsDirError
     )
 }
 
-fn write_pretty(path: &Path, value: &impl Serialize) -> Result<(), ResultsDirError> {
+/// Writes `value` as pretty JSON to `path` atomically; a value that cannot be serialized is
+/// an error, never an empty file.
+pub(crate) fn write_pretty(path: &Path, value: &impl Serialize) -> Result<(), ResultsDirError> {
     write_file(
         path,
         &serde_json::to_vec_pretty(value).map_err(serialize_error(path))?,

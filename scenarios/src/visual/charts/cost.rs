@@ -150,12 +150,16 @@ pub fn draw<DB: DrawingBackend>(
     Ok(())
 }
 
+/// A value in axis units: its decade on a log axis, itself on a linear one.
+fn to_axis(log: bool, v: f64) -> f64 {
+    if log { v.log10() } else { v }
+}
+
 /// Whether the axis is logarithmic (more than two decades) and its range in axis units,
 /// padded 5 % (from 0 on a linear axis whose data starts near it).
 fn x_range(lo: f64, hi: f64) -> (bool, f64, f64) {
     let log = lo > 0.0 && hi / lo > 100.0;
-    let tx = |v: f64| if log { v.log10() } else { v };
-    let (tlo, thi) = (tx(lo), tx(hi));
+    let (tlo, thi) = (to_axis(log, lo), to_axis(log, hi));
     let span = thi - tlo;
     let pad = if span > 0.0 {
         span * 0.05
@@ -220,7 +224,7 @@ fn draw_boxes<DB: DrawingBackend>(
     x0: f64,
 ) -> Result<(), ChartError> {
     let n = chart.rows.len();
-    let tx = |v: f64| if log { v.log10() } else { v };
+    let tx = |v: f64| to_axis(log, v);
     // Row i is drawn at the top: y centre n - 1 - i + 0.5.
     let y_of = |i: usize| (n - 1 - i) as f64 + 0.5;
     for (i, st) in stats.iter().enumerate() {
