@@ -10,9 +10,7 @@ pub mod urdf;
 
 pub use drive::{DriveConfig, Robot, SlipStats};
 pub use error::RobotError;
-pub use navigation::{
-    Driver, FollowerConfig, Planner, RouteFollower, Tour, Twist, plan_path, random_tour,
-};
+pub use navigation::{Driver, FollowerConfig, RouteFollower, Tour, TourError, Twist, random_tour};
 pub use odometry::OdometryCalibration;
 pub use urdf::{
     Footprint, FootprintShape, FootprintSource, LaserMount, RobotModel, UrdfError, UrdfOptions,

@@ -8,9 +8,10 @@ use std::f64::consts::PI;
 
 use common::{apartment_with_rusty, run};
 use rand::{RngExt, SeedableRng};
-use robots::navigation::{TourScene, TourSceneSpec};
+use robots::navigation::{Driver, FollowerConfig, random_tour};
 use robots::{DriveConfig, Robot, RobotModel};
-use world::{LidarNoise, LidarSpec, Pose2, World, Xoshiro256PlusPlus};
+use world::people::CrowdSpec;
+use world::{LidarNoise, LidarSpec, Pose2, World, WorldConfig, Xoshiro256PlusPlus};
 
 const RUSTY_RADIUS: f64 = 0.18;
 
@@ -199,22 +200,34 @@ fn the_chassis_collides_with_a_person_and_cannot_push_through() {
 fn trajectory(seed: u64) -> Vec<u64> {
     // Five walkers, Rusty on a seeded random tour at 20 Hz control, a noisy 360-beam scan every
     // 0.1 s: every random thing in a scenario run, all from `seed`.
-    let TourScene {
-        mut world,
-        mut robot,
-        mut driver,
-        mut rng,
-    } = TourScene::apartment(&TourSceneSpec {
-        seed,
-        start: Pose2::new(2.0, 2.0, 0.3),
-        goals: 3,
-        min_leg_m: 2.0,
-        people: 5,
-        pause_s: [0.5, 2.0],
-        keep_clear_m: 1.0,
-        ..TourSceneSpec::default()
-    })
+    let start = Pose2::new(2.0, 2.0, 0.3);
+    let mut world = World::new(
+        &world::MapSpec::apartment(),
+        WorldConfig {
+            seed,
+            ..WorldConfig::default()
+        },
+    )
     .unwrap();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let tour = random_tour(&world.nav_grid(), 0.3, 3, Some(start), &mut rng).unwrap();
+    world
+        .add_crowd(&CrowdSpec {
+            count: 5,
+            radius: 0.22,
+            speed: 1.0,
+            pause: [0.5, 2.0],
+            keep_clear: vec![[start.x, start.y, 1.0]],
+        })
+        .unwrap();
+    let mut robot = Robot::spawn(
+        &mut world,
+        &RobotModel::rusty(),
+        start,
+        &DriveConfig::default(),
+    )
+    .unwrap();
+    let mut driver = Driver::new(tour.waypoints, FollowerConfig::default(), 20.0).unwrap();
     let lidar = LidarSpec {
         noise: LidarNoise::typical(),
         ..LidarSpec::default()

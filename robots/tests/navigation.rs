@@ -1,84 +1,39 @@
-//! Planning on inflated grids, random tours on any map, and the route follower driving Rusty
-//! through the Apartment.
+//! Planning on the world's navigation grid, random tours on any map, and the route follower
+//! driving Rusty through the Apartment.
 
 use rand::SeedableRng;
 use robots::navigation::{
-    Driver, FollowerConfig, FollowerState, Planner, obstacle_ahead, random_tour,
+    Driver, FollowerConfig, FollowerState, TourError, obstacle_ahead, random_tour,
+    tour_region_cells,
 };
-use robots::{DriveConfig, Robot, RobotModel, plan_path};
-use world::grid::{FREE, OCCUPIED, UNKNOWN};
-use world::{OccupancyGrid, Pose2, World, Xoshiro256PlusPlus};
+use robots::{DriveConfig, Robot, RobotModel};
+use world::{NavGrid, Pose2, World, WorldConfig, Xoshiro256PlusPlus, plan_path};
 
-fn path_length(start: (f64, f64), path: &[(f64, f64)]) -> f64 {
+/// The Apartment's navigation grid (0.1 m cells, every door open), as the suite plans on it.
+fn apartment_nav() -> NavGrid {
+    World::apartment().nav_grid()
+}
+
+/// Every leg of `path` from `start` keeps a disc of radius `r` clear of the walls.
+fn assert_clear(nav: &NavGrid, start: (f64, f64), path: &[(f64, f64)], r: f64) {
     let mut at = start;
-    let mut len = 0.0;
     for &p in path {
-        len += (p.0 - at.0).hypot(p.1 - at.1);
-        at = p;
-    }
-    len
-}
-
-/// A 4 m x 3 m room of 0.1 m cells with a wall across x = 2 from y = 0 to 2.2 (a gap above).
-fn room_with_wall() -> OccupancyGrid {
-    let mut g = OccupancyGrid::filled(40, 30, 0.1, Pose2::default(), FREE);
-    for cy in 0..22 {
-        g.set(20, cy, OCCUPIED);
-    }
-    g
-}
-
-#[test]
-fn plans_around_a_wall_with_clearance() {
-    let g = room_with_wall();
-    let path = plan_path(&g, (1.0, 0.5), (3.0, 0.5), 0.25)
-        .unwrap()
-        .expect("reachable");
-    let planner = Planner::new(&g, 0.25).unwrap();
-    let mut at = (1.0, 0.5);
-    for &p in &path {
         assert!(
-            planner.line_of_sight(at, p),
-            "segment {at:?} -> {p:?} leaves free space"
+            nav.segment_passable(at, p, r),
+            "{at:?} -> {p:?} leaves free space"
         );
         at = p;
     }
-    assert_eq!(*path.last().unwrap(), (3.0, 0.5));
-    // The detour goes over the wall's end (y = 2.2) with 0.25 m of clearance (cell edge at
-    // 2.2 + cell-centre rounding): at least 2 * sqrt(1^2 + 2^2) m long, and not much more.
-    let len = path_length((1.0, 0.5), &path);
-    assert!(
-        len > 2.0 * 5f64.sqrt() && len < 2.0 * 5f64.sqrt() + 0.6,
-        "length {len}"
-    );
-    assert!(path.iter().any(|p| p.1 > 2.2 + 0.25 - 0.05), "{path:?}");
-    // Too fat to pass above the wall (0.8 m gap): no path.
-    assert_eq!(plan_path(&g, (1.0, 0.5), (3.0, 0.5), 0.45).unwrap(), None);
-}
-
-#[test]
-fn unknown_cells_block_and_bad_inflation_is_refused() {
-    let mut g = OccupancyGrid::filled(20, 5, 0.1, Pose2::default(), FREE);
-    for cy in 0..5 {
-        g.set(10, cy, UNKNOWN);
-    }
-    assert_eq!(plan_path(&g, (0.5, 0.25), (1.5, 0.25), 0.0).unwrap(), None);
-    assert!(plan_path(&g, (0.5, 0.25), (1.5, 0.25), -1.0).is_err());
 }
 
 #[test]
 fn apartment_living_room_to_room_a_goes_through_the_doorways() {
-    let world = World::apartment();
-    let grid = world.rasterize(0.05, &[]).unwrap();
-    let planner = Planner::new(&grid, 0.25).unwrap();
+    let nav = apartment_nav();
     let start = (3.5, 3.0);
     let goal = (2.0, 6.5);
-    let path = planner.plan(start, goal).expect("room A is reachable");
-    let mut at = start;
-    for &p in &path {
-        assert!(planner.line_of_sight(at, p));
-        at = p;
-    }
+    let path = plan_path(&nav, start, goal, 0.25).expect("room A is reachable");
+    assert_clear(&nav, start, &path, 0.25);
+    assert_eq!(path.last(), Some(&goal));
     // Through the corridor opening (x 3.0..4.5 at y = 4) and room A's doorway (x 1.5..2.4 at
     // y = 5.5): some waypoint-to-waypoint segment crosses each line inside its gap.
     let crosses = |y_line: f64, x0: f64, x1: f64| {
@@ -95,36 +50,80 @@ fn apartment_living_room_to_room_a_goes_through_the_doorways() {
     };
     assert!(crosses(4.0, 3.0, 4.5), "{path:?}");
     assert!(crosses(5.5, 1.5, 2.4), "{path:?}");
+    // Too fat for room A's 0.9 m doorway: no path.
+    assert_eq!(plan_path(&nav, start, goal, 0.5), None);
 }
 
 #[test]
 fn random_tours_differ_by_seed_and_repeat_by_seed() {
-    let grid = World::apartment().rasterize(0.05, &[]).unwrap();
-    let planner = Planner::new(&grid, 0.25).unwrap();
-    let tour = |seed| {
+    let nav = apartment_nav();
+    let start = Pose2::new(3.5, 3.0, 0.0);
+    let tour = |seed, fixed| {
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-        random_tour(&planner, (3.5, 3.0), &mut rng, 5, 2.0).unwrap()
+        random_tour(&nav, 0.25, 5, fixed, &mut rng).unwrap()
     };
-    let (a, b, c) = (tour(1), tour(1), tour(2));
+    let (a, b, c) = (
+        tour(1, Some(start)),
+        tour(1, Some(start)),
+        tour(2, Some(start)),
+    );
     assert_eq!(a, b);
     assert_ne!(a.goals, c.goals);
+    let region = tour_region_cells(&nav, (start.x, start.y), 0.25);
     for t in [&a, &c] {
+        assert_eq!(t.start, start);
         assert_eq!(t.goals.len(), 5);
-        assert!(t.goals.iter().all(|g| planner.is_passable(g.0, g.1)));
-        assert_eq!(t.waypoints.last(), t.goals.last());
-        let mut from = (3.5, 3.0);
+        // Every goal is the centre of a cell of the start's region, and ends its leg.
         for g in &t.goals {
+            let cell = nav.cell(g.0, g.1).unwrap();
             assert!(
-                (g.0 - from.0).hypot(g.1 - from.1) >= 2.0,
-                "legs of at least 2 m"
+                region.contains(&cell),
+                "goal {g:?} outside the start's region"
             );
-            from = *g;
+            assert!(t.waypoints.contains(g));
         }
+        assert_eq!(t.waypoints.last(), t.goals.last());
+        assert_clear(&nav, (start.x, start.y), &t.waypoints, 0.25);
     }
+    // A drawn start: somewhere free, the same for the same seed.
+    let (d, e) = (tour(3, None), tour(3, None));
+    assert_eq!(d, e);
+    let cell = nav.cell(d.start.x, d.start.y).unwrap();
+    assert!(nav.passable(cell.0, cell.1, 0.25));
+}
+
+#[test]
+fn a_start_in_a_pocket_is_refused_with_where_it_was() {
+    // Off the map there is no free region at all: the one given start is refused, naming the
+    // clearance and the start.
+    let nav = apartment_nav();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+    let inside = Pose2::new(-4.0, 7.0, 0.0);
+    let err = random_tour(&nav, 0.25, 3, Some(inside), &mut rng).unwrap_err();
+    assert_eq!(
+        err,
+        TourError::Pocket {
+            draws: 1,
+            clearance: 0.25,
+            last: Some(inside)
+        }
+    );
+    assert!(
+        err.to_string()
+            .ends_with("at clearance 0.25 m, the last at (-4.00, 7.00)"),
+        "{err}"
+    );
+    // No cell fits a 5 m disc: no start to draw.
+    assert_eq!(
+        random_tour(&nav, 5.0, 3, None, &mut rng),
+        Err(TourError::NoFreeStart)
+    );
 }
 
 #[test]
 fn random_tour_on_a_ros_map() {
+    // A map_server map as the suite loads it (unknown cells solid): the tour stays in free
+    // space, so every leg is clear on the grid built from the map.
     let yaml = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../shared/fixtures/maps/tb3_sandbox.yaml"
@@ -133,17 +132,13 @@ fn random_tour_on_a_ros_map() {
         eprintln!("SKIP: {yaml} is absent");
         return;
     }
-    let map = world::ros_map::load(yaml).unwrap();
-    let planner = Planner::new(&map.grid, 0.2).unwrap();
-    let start = planner.center(planner.passable_cells()[planner.passable_cells().len() / 2]);
+    let spec = world::ros_map::load_spec(yaml).unwrap();
+    let mut world = World::new(&spec, WorldConfig::default()).unwrap();
+    let nav = world.nav_grid();
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
-    let tour = random_tour(&planner, start, &mut rng, 4, 1.0).unwrap();
+    let tour = random_tour(&nav, 0.2, 4, None, &mut rng).unwrap();
     assert_eq!(tour.goals.len(), 4);
-    let mut at = start;
-    for &p in &tour.waypoints {
-        assert!(planner.line_of_sight(at, p), "{at:?} -> {p:?}");
-        at = p;
-    }
+    assert_clear(&nav, (tour.start.x, tour.start.y), &tour.waypoints, 0.2);
 }
 
 /// Rusty spawned at `start` with a 20 Hz driver for `path` (default follower settings).
@@ -170,12 +165,9 @@ fn drive(world: &mut World, robot: &mut Robot, driver: &mut Driver, seconds: f64
 #[test]
 fn follows_a_planned_route_from_the_living_room_into_room_b() {
     let mut world = World::apartment();
-    let grid = world.rasterize(0.05, &[]).unwrap();
     let start = Pose2::new(1.0, 3.2, 0.0);
     let goal = (6.0, 7.0);
-    let path = plan_path(&grid, (start.x, start.y), goal, 0.3)
-        .unwrap()
-        .expect("reachable");
+    let path = plan_path(&world.nav_grid(), (start.x, start.y), goal, 0.3).expect("reachable");
     let (mut robot, mut driver) = rusty_following(&mut world, start, path);
     let state = drive(&mut world, &mut robot, &mut driver, 60.0);
     let p = robot.true_pose(&world).unwrap();
@@ -235,11 +227,8 @@ fn stops_for_a_closed_door_waits_a_bounded_time_backs_off_and_retries() {
     // off 0.3 m, stand 2 s, come back and wait again: never touching the door, never waiting
     // for good. When the door opens it drives on to the goal.
     let mut world = World::apartment();
-    let grid = world.rasterize(0.05, &[]).unwrap();
     let start = Pose2::new(6.0, 4.5, std::f64::consts::FRAC_PI_2);
-    let path = plan_path(&grid, (start.x, start.y), (6.0, 7.0), 0.3)
-        .unwrap()
-        .unwrap();
+    let path = plan_path(&world.nav_grid(), (start.x, start.y), (6.0, 7.0), 0.3).unwrap();
     world.set_door("room_b", false).unwrap();
     let mut robot = Robot::spawn(
         &mut world,
@@ -317,15 +306,14 @@ fn stops_for_a_closed_door_waits_a_bounded_time_backs_off_and_retries() {
 
 #[test]
 fn random_tours_in_the_apartment_are_driven_to_the_end() {
-    // Three seeds, four goals each (legs of at least 3 m), no people: the robot must reach the
+    // Three seeds, four goals each drawn in the start's region, no people: the robot must reach the
     // last goal without colliding or deadlocking at a corner (a waypoint 0.3 m from a wall puts
     // the wall within the stop distance ahead until the robot turns).
-    let grid = World::apartment().rasterize(0.05, &[]).unwrap();
-    let planner = Planner::new(&grid, 0.3).unwrap();
+    let nav = apartment_nav();
     for seed in 0..3u64 {
         let start = Pose2::new(3.5, 3.0, 0.0);
         let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-        let tour = random_tour(&planner, (start.x, start.y), &mut rng, 4, 3.0).unwrap();
+        let tour = random_tour(&nav, 0.3, 4, Some(start), &mut rng).unwrap();
         let mut world = World::apartment();
         let mut robot = Robot::spawn(
             &mut world,

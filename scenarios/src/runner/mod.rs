@@ -1,7 +1,6 @@
 //! The runner: simulate each (scenario, seed) once, replay the log into every localizer,
 //! score, and report through events.
 
-pub mod detour;
 pub mod dispatch;
 pub mod evaluate;
 pub mod execute;
@@ -12,7 +11,6 @@ pub mod partition_env_error;
 mod partition_slurm;
 mod plan;
 pub mod prepare;
-pub mod rejoin;
 pub mod seeding;
 pub mod simulation;
 

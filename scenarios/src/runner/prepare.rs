@@ -8,7 +8,7 @@ use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::load::LoadedScenario;
 use crate::spec::validate::{FreeSpace, validate_geometry};
 
-use super::simulation::{MIN_REGION_M2, region_area_m2, region_too_small, tour_region_cells};
+use robots::navigation::{MIN_REGION_M2, region_area_m2, region_too_small, tour_region_cells};
 
 /// Why a simulation could not run.
 #[derive(Debug, thiserror::Error)]
@@ -22,6 +22,9 @@ pub enum SimError {
     /// No valid placement or plan was found.
     #[error("{0}")]
     Setup(String),
+    /// No random tour could be drawn.
+    #[error(transparent)]
+    Tour(#[from] robots::TourError),
     /// The world's map could not be given to the localizers.
     #[error(transparent)]
     Bridge(#[from] crate::bridge::BridgeError),

@@ -11,8 +11,6 @@
 
 mod belief;
 mod route;
-mod tour;
 mod trial;
 
-pub use tour::{MIN_REGION_M2, region_area_m2, region_too_small, tour_region_cells};
 pub use trial::{kidnap_time, simulate};

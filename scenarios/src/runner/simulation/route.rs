@@ -6,7 +6,6 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use world::NavGrid;
 use world::Pose2;
 
-use super::tour::random_tour;
 use crate::runner::prepare::SimError;
 use crate::spec::ScenarioSpec;
 
@@ -51,7 +50,8 @@ pub(super) fn plan_route(
         ));
     };
     let r = tour.clearance_m.max(reach);
-    random_tour(nav, r, tour.goals, given_start, route_rng)
+    let tour = robots::random_tour(nav, r, tour.goals, given_start, route_rng)?;
+    Ok((tour.start, tour.waypoints))
 }
 
 /// A looped route is the waypoint list repeated for as long as the run could drive it.

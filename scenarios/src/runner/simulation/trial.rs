@@ -6,20 +6,19 @@ use std::sync::Arc;
 
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
+use robots::navigation::{
+    BLOCKED_HORIZON_M, DETOUR_AFTER_BACK_OFFS, detour_route, path_blocked_ahead, random_free_pose,
+    rejoin_route,
+};
 use robots::{Driver, FollowerConfig, Robot};
 use world::people::{Behaviour, CrowdSpec as WorldCrowd, PersonId, PersonSpec};
 use world::{Pose2, World, WorldConfig};
 
 use super::belief::{Given, initial_belief};
 use super::route::{follower_config, looped, plan_route};
-use super::tour::random_free_pose;
 use crate::bridge;
 use crate::log::{LogEvent, SensorLog, Tick};
-use crate::runner::detour::{
-    BLOCKED_HORIZON_M, DETOUR_AFTER_BACK_OFFS, detour_route, path_blocked_ahead,
-};
 use crate::runner::prepare::{Prepared, SimError};
-use crate::runner::rejoin::rejoin_route;
 use crate::scene::Scene;
 use crate::seed::derive_seed;
 use crate::spec::load::LoadedScenario;
