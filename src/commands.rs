@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use scenarios::report::{Summary, Tolerances, compare};
+use scenarios::results::READABLE_SCHEMA_VERSIONS;
 
 use crate::cli::{CompareArgs, ScanArgs};
 use crate::outcome::Outcome;
@@ -139,9 +140,10 @@ fn summary_text(p: &Path) -> Result<(std::path::PathBuf, String)> {
     Ok((file, text))
 }
 
-/// Reads the two summaries `compare` is given, refusing two schema versions first: their
-/// fields mean different things (the scores of one version are not the other's), so a
-/// comparison across them would flag or hide changes the localizer did not make.
+/// Reads the two summaries `compare` is given, refusing two schema versions first unless this
+/// build reads both (2 and 3 differ only in how a failure is stored): other versions' fields
+/// mean different things, so a comparison across them would flag or hide changes the
+/// localizer did not make.
 pub(crate) fn read_summaries_to_compare(base: &Path, new: &Path) -> Result<(Summary, Summary)> {
     let (bf, bt) = summary_text(base)?;
     let (nf, nt) = summary_text(new)?;
@@ -149,6 +151,7 @@ pub(crate) fn read_summaries_to_compare(base: &Path, new: &Path) -> Result<(Summ
         Summary::schema_version_of(&bt),
         Summary::schema_version_of(&nt),
     ) && b != n
+        && !(READABLE_SCHEMA_VERSIONS.contains(&b) && READABLE_SCHEMA_VERSIONS.contains(&n))
     {
         bail!(
             "cannot compare {} (schema_version {b}) with {} (schema_version {n}): the scores of \

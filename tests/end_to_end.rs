@@ -8,7 +8,7 @@ use std::sync::Mutex;
 
 use scenarios::events::{Reporter, Reporters, RunnerEvent, Silent};
 use scenarios::report::{ResultsDir, ResultsDirOptions, Summary, merge};
-use scenarios::results::Partition;
+use scenarios::results::{Partition, RunFailure};
 use scenarios::runner::{Prepared, RunOptions, prepare, run};
 use scenarios::spec::{LoadedScenario, load_str};
 
@@ -268,7 +268,10 @@ fn compare_exits_non_zero_on_a_regression() {
     // A "new" version whose amcl diverges in every run and tracks 3x worse.
     let mut runs = base.runs.clone();
     for r in runs.iter_mut().filter(|r| r.key.localizer == "amcl") {
-        r.failure = Some("diverged at t = 1.00 s: test".into());
+        r.failure = Some(RunFailure::Diverged {
+            t_s: 1.0,
+            message: "test".into(),
+        });
         r.tracking.rmse_position_m = r.tracking.rmse_position_m.map(|v| 3.0 * v + 0.05);
     }
     let worse = Summary::from_runs(runs, base.master_seed, "test".into(), None);

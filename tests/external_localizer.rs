@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use scenarios::report::Summary;
-use scenarios::results::RunResult;
+use scenarios::results::{RunFailure, RunResult};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -249,7 +249,12 @@ fn misbehaving_processes_fail_alone_with_the_reason() {
     let s = read_summary(&out);
     for (mode, at, text, stderr) in &cases {
         let r = runs_of(&s, mode)[0];
-        let why = r.failure.clone().unwrap_or_default();
+        let Some(RunFailure::External { message: why }) = r.failure.clone() else {
+            panic!(
+                "{mode}: not an external localizer's failure: {:?}",
+                r.failure
+            );
+        };
         assert!(why.contains(text), "{mode}: {why}");
         assert!(
             why.contains(&format!("external localizer `{mode}`")),

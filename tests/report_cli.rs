@@ -5,6 +5,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use scenarios::results::SCHEMA_VERSION;
+
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("locbench-report-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -149,7 +151,8 @@ fn a_comparison_page_marks_the_regressed_pair() {
 
 /// `compare` refuses a baseline of another schema version, naming both versions, before it
 /// reads any score (schema 2 changed what `runs` counts and added fields; comparing across
-/// would flag or hide changes no localizer made). It used to report only "not supported".
+/// would flag or hide changes no localizer made). It used to report only "not supported". A
+/// schema 2 baseline, whose failures are bare text, still compares with schema 3.
 #[test]
 fn compare_refuses_two_schema_versions_naming_both() {
     let d = tmp("compare-versions");
@@ -173,11 +176,18 @@ fn compare_refuses_two_schema_versions_naming_both() {
     let out = locbench(&["compare"], &[&old, &new]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
+    let current = format!("(schema_version {SCHEMA_VERSION})");
     assert!(
-        err.contains("(schema_version 1) with") && err.contains("(schema_version 2)"),
+        err.contains("(schema_version 1) with") && err.contains(&current),
         "{err}"
     );
     assert!(err.contains("re-run the baseline"), "{err}");
+    s["schema_version"] = serde_json::json!(2);
+    s["runs"][0]["failure"] = serde_json::json!("diverged at t = 1.00 s: stored as text");
+    std::fs::write(&old, s.to_string()).unwrap();
+    let out = locbench(&["compare"], &[&old, &new]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_ne!(out.status.code(), Some(2), "{err}");
 }
 
 /// The gate, as the CI job uses it. A degraded MCL (60 particles instead of 500, motion noise

@@ -5,7 +5,7 @@ use super::localizer::ExternalLocalizer;
 use super::protocol::RunMsg;
 use super::spec::ExternalSpec;
 use crate::log::SensorLog;
-use crate::results::RunKey;
+use crate::results::{RunFailure, RunKey};
 use crate::runner::evaluate::{Replay, failed_from_start, replay_into};
 use crate::spec::RegionSpec;
 
@@ -28,10 +28,10 @@ pub fn replay_external(
     let stamps = log.ticks.iter().map(|t| t.t).collect();
     let mut loc = match ExternalLocalizer::spawn(spec, run, &log.map, stamps) {
         Ok(l) => l,
-        Err(why) => return failed_from_start(log, why),
+        Err(message) => return failed_from_start(log, RunFailure::External { message }),
     };
-    if let Err(why) = loc.handshake(seed, &log.map, log.mount) {
-        let mut r = failed_from_start(log, why);
+    if let Err(message) = loc.handshake(seed, &log.map, log.mount) {
+        let mut r = failed_from_start(log, RunFailure::External { message });
         r.stderr_tail = loc.stderr_tail();
         loc.finish();
         return r;
@@ -44,7 +44,9 @@ pub fn replay_external(
     }
     r.memory_bytes = loc.peak_rss_bytes();
     if let Some(f) = loc.failure() {
-        r.failure = Some(f.to_string());
+        r.failure = Some(RunFailure::External {
+            message: f.to_string(),
+        });
     }
     if r.failure.is_some() {
         r.stderr_tail = loc.stderr_tail();

@@ -5,6 +5,7 @@
 
 mod aggregate;
 mod cost;
+mod failure;
 mod key;
 mod meta;
 mod partition;
@@ -15,10 +16,11 @@ mod task;
 
 pub use aggregate::{Aggregate, aggregate};
 pub use cost::{CostFigures, LocalizerCost};
+pub use failure::RunFailure;
 pub use key::RunKey;
 pub use meta::{Meta, PartitionSource, git_revision};
 pub use partition::{Partition, PartitionParseError};
 pub use read_error::SummaryReadError;
 pub use run::RunResult;
-pub use summary::{SCHEMA_VERSION, Summary};
+pub use summary::{READABLE_SCHEMA_VERSIONS, SCHEMA_VERSION, Summary};
 pub use task::TaskKind;

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::failure::RunFailure;
 use super::key::RunKey;
 use super::task::TaskKind;
 use crate::scoring::{
@@ -27,7 +28,7 @@ pub struct RunResult {
     /// Simulated duration, seconds.
     pub duration_s: f64,
     /// Why the localizer was stopped early (diverged, NaN, panic), if it was: a scored failure.
-    pub failure: Option<String>,
+    pub failure: Option<RunFailure>,
     /// Error statistics over the whole run (every task).
     pub tracking: TrackingScore,
     /// Global-localization scores (global task).
@@ -61,7 +62,7 @@ impl RunResult {
         localizer_kind: &str,
         config_digest: String,
         steps: &[StepRecord],
-        failure: Option<String>,
+        failure: Option<RunFailure>,
         memory_bytes: Option<u64>,
         kidnap_t: Option<f64>,
         c: &LocalizedCriterion,

@@ -2,8 +2,9 @@
 //! seeds. The schema is versioned (`schema_version`); a reader refuses a version it does not
 //! know. Field units are in the names (`_s`, `_m`, `_deg`, `_ms`).
 //!
-//! Schema 1:
-//! - `schema_version` (2), `locbench_version`, `master_seed`, `git_revision` ("unknown" when
+//! Schema 3 (2 stored a run's `failure` as bare text, read as
+//! [`super::RunFailure::Unclassified`]; 1 counted scans as steps and is refused):
+//! - `schema_version` (3), `locbench_version`, `master_seed`, `git_revision` ("unknown" when
 //!   not in a git checkout), `partition` (e.g. `hash:1/4`, or null for a whole run),
 //!   `interrupted` (only present, as `true`, when a signal stopped the run early);
 //! - `runs`: [`RunResult`]s sorted by key;
@@ -15,8 +16,11 @@ use serde::{Deserialize, Serialize};
 use super::aggregate::{Aggregate, aggregate};
 use super::run::RunResult;
 
-/// The schema version this build writes and reads.
-pub const SCHEMA_VERSION: u32 = 2;
+/// The schema version this build writes.
+pub const SCHEMA_VERSION: u32 = 3;
+
+/// The schema versions this build reads: its own, and 2 (whose runs' failures are text).
+pub const READABLE_SCHEMA_VERSIONS: [u32; 2] = [2, SCHEMA_VERSION];
 
 /// The whole `summary.json`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -98,14 +102,15 @@ impl Summary {
         serde_json::from_str::<Version>(text).map(|v| v.schema_version)
     }
 
-    /// Parses a `summary.json` (`file` names it in errors), refusing other schema versions.
+    /// Parses a `summary.json` (`file` names it in errors), refusing schema versions not in
+    /// [`READABLE_SCHEMA_VERSIONS`].
     pub fn from_json(text: &str, file: &str) -> Result<Summary, SummaryReadError> {
         let version =
             Summary::schema_version_of(text).map_err(|e| SummaryReadError::NotASummary {
                 file: file.into(),
                 reason: e.to_string(),
             })?;
-        if version != SCHEMA_VERSION {
+        if !READABLE_SCHEMA_VERSIONS.contains(&version) {
             return Err(SummaryReadError::Version {
                 file: file.into(),
                 found: version,

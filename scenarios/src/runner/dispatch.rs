@@ -4,9 +4,10 @@
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use super::evaluate::{Replay, failed_from_start, replay, replay_with};
+use super::evaluate::{Replay, failed_from_start, panic_text, replay, replay_with};
 use crate::external::replay_external;
 use crate::log::SensorLog;
+use crate::results::RunFailure;
 use crate::results::RunKey;
 use crate::spec::{LocalizerEntry, LocalizerSource, RegionSpec};
 use crate::suite::LocalizerContext;
@@ -35,13 +36,27 @@ pub fn replay_entry(
             };
             match catch_unwind(AssertUnwindSafe(|| custom.build(&ctx))) {
                 Ok(Ok(l)) => replay_with(log, l, regions, record),
-                Ok(Err(e)) => failed_from_start(log, format!("could not build: {e}")),
-                Err(_) => failed_from_start(log, "panicked while building".into()),
+                Ok(Err(e)) => failed_from_start(
+                    log,
+                    RunFailure::BuildFailed {
+                        message: e.to_string(),
+                    },
+                ),
+                Err(p) => failed_from_start(
+                    log,
+                    RunFailure::BuildPanicked {
+                        message: panic_text(&*p),
+                    },
+                ),
             }
         }
         None => failed_from_start(
             log,
-            "the entry names no single localizer (exactly one of spec, external, custom)".into(),
+            RunFailure::BuildFailed {
+                message: "the entry names no single localizer (exactly one of spec, external, \
+                          custom)"
+                    .into(),
+            },
         ),
     }
 }

@@ -8,6 +8,7 @@ use std::time::Instant;
 use localizers::{Diagnostics, Estimate, Localizer, LocalizerSpec};
 
 use crate::log::{SensorLog, StartBelief, Tick};
+use crate::results::RunFailure;
 use crate::rosbag::track::{TrackEstimate, TrackStep, thin_weighted};
 use crate::scoring::{FilterTelemetry, StepRecord};
 use crate::spec::RegionSpec;
@@ -17,8 +18,8 @@ use crate::spec::RegionSpec;
 pub struct Replay {
     /// One record per tick of the log.
     pub steps: Vec<StepRecord>,
-    /// Why the localizer was stopped early, if it was (`"diverged at t = ..: ..."`).
-    pub failure: Option<String>,
+    /// Why the localizer was stopped early, if it was.
+    pub failure: Option<RunFailure>,
     /// The largest memory estimate the localizer gave after any update, bytes.
     pub memory_bytes: Option<u64>,
     /// The last stderr lines of an external localizer process that failed (else empty).
@@ -50,7 +51,9 @@ pub fn region_masses(d: &Diagnostics, regions: &[RegionSpec]) -> Option<Vec<f64>
     )
 }
 
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+/// The text of a caught panic's payload (`"panic"` when it is neither a `&str` nor a
+/// `String`).
+pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
         .map(|s| s.to_string())
         .or_else(|| p.downcast_ref::<String>().cloned())
@@ -72,12 +75,22 @@ pub fn replay(
     }));
     match built {
         Ok(Ok(l)) => replay_with(log, l, regions, record),
-        Ok(Err(e)) => failed_from_start(log, format!("could not build: {e}")),
-        Err(p) => failed_from_start(log, format!("panicked while building: {}", panic_text(&*p))),
+        Ok(Err(e)) => failed_from_start(
+            log,
+            RunFailure::BuildFailed {
+                message: e.to_string(),
+            },
+        ),
+        Err(p) => failed_from_start(
+            log,
+            RunFailure::BuildPanicked {
+                message: panic_text(&*p),
+            },
+        ),
     }
 }
 
-pub(crate) fn failed_from_start(log: &SensorLog, why: String) -> Replay {
+pub(crate) fn failed_from_start(log: &SensorLog, why: RunFailure) -> Replay {
     Replay {
         steps: log
             .ticks
@@ -154,26 +167,30 @@ pub fn replay_into(
     }
 }
 
-/// Starts `l` from the log's start belief; the failure text if it refuses or panics.
-fn initialize(l: &mut dyn Localizer, start: &StartBelief) -> Option<String> {
+/// Starts `l` from the log's start belief; the failure if it refuses or panics.
+fn initialize(l: &mut dyn Localizer, start: &StartBelief) -> Option<RunFailure> {
     let r = catch_unwind(AssertUnwindSafe(|| match start {
         StartBelief::Init(i) => l.initialize(i),
         StartBelief::Particles(p) => l.initialize_particles(p),
     }));
     match r {
         Ok(Ok(())) => None,
-        Ok(Err(e)) => Some(format!("could not initialize: {e}")),
-        Err(p) => Some(format!("panicked while initializing: {}", panic_text(&*p))),
+        Ok(Err(e)) => Some(RunFailure::InitializeFailed {
+            message: e.to_string(),
+        }),
+        Err(p) => Some(RunFailure::InitializePanicked {
+            message: panic_text(&*p),
+        }),
     }
 }
 
-/// One timed update and the estimate after it, or the failure text: an error, a panic or a
+/// One timed update and the estimate after it, or the failure: an error, a panic or a
 /// non-finite estimate.
 fn update_once(
     l: &mut dyn Localizer,
     tick: &Tick,
     want_particles: bool,
-) -> Result<(Diagnostics, Option<Estimate>, f64), String> {
+) -> Result<(Diagnostics, Option<Estimate>, f64), RunFailure> {
     let started = Instant::now();
     let r = catch_unwind(AssertUnwindSafe(|| {
         let d = l.update(&tick.odom_pose, &tick.scan, want_particles)?;
@@ -182,22 +199,26 @@ fn update_once(
     let update_ms = started.elapsed().as_secs_f64() * 1e3;
     let (d, est) = match r {
         Ok(Ok(v)) => v,
-        Ok(Err(e)) => return Err(format!("diverged at t = {:.2} s: {e}", tick.t)),
+        Ok(Err(e)) => {
+            return Err(RunFailure::Diverged {
+                t_s: tick.t,
+                message: e.to_string(),
+            });
+        }
         Err(p) => {
-            return Err(format!(
-                "panicked at t = {:.2} s: {}",
-                tick.t,
-                panic_text(&*p)
-            ));
+            return Err(RunFailure::Panicked {
+                t_s: tick.t,
+                message: panic_text(&*p),
+            });
         }
     };
     if let Some(e) = &est
         && !(e.pose.is_finite() && e.mass.is_finite())
     {
-        return Err(format!(
-            "non-finite estimate at t = {:.2} s: {:?}",
-            tick.t, e.pose
-        ));
+        return Err(RunFailure::NonFiniteEstimate {
+            t_s: tick.t,
+            estimate: format!("{:?}", e.pose),
+        });
     }
     Ok((d, est, update_ms))
 }
@@ -390,7 +411,11 @@ mod tests {
             });
             let r = replay_with(&l, f, &[], None);
             assert_eq!(r.steps.len(), 10, "every tick still has a record");
-            let why = r.failure.clone().unwrap_or_default();
+            let why = r
+                .failure
+                .as_ref()
+                .map(ToString::to_string)
+                .unwrap_or_default();
             assert!(why.starts_with(text), "mode {mode}: {why}");
             assert!(r.steps[..3].iter().all(|s| s.estimate.is_some()));
             assert!(

@@ -56,18 +56,19 @@ impl RunOptions {
 }
 
 /// Hash of everything a run's result depends on: the scenario variant, the localizer and the
-/// master seed (and the schema).
-pub fn config_digest(p: &Prepared, entry: &LocalizerEntry, master_seed: u64) -> String {
-    // Both serialize plain data (no maps with non-string keys), which cannot fail.
-    let sc = serde_json::to_string(&p.scenario).unwrap_or_default();
-    let loc = serde_json::to_string(entry).unwrap_or_default();
-    let h = stable_hash(&[
-        &sc,
-        &loc,
-        &master_seed.to_string(),
-        &SCHEMA_VERSION.to_string(),
-    ]);
-    format!("{h:016x}")
+/// master seed (and the schema), one per entry of `p.scenario.localizers()`, in its order.
+pub fn config_digests(p: &Prepared, master_seed: u64) -> Vec<String> {
+    let (seed, schema) = (master_seed.to_string(), SCHEMA_VERSION.to_string());
+    p.config_json
+        .localizers
+        .iter()
+        .map(|loc| {
+            format!(
+                "{:016x}",
+                stable_hash(&[&p.config_json.scenario, loc, &seed, &schema])
+            )
+        })
+        .collect()
 }
 
 /// Runs every trial of every prepared scenario in this partition, on the current rayon pool,
@@ -169,17 +170,19 @@ fn run_simulation(
             error: error.clone(),
         },
     });
-    let entries: Vec<&LocalizerEntry> = p
+    let digests = config_digests(p, opts.master_seed);
+    let entries: Vec<(&LocalizerEntry, &String)> = p
         .scenario
         .localizers()
         .iter()
-        .filter(|e| !job.done.iter().any(|d| d.key.localizer == e.name))
+        .zip(&digests)
+        .filter(|(e, _)| !job.done.iter().any(|d| d.key.localizer == e.name))
         .collect();
     let seed = derive_seed(opts.master_seed, &p.scenario.seed_name, trial, "localizer");
     let runs: Vec<TrialRun> = entries
         .par_iter()
-        .map(|e| {
-            let run = run_localizer(p, e, trial, &sim, seed, opts);
+        .map(|&(e, digest)| {
+            let run = run_localizer(p, e, digest.clone(), trial, &sim, seed, opts);
             reporter.on_event(&RunnerEvent::RunFinished {
                 result: Box::new(run.result.clone()),
                 reused: false,
@@ -206,6 +209,7 @@ fn run_simulation(
 fn run_localizer(
     p: &Prepared,
     e: &LocalizerEntry,
+    digest: String,
     trial: u32,
     sim: &Result<SensorLog, String>,
     seed: u64,
@@ -217,7 +221,6 @@ fn run_localizer(
         trial,
         localizer: e.name.clone(),
     };
-    let digest = config_digest(p, e, opts.master_seed);
     match sim {
         Ok(log) => {
             let rep = replay_entry(log, e, &key, seed, &s.regions, opts.record_particles);

@@ -16,10 +16,7 @@ use crate::seed::stable_hash;
 pub fn config_fingerprint(prepared: &[Prepared], master_seed: u64) -> String {
     let mut scenarios: Vec<String> = prepared
         .iter()
-        .map(|p| {
-            let spec = serde_json::to_string(&p.scenario.spec).unwrap_or_default();
-            format!("{}\u{1f}{spec}", p.scenario.seed_name)
-        })
+        .map(|p| format!("{}\u{1f}{}", p.scenario.seed_name, p.config_json.spec))
         .collect();
     scenarios.sort();
     let head = [SCHEMA_VERSION.to_string(), master_seed.to_string()];

@@ -16,8 +16,8 @@ pub mod simulation;
 
 pub use dispatch::replay_entry;
 pub use evaluate::{Replay, region_masses, replay, replay_into, replay_with};
-pub use execute::{RunOptions, config_digest, run};
+pub use execute::{RunOptions, config_digests, run};
 pub use fingerprint::config_fingerprint;
 pub use partition_env::{PartitionEnvError, SCHEDULER_VARIABLES, from_env};
-pub use prepare::{Prepared, SimError, prepare};
+pub use prepare::{ConfigJson, Prepared, SimError, prepare};
 pub use simulation::simulate;

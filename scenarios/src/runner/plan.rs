@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use super::execute::{RunOptions, config_digest};
+use super::execute::{RunOptions, config_digests};
 use super::prepare::Prepared;
 use crate::results::{RunKey, RunResult};
 
@@ -41,6 +41,7 @@ impl Plan {
             total_runs: 0,
         };
         for (i, p) in prepared.iter().enumerate() {
+            let digests = config_digests(p, opts.master_seed);
             for t in 0..p.scenario.spec.trial_count() {
                 if opts
                     .partition
@@ -49,7 +50,7 @@ impl Plan {
                     continue;
                 }
                 let mut done = Vec::new();
-                for e in p.scenario.localizers() {
+                for (e, digest) in p.scenario.localizers().iter().zip(&digests) {
                     plan.total_runs += 1;
                     let key = RunKey {
                         scenario: p.scenario.spec.name.clone(),
@@ -57,7 +58,7 @@ impl Plan {
                         localizer: e.name.clone(),
                     };
                     if let Some(r) = finished.get(&key)
-                        && r.config_digest == config_digest(p, e, opts.master_seed)
+                        && r.config_digest == *digest
                     {
                         done.push((*r).clone());
                     }

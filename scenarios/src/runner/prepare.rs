@@ -41,6 +41,49 @@ pub struct Prepared {
     pub model: RobotModel,
     /// The drive, with the scenario's odometry calibration.
     pub drive: DriveConfig,
+    /// The configuration as JSON, serialized once here so that what the config digests and
+    /// fingerprints hash cannot fail later.
+    pub config_json: ConfigJson,
+}
+
+/// A prepared scenario's configuration as JSON text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConfigJson {
+    /// The whole loaded scenario (source, seed name, specification).
+    pub scenario: String,
+    /// Its specification alone.
+    pub spec: String,
+    /// Each localizer entry, in the order of `LoadedScenario::localizers`.
+    pub localizers: Vec<String>,
+}
+
+impl ConfigJson {
+    /// Serializes `sc`, refusing a configuration that has no JSON form (a map with non-string
+    /// keys, a custom localizer whose factory cannot be written) by the field that fails.
+    fn of(sc: &LoadedScenario) -> Result<ConfigJson, SpecError> {
+        let refuse = |field: &str, e: serde_json::Error| {
+            invalid(
+                &sc.source,
+                At::default(),
+                field,
+                "a configuration with a JSON form",
+                e.to_string(),
+            )
+        };
+        let localizers = sc
+            .localizers()
+            .iter()
+            .enumerate()
+            .map(|(i, e)| {
+                serde_json::to_string(e).map_err(|err| refuse(&format!("localizers[{i}]"), err))
+            })
+            .collect::<Result<_, _>>()?;
+        Ok(ConfigJson {
+            scenario: serde_json::to_string(sc).map_err(|e| refuse("scenario", e))?,
+            spec: serde_json::to_string(&sc.spec).map_err(|e| refuse("scenario", e))?,
+            localizers,
+        })
+    }
 }
 
 pub(super) struct WorldFree<'a>(&'a World);
@@ -74,6 +117,7 @@ fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
     )?;
     check_tour_region(sc, &mut w, &model)?;
     Ok(Prepared {
+        config_json: ConfigJson::of(sc)?,
         scenario: sc.clone(),
         map,
         model,

@@ -248,7 +248,7 @@ fn add_localizer(
         "name": r.key.localizer,
         "kind": r.localizer_kind,
         "success": r.success(),
-        "failure": r.failure,
+        "failure": r.failure.as_ref().map(ToString::to_string),
         "particles": any_particles,
     })
 }

@@ -161,7 +161,11 @@ pub fn runs_tables(d: &ResultsDir) -> String {
                 r.key.trial,
                 r.key.trial,
                 if r.success() { "yes" } else { "no" },
-                esc(r.failure.as_deref().unwrap_or(""))
+                esc(&r
+                    .failure
+                    .as_ref()
+                    .map(ToString::to_string)
+                    .unwrap_or_default())
             );
         }
         out.push_str("</tbody></table></details>\n");

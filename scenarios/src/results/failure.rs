@@ -1,0 +1,192 @@
+//! Why a localizer's run was stopped early: a typed reason, stored in `result.json` as
+//! `{"kind": ..., ...}` so that tools can count failures by kind without parsing messages.
+//! Its `Display` is the one-line text the progress bar, the scorecard and the report print.
+
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+/// A localizer's scored failure. Every tick from the failure on has no estimate; the run never
+/// succeeds. (A world that could not be simulated is no localizer's failure: see
+/// [`super::RunResult::simulation_failure`].)
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", from = "FailureWire")]
+pub enum RunFailure {
+    /// The localizer could not be built from its spec (the localizer's own error).
+    BuildFailed {
+        /// The error.
+        message: String,
+    },
+    /// Building the localizer panicked.
+    BuildPanicked {
+        /// The panic's payload.
+        message: String,
+    },
+    /// The localizer refused its initial belief.
+    InitializeFailed {
+        /// The error.
+        message: String,
+    },
+    /// Initializing the localizer panicked.
+    InitializePanicked {
+        /// The panic's payload.
+        message: String,
+    },
+    /// An update returned an error (the filter diverged or gave up).
+    Diverged {
+        /// Simulated time of the update, s.
+        t_s: f64,
+        /// The error.
+        message: String,
+    },
+    /// An update panicked.
+    Panicked {
+        /// Simulated time of the update, s.
+        t_s: f64,
+        /// The panic's payload.
+        message: String,
+    },
+    /// An update published a pose or a mass that is not finite.
+    NonFiniteEstimate {
+        /// Simulated time of the update, s.
+        t_s: f64,
+        /// The estimate as published, in Rust's debug form (JSON has no NaN or infinity).
+        estimate: String,
+    },
+    /// An external localizer process failed (crash, timeout, malformed output, early exit);
+    /// the message names the phase and the tick, the run's `stderr_tail` the process's last
+    /// lines.
+    External {
+        /// The reason.
+        message: String,
+    },
+    /// A failure recorded by an older build as bare text.
+    Unclassified {
+        /// The text.
+        message: String,
+    },
+}
+
+impl fmt::Display for RunFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RunFailure::BuildFailed { message } => write!(f, "could not build: {message}"),
+            RunFailure::BuildPanicked { message } => {
+                write!(f, "panicked while building: {message}")
+            }
+            RunFailure::InitializeFailed { message } => {
+                write!(f, "could not initialize: {message}")
+            }
+            RunFailure::InitializePanicked { message } => {
+                write!(f, "panicked while initializing: {message}")
+            }
+            RunFailure::Diverged { t_s, message } => {
+                write!(f, "diverged at t = {t_s:.2} s: {message}")
+            }
+            RunFailure::Panicked { t_s, message } => {
+                write!(f, "panicked at t = {t_s:.2} s: {message}")
+            }
+            RunFailure::NonFiniteEstimate { t_s, estimate } => {
+                write!(f, "non-finite estimate at t = {t_s:.2} s: {estimate}")
+            }
+            RunFailure::External { message } | RunFailure::Unclassified { message } => {
+                f.write_str(message)
+            }
+        }
+    }
+}
+
+/// What `result.json` may hold: the tagged form, or the bare text of an older build.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum FailureWire {
+    Typed(TypedFailure),
+    Text(String),
+}
+
+/// [`RunFailure`]'s tagged form without the `from` hook (which would recurse).
+#[derive(Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+enum TypedFailure {
+    BuildFailed { message: String },
+    BuildPanicked { message: String },
+    InitializeFailed { message: String },
+    InitializePanicked { message: String },
+    Diverged { t_s: f64, message: String },
+    Panicked { t_s: f64, message: String },
+    NonFiniteEstimate { t_s: f64, estimate: String },
+    External { message: String },
+    Unclassified { message: String },
+}
+
+impl From<FailureWire> for RunFailure {
+    fn from(w: FailureWire) -> RunFailure {
+        use TypedFailure as T;
+        match w {
+            FailureWire::Text(message) => RunFailure::Unclassified { message },
+            FailureWire::Typed(t) => match t {
+                T::BuildFailed { message } => RunFailure::BuildFailed { message },
+                T::BuildPanicked { message } => RunFailure::BuildPanicked { message },
+                T::InitializeFailed { message } => RunFailure::InitializeFailed { message },
+                T::InitializePanicked { message } => RunFailure::InitializePanicked { message },
+                T::Diverged { t_s, message } => RunFailure::Diverged { t_s, message },
+                T::Panicked { t_s, message } => RunFailure::Panicked { t_s, message },
+                T::NonFiniteEstimate { t_s, estimate } => {
+                    RunFailure::NonFiniteEstimate { t_s, estimate }
+                }
+                T::External { message } => RunFailure::External { message },
+                T::Unclassified { message } => RunFailure::Unclassified { message },
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stored_tagged_and_read_back_with_the_text_the_reports_print() {
+        let f = RunFailure::Diverged {
+            t_s: 1.0,
+            message: "no particle has weight".into(),
+        };
+        let json = serde_json::to_value(&f).unwrap();
+        assert_eq!(
+            json,
+            serde_json::json!({"kind": "diverged", "t_s": 1.0, "message": "no particle has weight"})
+        );
+        assert_eq!(serde_json::from_value::<RunFailure>(json).unwrap(), f);
+        assert_eq!(
+            f.to_string(),
+            "diverged at t = 1.00 s: no particle has weight"
+        );
+        // A NaN pose is kept as text: JSON would write it as null and fail to read it back.
+        let nan = RunFailure::NonFiniteEstimate {
+            t_s: 0.3,
+            estimate: format!("{:?}", [f64::NAN, 1.0]),
+        };
+        let back: RunFailure = serde_json::from_str(&serde_json::to_string(&nan).unwrap()).unwrap();
+        assert_eq!(back, nan);
+        assert_eq!(
+            nan.to_string(),
+            "non-finite estimate at t = 0.30 s: [NaN, 1.0]"
+        );
+    }
+
+    #[test]
+    fn bare_text_of_an_older_build_reads_as_unclassified() {
+        let f: RunFailure = serde_json::from_str("\"diverged at t = 1.00 s: test\"").unwrap();
+        assert_eq!(
+            f,
+            RunFailure::Unclassified {
+                message: "diverged at t = 1.00 s: test".into()
+            }
+        );
+        assert_eq!(f.to_string(), "diverged at t = 1.00 s: test");
+        // A kind this build does not know is refused, not guessed.
+        assert!(
+            serde_json::from_str::<RunFailure>(r#"{"kind": "melted", "message": "x"}"#).is_err()
+        );
+    }
+}
