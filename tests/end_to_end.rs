@@ -176,7 +176,7 @@ fn resume_reuses_finished_runs_and_writes_the_results_directory() {
     assert_eq!(first.without_timing(), second.without_timing());
     let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
     let s = Summary::from_json(&text, "summary.json").unwrap();
-    assert_eq!(s.schema_version, 2);
+    assert_eq!(s.schema_version, scenarios::results::SCHEMA_VERSION);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
