@@ -122,7 +122,7 @@ fn apply_command_line(
             bail!("--trials must be at least 1");
         }
         for s in &mut scenarios {
-            s.spec.trials.value = n;
+            s.spec.set_trials(n);
         }
     }
     Ok(scenarios)

@@ -3,10 +3,10 @@
 use robots::{DriveConfig, RobotModel, UrdfOptions};
 use world::{MapSpec, World, WorldConfig};
 
-use crate::spec::MapSource;
 use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::load::LoadedScenario;
 use crate::spec::validate::{FreeSpace, validate_geometry};
+use crate::spec::{MapSource, Route, Scenario};
 
 use robots::navigation::{MIN_REGION_M2, region_area_m2, region_too_small, tour_region_cells};
 
@@ -41,6 +41,8 @@ pub struct Prepared {
     pub model: RobotModel,
     /// The drive, with the scenario's odometry calibration.
     pub drive: DriveConfig,
+    /// The validated scenario in plain form (route, events, kidnap), what trials simulate.
+    pub plan: Scenario,
     /// The configuration as JSON, serialized once here so that what the config digests and
     /// fingerprints hash cannot fail later.
     pub config_json: ConfigJson,
@@ -115,8 +117,10 @@ fn prepare_unlocated(sc: &LoadedScenario) -> Result<Prepared, SpecError> {
         &WorldFree(&w),
         model.footprint.reach(),
     )?;
-    check_tour_region(sc, &mut w, &model)?;
+    let plan = Scenario::of(&sc.spec, &sc.source)?;
+    check_tour_region(sc, &plan, &mut w, &model)?;
     Ok(Prepared {
+        plan,
         config_json: ConfigJson::of(sc)?,
         scenario: sc.clone(),
         map,
@@ -210,22 +214,23 @@ fn world_with_doors(sc: &LoadedScenario, map: &MapSpec) -> Result<World, SpecErr
 /// is refused now.
 fn check_tour_region(
     sc: &LoadedScenario,
+    plan: &Scenario,
     w: &mut World,
     model: &RobotModel,
 ) -> Result<(), SpecError> {
-    let s = &sc.spec;
-    let (Some(tour), Some(start)) = (&s.route.random_tour, &s.start) else {
+    let (Route::RandomTour { clearance_m, .. }, Some(start)) = (&plan.route, &plan.start) else {
         return Ok(());
     };
-    let r = tour.clearance_m.max(model.footprint.reach());
+    let r = clearance_m.max(model.footprint.reach());
     let nav = w.nav_grid();
-    let cells = tour_region_cells(&nav, (start.value.x, start.value.y), r).len();
+    let cells = tour_region_cells(&nav, (start.x, start.y), r).len();
     if !region_too_small(&nav, cells) {
         return Ok(());
     }
+    let at = sc.spec.start.as_ref().map(|s| s.referenced.into());
     Err(invalid(
         &sc.source,
-        start.referenced.into(),
+        at.unwrap_or_default(),
         "start",
         format!(
             "a start from which a random tour at clearance {r:.2} m can reach at least \
@@ -233,8 +238,8 @@ fn check_tour_region(
         ),
         format!(
             "({}, {}) in a pocket of {:.2} m^2",
-            start.value.x,
-            start.value.y,
+            start.x,
+            start.y,
             region_area_m2(&nav, cells)
         ),
     ))

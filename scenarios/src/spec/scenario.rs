@@ -184,6 +184,12 @@ fn find_key(text: &str, key: &str, from: u64) -> Option<(u64, u64)> {
 }
 
 impl ScenarioSpec {
+    /// Overrides the trial count (`--trials`): the value keeps its place in the file, so a
+    /// later error about it still names its line.
+    pub fn set_trials(&mut self, n: u32) {
+        self.trials.value = n;
+    }
+
     /// Parses one scenario from YAML `text`; `file` names it in errors. Only the format is
     /// checked here; see [`crate::spec::validate`] for values.
     pub fn from_yaml_str(text: &str, file: &str) -> Result<ScenarioSpec, SpecError> {

@@ -112,7 +112,7 @@ impl Suite {
     /// Overrides every scenario's trial count (at least 1).
     pub fn trials(mut self, n: u32) -> Self {
         for s in &mut self.scenarios {
-            s.spec.trials.value = n.max(1);
+            s.spec.set_trials(n.max(1));
         }
         self
     }

@@ -28,17 +28,18 @@ fn gaussian(rng: &mut Xoshiro256PlusPlus) -> f64 {
     (-2.0 * (1.0 - u).ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
-/// The initial belief of a run that starts at `start` on `map` (draws from `rng`, the `init`
-/// stream). A tracking belief's mean is the start moved by one draw of its own covariance, so
+/// The initial belief of a run that starts at `start` on `map`, a global one seeded by
+/// `seeding` (draws from `rng`, the `init` stream). A tracking belief's mean is the start moved by one draw of its own covariance, so
 /// a localizer is not handed the truth.
 pub(super) fn initial_belief(
     task: &TaskSpec,
+    seeding: Seeding,
     start: Pose2,
     map: &OccupancyGrid,
     rng: &mut Xoshiro256PlusPlus,
 ) -> StartBelief {
     match task.kind {
-        TaskKind::Global => match task.seeding.as_ref().map(|s| s.value).unwrap_or_default() {
+        TaskKind::Global => match seeding {
             Seeding::Uniform => StartBelief::Init(Initialization::Global),
             Seeding::MirroredPairs { axis_x, particles } => {
                 StartBelief::Particles(mirrored_pairs(map, axis_x, particles, rng))

@@ -7,7 +7,7 @@ use world::NavGrid;
 use world::Pose2;
 
 use crate::runner::prepare::SimError;
-use crate::spec::ScenarioSpec;
+use crate::spec::{Route, Scenario};
 
 /// Laps of a looped route at most, whatever its length.
 const MAX_LAPS: usize = 10_000;
@@ -16,14 +16,13 @@ const MAX_LAPS: usize = 10_000;
 /// `start_rng` (a stream of its own, made only when there is a jitter, so that other
 /// scenarios' streams are unchanged); a random tour draws from `route_rng`.
 pub(super) fn plan_route(
-    s: &ScenarioSpec,
+    s: &Scenario,
     nav: &NavGrid,
     reach: f64,
     start_rng: impl FnOnce() -> Xoshiro256PlusPlus,
     route_rng: &mut Xoshiro256PlusPlus,
 ) -> Result<(Pose2, Vec<(f64, f64)>), SimError> {
     let given_start = s.start.as_ref().map(|sp| {
-        let sp = &sp.value;
         let (x, y, yaw) = if sp.jitter_xy_m > 0.0 || sp.jitter_yaw_deg > 0.0 {
             let mut rng = start_rng();
             sp.jittered([rng.random(), rng.random(), rng.random()])
@@ -32,31 +31,32 @@ pub(super) fn plan_route(
         };
         Pose2::new(x, y, yaw)
     });
-    if let Some(w) = &s.route.waypoints {
-        let pts: Vec<(f64, f64)> = w.value.iter().map(|p| (p[0], p[1])).collect();
-        // Without a start, the robot stands on the first waypoint facing the second.
-        let start = given_start.unwrap_or_else(|| {
-            Pose2::new(
-                pts[0].0,
-                pts[0].1,
-                (pts[1].1 - pts[0].1).atan2(pts[1].0 - pts[0].0),
-            )
-        });
-        return Ok((start, pts));
+    match &s.route {
+        Route::Waypoints(pts) => {
+            // Without a start, the robot stands on the first waypoint facing the second
+            // (validation requires two waypoints then).
+            let start = match (given_start, pts.as_slice()) {
+                (Some(p), _) => p,
+                (None, [a, b, ..]) => Pose2::new(a.0, a.1, (b.1 - a.1).atan2(b.0 - a.0)),
+                (None, _) => {
+                    return Err(SimError::Setup(
+                        "a route of fewer than two waypoints needs a start".into(),
+                    ));
+                }
+            };
+            Ok((start, pts.clone()))
+        }
+        Route::RandomTour { goals, clearance_m } => {
+            let r = clearance_m.max(reach);
+            let tour = robots::random_tour(nav, r, *goals, given_start, route_rng)?;
+            Ok((tour.start, tour.waypoints))
+        }
     }
-    let Some(tour) = s.route.random_tour else {
-        return Err(SimError::Setup(
-            "the route has neither waypoints nor a random tour".into(),
-        ));
-    };
-    let r = tour.clearance_m.max(reach);
-    let tour = robots::random_tour(nav, r, tour.goals, given_start, route_rng)?;
-    Ok((tour.start, tour.waypoints))
 }
 
 /// A looped route is the waypoint list repeated for as long as the run could drive it.
-pub(super) fn looped(s: &ScenarioSpec, path: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
-    if !s.route.looped || path.len() < 2 {
+pub(super) fn looped(s: &Scenario, path: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    if !s.looped || path.len() < 2 {
         return path;
     }
     let lap: f64 = path
@@ -64,8 +64,7 @@ pub(super) fn looped(s: &ScenarioSpec, path: Vec<(f64, f64)>) -> Vec<(f64, f64)>
         .map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1))
         .sum::<f64>()
         + (path[0].0 - path[path.len() - 1].0).hypot(path[0].1 - path[path.len() - 1].1);
-    let laps =
-        ((s.route.max_speed_mps.value * s.duration_s.value) / lap.max(0.1)).ceil() as usize + 1;
+    let laps = ((s.limits.max_speed_mps * s.duration_s) / lap.max(0.1)).ceil() as usize + 1;
     path.iter()
         .copied()
         .cycle()
@@ -75,13 +74,14 @@ pub(super) fn looped(s: &ScenarioSpec, path: Vec<(f64, f64)>) -> Vec<(f64, f64)>
 
 /// The route follower's limits: the scenario's speed, acceleration and turn rate, braking at
 /// least 1 m/s^2 and turning up at least 3 rad/s^2 so the follower can always stop and turn.
-pub(super) fn follower_config(s: &ScenarioSpec) -> robots::FollowerConfig {
+pub(super) fn follower_config(s: &Scenario) -> robots::FollowerConfig {
+    let l = &s.limits;
     robots::FollowerConfig {
-        max_speed: s.route.max_speed_mps.value,
-        max_accel: s.route.max_accel_mps2.value,
-        max_decel: s.route.max_accel_mps2.value.max(1.0),
-        max_yaw_rate: s.route.max_omega_radps.value,
-        max_yaw_accel: (2.0 * s.route.max_omega_radps.value).max(3.0),
+        max_speed: l.max_speed_mps,
+        max_accel: l.max_accel_mps2,
+        max_decel: l.max_accel_mps2.max(1.0),
+        max_yaw_rate: l.max_omega_radps,
+        max_yaw_accel: (2.0 * l.max_omega_radps).max(3.0),
         ..robots::FollowerConfig::default()
     }
 }

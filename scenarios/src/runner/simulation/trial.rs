@@ -21,9 +21,7 @@ use crate::log::{LogEvent, SensorLog, Tick};
 use crate::runner::prepare::{Prepared, SimError};
 use crate::scene::Scene;
 use crate::seed::derive_seed;
-use crate::spec::load::LoadedScenario;
-use crate::spec::validate::DEFAULT_MIN_KIDNAP_DISTANCE_M;
-use crate::spec::{EventSpec, ScenarioSpec, TaskKind};
+use crate::spec::{Event, EventKind, KidnapTime, Scenario, ScenarioSpec};
 
 /// Control rate of the route follower, Hz.
 const CONTROL_HZ: f64 = 50.0;
@@ -36,7 +34,7 @@ const KIDNAP_DRAWS: usize = 2000;
 pub fn simulate(p: &Prepared, master_seed: u64, trial: u32) -> Result<SensorLog, SimError> {
     let mut sim = Simulation::new(p, master_seed, trial)?;
     let dt = sim.world.dt();
-    let total = (sim.spec.duration_s.value / dt).round() as u64;
+    let total = (sim.plan.duration_s / dt).round() as u64;
     let scan_every = ((1.0 / (sim.spec.lidar.rate_hz * dt)).round() as u64).max(1);
     sim.ticks.reserve((total / scan_every + 1) as usize);
     for k in 0..total {
@@ -67,6 +65,8 @@ struct Streams {
 /// and what has been recorded.
 struct Simulation<'a> {
     spec: &'a ScenarioSpec,
+    /// The validated scenario's route, events and kidnap.
+    plan: &'a Scenario,
     /// The scenario's LiDAR as the world casts it.
     lidar: world::LidarSpec,
     world: World,
@@ -82,7 +82,7 @@ struct Simulation<'a> {
     start: Pose2,
     streams: Streams,
     /// The scenario's events in time order (stable: file order among equal times).
-    events: Vec<&'a EventSpec>,
+    events: &'a [Event],
     next_event: usize,
     /// People added by events, by name.
     people: Vec<(String, PersonId)>,
@@ -108,7 +108,7 @@ impl<'a> Simulation<'a> {
             &p.map,
             WorldConfig {
                 seed: seed("world"),
-                dt: s.physics.dt_s.value,
+                dt: p.plan.dt_s,
                 ..WorldConfig::default()
             },
         )?;
@@ -125,7 +125,7 @@ impl<'a> Simulation<'a> {
         let map = Arc::new(bridge::localizer_map(&raster)?);
         let reach = p.model.footprint.reach();
         let (start, path) = plan_route(
-            s,
+            &p.plan,
             &world.nav_grid(),
             reach,
             || stream("start"),
@@ -142,16 +142,21 @@ impl<'a> Simulation<'a> {
                 keep_clear: vec![[start.x, start.y, reach + 0.6]],
             })?;
         }
-        let route = looped(s, path);
-        let follower = follower_config(s);
+        let route = looped(&p.plan, path);
+        let follower = follower_config(&p.plan);
         let driver = Driver::new(route.clone(), follower.clone(), CONTROL_HZ)?;
-        let belief = initial_belief(&s.task, bridge::pose(start), &map, &mut stream("init"));
+        let belief = initial_belief(
+            &s.task,
+            p.plan.seeding,
+            bridge::pose(start),
+            &map,
+            &mut stream("init"),
+        );
         let mut kidnap = stream("kidnap");
-        let kidnap_at = kidnap_time(&p.scenario, &mut kidnap);
-        let mut events: Vec<_> = s.events.iter().collect();
-        events.sort_by(|a, b| a.at_s.value.total_cmp(&b.at_s.value));
+        let kidnap_at = kidnap_time(&p.plan, &mut kidnap);
         Ok(Simulation {
             spec: s,
+            plan: &p.plan,
             lidar: s.lidar.to_world(),
             world,
             robot,
@@ -166,7 +171,7 @@ impl<'a> Simulation<'a> {
                 kidnap,
                 glitch: stream("glitch"),
             },
-            events,
+            events: &p.plan.events,
             next_event: 0,
             people: Vec::new(),
             kidnap_at,
@@ -182,44 +187,44 @@ impl<'a> Simulation<'a> {
     /// Applies every event due by `t`: doors, people appearing and leaving, LiDAR glitches;
     /// each is logged with the next tick.
     fn apply_due_events(&mut self, t: f64) -> Result<(), SimError> {
-        while self.next_event < self.events.len()
-            && self.events[self.next_event].at_s.value <= t + 1e-9
-        {
-            let e = self.events[self.next_event];
+        while self.next_event < self.events.len() && self.events[self.next_event].at_s <= t + 1e-9 {
+            let e = &self.events[self.next_event];
             self.next_event += 1;
-            if let (Some(id), Some(st)) = (&e.door, e.state) {
-                self.world.set_door(id, st.is_open())?;
-                self.pending.push(LogEvent::Door {
-                    id: id.clone(),
-                    open: st.is_open(),
-                });
-            }
-            if let Some(ps) = &e.person_appears {
-                let spec = PersonSpec {
-                    speed: ps.speed_mps,
-                    behaviour: Behaviour::Route {
-                        waypoints: ps.route.clone(),
-                    },
-                    ..PersonSpec::random_tour()
-                };
-                let id = self.world.add_person(spec)?;
-                self.people.push((ps.name.clone(), id));
-                self.pending.push(LogEvent::PersonAppeared {
-                    name: ps.name.clone(),
-                });
-            }
-            if let Some(n) = &e.person_leaves
-                && let Some(i) = self.people.iter().position(|(pn, _)| pn == n)
-            {
-                let (_, id) = self.people.remove(i);
-                self.world.remove_person(id)?;
-                self.pending.push(LogEvent::PersonLeft { name: n.clone() });
-            }
-            if let Some(g) = &e.lidar_glitch {
-                self.glitch_until = self.glitch_until.max(e.at_s.value + g.duration_s);
-                self.pending.push(LogEvent::LidarGlitch {
-                    duration_s: g.duration_s,
-                });
+            match &e.kind {
+                EventKind::Door { id, open } => {
+                    self.world.set_door(id, *open)?;
+                    self.pending.push(LogEvent::Door {
+                        id: id.clone(),
+                        open: *open,
+                    });
+                }
+                EventKind::PersonAppears(ps) => {
+                    let spec = PersonSpec {
+                        speed: ps.speed_mps,
+                        behaviour: Behaviour::Route {
+                            waypoints: ps.route.clone(),
+                        },
+                        ..PersonSpec::random_tour()
+                    };
+                    let id = self.world.add_person(spec)?;
+                    self.people.push((ps.name.clone(), id));
+                    self.pending.push(LogEvent::PersonAppeared {
+                        name: ps.name.clone(),
+                    });
+                }
+                EventKind::PersonLeaves(n) => {
+                    if let Some(i) = self.people.iter().position(|(pn, _)| pn == n) {
+                        let (_, id) = self.people.remove(i);
+                        self.world.remove_person(id)?;
+                        self.pending.push(LogEvent::PersonLeft { name: n.clone() });
+                    }
+                }
+                EventKind::LidarGlitch { duration_s } => {
+                    self.glitch_until = self.glitch_until.max(e.at_s + duration_s);
+                    self.pending.push(LogEvent::LidarGlitch {
+                        duration_s: *duration_s,
+                    });
+                }
             }
         }
         Ok(())
@@ -228,18 +233,13 @@ impl<'a> Simulation<'a> {
     /// Teleports the robot once, at the kidnap time, to a free pose at least the task's
     /// distance away, and has it drive back to its route from there.
     fn kidnap_if_due(&mut self, t: f64) -> Result<(), SimError> {
-        let Some(kt) = self.kidnap_at else {
+        let (Some(kt), Some(kidnap)) = (self.kidnap_at, self.plan.kidnap) else {
             return Ok(());
         };
         if self.kidnap_t.is_some() || t < kt - 1e-9 {
             return Ok(());
         }
-        let min_kidnap = self
-            .spec
-            .task
-            .min_distance_m
-            .as_ref()
-            .map_or(DEFAULT_MIN_KIDNAP_DISTANCE_M, |d| d.value);
+        let min_kidnap = kidnap.min_distance_m;
         let from = self.robot.true_pose(&self.world)?;
         let nav = self.world.nav_grid();
         let clearance = self.reach + PLACEMENT_MARGIN_M;
@@ -357,14 +357,9 @@ impl<'a> Simulation<'a> {
 }
 
 /// The kidnap time of a trial: fixed, or uniform in the window (seeded by `kidnap`).
-pub fn kidnap_time(sc: &LoadedScenario, rng: &mut Xoshiro256PlusPlus) -> Option<f64> {
-    let t = &sc.spec.task;
-    if t.kind != TaskKind::Kidnapped {
-        return None;
-    }
-    match (&t.kidnap_at_s, &t.kidnap_window_s) {
-        (Some(k), _) => Some(k.value),
-        (None, Some(w)) => Some(w.value[0] + rng.random::<f64>() * (w.value[1] - w.value[0])),
-        _ => None,
+pub fn kidnap_time(plan: &Scenario, rng: &mut Xoshiro256PlusPlus) -> Option<f64> {
+    match plan.kidnap?.time {
+        KidnapTime::At(t) => Some(t),
+        KidnapTime::Window(a, b) => Some(a + rng.random::<f64>() * (b - a)),
     }
 }
