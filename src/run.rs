@@ -137,12 +137,7 @@ fn add_localizer_cmd(scenarios: &mut [LoadedScenario], line: &str, name: &str) -
     );
     spec.resolve_program()
         .map_err(|e| anyhow::anyhow!("--localizer-cmd: cannot start {e}"))?;
-    let entry = LocalizerEntry {
-        name: name.to_string(),
-        spec: None,
-        external: Some(spec),
-        custom: None,
-    };
+    let entry = LocalizerEntry::external(name, spec);
     if !is_valid_label(&entry.name) {
         bail!(
             "--localizer-name {:?}: expected a label of letters, digits, `_`, `-`, `.`",

@@ -166,7 +166,6 @@ const MAX_FN_LINES: usize = 80;
 const LARGE_FILES: &[(&str, usize)] = &[
     ("localizers/src/grid/belief.rs", 434),
     ("localizers/src/proposal/from_sensor.rs", 448),
-    ("scenarios/src/spec/types.rs", 426),
 ];
 
 /// Functions over [`MAX_FN_LINES`] not yet split: (file, function, length when listed). The

@@ -4,10 +4,10 @@
 use std::path::{Path, PathBuf};
 
 use super::error::{At, SpecError, invalid};
-use super::localizer_spec::{take_nav2_notes, with_params_base};
+use super::localizer_entry::LocalizerEntry;
 use super::locate::locate;
 use super::scenario::ScenarioSpec;
-use super::types::{LocalizerEntry, MapSource};
+use super::types::MapSource;
 use super::validate::validate_values;
 
 /// The suite's standard localizers, used by every scenario that names none.
@@ -77,10 +77,18 @@ pub fn default_localizers() -> Vec<LocalizerEntry> {
         localizers: Vec<LocalizerEntry>,
     }
     // The embedded file is part of the build; a test pins that it parses.
-    match serde_saphyr::from_str::<File>(DEFAULT_LOCALIZERS) {
-        Ok(f) => f.localizers,
-        Err(_) => Vec::new(),
+    let Ok(mut f) = serde_saphyr::from_str::<File>(DEFAULT_LOCALIZERS) else {
+        return Vec::new();
+    };
+    for e in &mut f.localizers {
+        if let Some(b) = e.pending.take() {
+            let Ok((spec, _)) = b.resolve(None) else {
+                return Vec::new();
+            };
+            e.spec = Some(spec);
+        }
     }
+    f.localizers
 }
 
 fn resolve(base: Option<&Path>, p: &Path) -> PathBuf {
@@ -167,12 +175,8 @@ pub fn load_file_noted(path: &Path) -> Result<(LoadedScenario, Vec<String>), Spe
         error,
     })?;
     let source = path.display().to_string();
-    let _ = take_nav2_notes();
-    let spec = with_params_base(path.parent(), || {
-        ScenarioSpec::from_yaml_str(&text, &source)
-    });
-    let notes = take_nav2_notes();
-    let mut loaded = finish(spec?, &source, path.parent()).map_err(|e| located(e, &text))?;
+    let (spec, notes) = ScenarioSpec::from_yaml_str_in(&text, &source, path.parent())?;
+    let mut loaded = finish(spec, &source, path.parent()).map_err(|e| located(e, &text))?;
     loaded.text = Some(text.into());
     Ok((loaded, notes))
 }
@@ -183,8 +187,7 @@ pub fn load_str(
     source: &str,
     base: Option<&Path>,
 ) -> Result<LoadedScenario, SpecError> {
-    let spec = with_params_base(base, || ScenarioSpec::from_yaml_str(text, source))?;
-    let _ = take_nav2_notes();
+    let (spec, _) = ScenarioSpec::from_yaml_str_in(text, source, base)?;
     let mut loaded = finish(spec, source, base).map_err(|e| located(e, text))?;
     loaded.text = Some(text.into());
     Ok(loaded)

@@ -9,20 +9,18 @@
 //! [`LocalizerSpec::KINDS`]): every value is then read straight from the YAML deserializer,
 //! which knows its line, and `serde_path_to_error` (wrapping that deserializer) sees every key.
 //!
-//! When `type` is not the first key (or is not a kind), the mapping is buffered with each
-//! top-level value's location ([`serde_saphyr::Spanned`]); reading it returns the error with
-//! a [`BufferedDetail`]: the offending top-level entry's location and the inner path. Serde's
-//! error type has no room for it, so the one place that turns the reading into a serde error
-//! ([`deserialize`]) hands the detail to [`crate::spec::ScenarioSpec::from_yaml_str`] through
-//! [`take_buffered_detail`].
+//! When `type` is not the first key (or is not a kind), the mapping is kept with each
+//! top-level value's location ([`serde_saphyr::Spanned`]) as a [`BufferedSpec`]. It is read
+//! at once when it reads cleanly; otherwise, and always for `nav2_params`, it waits in
+//! [`super::LocalizerEntry::pending`] until [`BufferedSpec::resolve`] reads it, outside
+//! serde, so that its error comes back as a plain value with the offending entry's location
+//! and inner path ([`Located`]), and a Nav2 file's notes come back beside the spec.
 //!
 //! `nav2_params: FILE` (with `type: nav2_amcl` or no `type`) reads a Nav2 parameter file
 //! ([`super::nav2_file`]) into `type: nav2_amcl`; the spec's other keys override the file's
-//! values. A relative FILE is resolved against the directory [`with_params_base`] names (the
-//! scenario file's, set by [`super::load`]); the file's notes are kept for
-//! [`take_nav2_notes`].
+//! values. A relative FILE is resolved against the base directory `resolve` is given (the
+//! scenario file's).
 
-use std::cell::RefCell;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -46,42 +44,36 @@ pub struct BufferedDetail {
     pub at: Location,
 }
 
-thread_local! {
-    static DETAIL: RefCell<Option<BufferedDetail>> = const { RefCell::new(None) };
-    static PARAMS_BASE: RefCell<Option<PathBuf>> = const { RefCell::new(None) };
-    static NAV2_NOTES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+/// A `spec` mapping as read: a configuration, or the mapping kept for [`BufferedSpec::resolve`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum SpecInput {
+    /// Read (the tag came first, or the buffered mapping read cleanly). Boxed: a
+    /// configuration is large beside a list of entries.
+    Ready(Box<LocalizerSpec>),
+    /// Kept, with its locations, to be resolved outside serde.
+    Buffered(BufferedSpec),
 }
 
-/// Runs `f` (a parse) with relative `nav2_params` paths resolved against `base`.
-pub fn with_params_base<T>(base: Option<&Path>, f: impl FnOnce() -> T) -> T {
-    let old = PARAMS_BASE.with(|b| b.replace(base.map(Path::to_path_buf)));
-    let out = f();
-    PARAMS_BASE.with(|b| *b.borrow_mut() = old);
-    out
+/// A `spec` mapping's top-level entries with their locations, in file order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BufferedSpec {
+    entries: Vec<(String, Spanned<serde_json::Value>)>,
 }
 
-/// Takes (and clears) the notes of the Nav2 parameter files read on this thread.
-pub fn take_nav2_notes() -> Vec<String> {
-    NAV2_NOTES.with(|n| std::mem::take(&mut *n.borrow_mut()))
+/// Why a buffered spec could not be read: the message and, where known, where it lies.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Located {
+    /// What is wrong.
+    pub message: String,
+    /// The inner path and the location of the top-level entry it starts in.
+    pub detail: Option<BufferedDetail>,
 }
 
-/// Takes (and clears) the detail of the last buffered-spec error on this thread.
-pub fn take_buffered_detail() -> Option<BufferedDetail> {
-    DETAIL.with(|d| d.borrow_mut().take())
-}
-
-/// A reading error and, for a buffered spec, where it lies: what reading a buffered spec
-/// returns, so the location travels with the error as a plain value.
-struct Located<E> {
-    error: E,
-    detail: Option<BufferedDetail>,
-}
-
-impl<E: de::Error> Located<E> {
-    /// An error serde locates by itself.
-    fn plain(error: E) -> Self {
+impl Located {
+    /// An error with no better place than the mapping.
+    fn plain(message: impl fmt::Display) -> Self {
         Self {
-            error,
+            message: message.to_string(),
             detail: None,
         }
     }
@@ -89,40 +81,56 @@ impl<E: de::Error> Located<E> {
     /// An error at `inner_path` below `spec`, in the top-level entry at `at`.
     fn at(inner_path: impl Into<String>, at: Location, message: impl fmt::Display) -> Self {
         Self {
-            error: E::custom(message),
+            message: message.to_string(),
             detail: Some(BufferedDetail {
                 inner_path: inner_path.into(),
                 at,
             }),
         }
     }
+}
 
-    /// The serde error, its detail handed to [`take_buffered_detail`] (serde's error type
-    /// has no room for it; this is the one place it leaves the return value).
-    fn into_serde(self) -> E {
-        if let Some(detail) = self.detail {
-            DETAIL.with(|d| *d.borrow_mut() = Some(detail));
+impl BufferedSpec {
+    /// The location of the mapping's first value (where an error with no entry of its own,
+    /// such as a missing `type`, is reported).
+    pub fn first_location(&self) -> Location {
+        self.entries
+            .first()
+            .map_or(Location::UNKNOWN, |(_, v)| v.referenced)
+    }
+
+    /// Reads the spec: relative `nav2_params` paths resolve against `base`. Returns the
+    /// configuration and the notes of any Nav2 parameter file read, or where it went wrong.
+    pub fn resolve(&self, base: Option<&Path>) -> Result<(LocalizerSpec, Vec<String>), Located> {
+        if let Some((_, file)) = self.entries.iter().find(|(k, _)| k == "nav2_params") {
+            return from_nav2_params(&self.entries, file, base);
         }
-        self.error
+        buffered(&self.entries).map(|s| (s, Vec::new()))
     }
 }
 
-/// `deserialize_with` for `LocalizerEntry::spec` (an optional field: present means `Some`).
-pub fn deserialize_some<'de, D: de::Deserializer<'de>>(
-    d: D,
-) -> Result<Option<LocalizerSpec>, D::Error> {
-    deserialize(d).map(Some)
+/// `deserialize_with` for a localizer spec read on its own (tests, tools): a buffered spec is
+/// resolved at once, with no base directory, and its error becomes a serde error.
+pub fn deserialize<'de, D: de::Deserializer<'de>>(d: D) -> Result<LocalizerSpec, D::Error> {
+    match SpecInput::deserialize(d)? {
+        SpecInput::Ready(s) => Ok(*s),
+        SpecInput::Buffered(b) => b
+            .resolve(None)
+            .map(|(s, _)| s)
+            .map_err(|l| de::Error::custom(l.message)),
+    }
 }
 
-/// Reads one localizer spec mapping, tag first.
-pub fn deserialize<'de, D: de::Deserializer<'de>>(d: D) -> Result<LocalizerSpec, D::Error> {
-    d.deserialize_map(SpecVisitor)
+impl<'de> Deserialize<'de> for SpecInput {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<SpecInput, D::Error> {
+        d.deserialize_map(SpecVisitor)
+    }
 }
 
 struct SpecVisitor;
 
 impl<'de> Visitor<'de> for SpecVisitor {
-    type Value = LocalizerSpec;
+    type Value = SpecInput;
 
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
         write!(
@@ -132,7 +140,7 @@ impl<'de> Visitor<'de> for SpecVisitor {
         )
     }
 
-    fn visit_map<M: MapAccess<'de>>(self, mut map: M) -> Result<LocalizerSpec, M::Error> {
+    fn visit_map<M: MapAccess<'de>>(self, mut map: M) -> Result<SpecInput, M::Error> {
         let mut entries: Vec<(String, Spanned<serde_json::Value>)> = Vec::new();
         match map.next_key::<String>()? {
             None => return Err(de::Error::missing_field("type")),
@@ -143,7 +151,8 @@ impl<'de> Visitor<'de> for SpecVisitor {
                     return LocalizerSpec::deserialize_kind(
                         &tag.value,
                         MapAccessDeserializer::new(map),
-                    );
+                    )
+                    .map(|s| SpecInput::Ready(Box::new(s)));
                 }
                 entries.push((k, tag.map_value(serde_json::Value::String)));
             }
@@ -156,7 +165,14 @@ impl<'de> Visitor<'de> for SpecVisitor {
             let v = map.next_value()?;
             entries.push((k, v));
         }
-        buffered(entries).map_err(Located::into_serde)
+        // Read now when it reads cleanly (the common case for JSON, whose keys come sorted);
+        // otherwise keep it for `resolve`, which knows where each entry lies.
+        let spec = BufferedSpec { entries };
+        let nav2 = spec.entries.iter().any(|(k, _)| k == "nav2_params");
+        match (nav2, buffered(&spec.entries)) {
+            (false, Ok(s)) => Ok(SpecInput::Ready(Box::new(s))),
+            _ => Ok(SpecInput::Buffered(spec)),
+        }
     }
 }
 
@@ -192,10 +208,11 @@ fn typed_kind(kind: &str, v: serde_json::Value) -> Result<LocalizerSpec, PathErr
 }
 
 /// `nav2_params: FILE` with the spec's other keys as overrides (see the module docs).
-fn from_nav2_params<E: de::Error>(
+fn from_nav2_params(
     entries: &[(String, Spanned<serde_json::Value>)],
     file: &Spanned<serde_json::Value>,
-) -> Result<LocalizerSpec, Located<E>> {
+    base: Option<&Path>,
+) -> Result<(LocalizerSpec, Vec<String>), Located> {
     let file_at = file.referenced;
     if let Some((_, tag)) = entries.iter().find(|(k, _)| k == "type")
         && tag.value.as_str() != Some(NAV2_AMCL)
@@ -216,19 +233,19 @@ fn from_nav2_params<E: de::Error>(
             "expected the path of a Nav2 parameter file (a string)",
         ));
     };
-    let path = PARAMS_BASE.with(|b| match &*b.borrow() {
+    let path = match base {
         Some(base) if Path::new(rel).is_relative() => base.join(rel),
         _ => PathBuf::from(rel),
-    });
+    };
     let params = super::nav2_file::read_nav2_params(&path)
         .map_err(|e| Located::at("nav2_params", file_at, e))?;
     // The file's configuration, then the spec's own keys on top, read as `type: nav2_amcl`.
     let mut obj = match serde_json::to_value(&params.config) {
         Ok(serde_json::Value::Object(o)) => o,
         _ => {
-            return Err(Located::plain(E::custom(
+            return Err(Located::plain(
                 "internal: a Nav2 config did not serialize to a mapping",
-            )));
+            ));
         }
     };
     for (k, v) in entries {
@@ -238,16 +255,12 @@ fn from_nav2_params<E: de::Error>(
     }
     let config: Nav2AmclConfig =
         typed(serde_json::Value::Object(obj)).map_err(|e| located(e, entries))?;
-    NAV2_NOTES.with(|n| n.borrow_mut().extend(params.note_lines()));
-    Ok(LocalizerSpec::Nav2Amcl(config))
+    Ok((LocalizerSpec::Nav2Amcl(config), params.note_lines()))
 }
 
 /// Where a typed error lies: its inner path and the location of the top-level entry it
 /// starts in.
-fn located<E: de::Error>(
-    e: PathError,
-    entries: &[(String, Spanned<serde_json::Value>)],
-) -> Located<E> {
+fn located(e: PathError, entries: &[(String, Spanned<serde_json::Value>)]) -> Located {
     let path = e.path().to_string();
     let inner = e.into_inner().to_string();
     // An unknown key: name the key when the path stops at its mapping.
@@ -267,14 +280,10 @@ fn located<E: de::Error>(
     Located::at(path, at, inner)
 }
 
-fn buffered<E: de::Error>(
-    entries: Vec<(String, Spanned<serde_json::Value>)>,
-) -> Result<LocalizerSpec, Located<E>> {
-    if let Some((_, file)) = entries.iter().find(|(k, _)| k == "nav2_params") {
-        return from_nav2_params(&entries, file);
-    }
+/// A buffered mapping without `nav2_params` read as its `type`'s configuration.
+fn buffered(entries: &[(String, Spanned<serde_json::Value>)]) -> Result<LocalizerSpec, Located> {
     let Some(tag) = entries.iter().find(|(k, _)| k == "type").map(|(_, v)| v) else {
-        return Err(Located::plain(E::missing_field("type")));
+        return Err(Located::plain("missing field `type`"));
     };
     let tag_at = tag.referenced;
     let Some(kind) = tag
@@ -292,7 +301,7 @@ fn buffered<E: de::Error>(
             if m.starts_with("unknown variant") {
                 Located::at("type", tag_at, m)
             } else {
-                Located::plain(E::custom(m))
+                Located::plain(m)
             }
         });
     };
@@ -301,7 +310,7 @@ fn buffered<E: de::Error>(
         .filter(|(k, _)| k != "type")
         .map(|(k, v)| (k.clone(), v.value.clone()))
         .collect();
-    typed_kind(kind, serde_json::Value::Object(rest)).map_err(|e| located(e, &entries))
+    typed_kind(kind, serde_json::Value::Object(rest)).map_err(|e| located(e, entries))
 }
 
 #[cfg(test)]
@@ -349,16 +358,35 @@ mod tests {
         assert_eq!(back.spec, a.spec);
     }
 
+    /// A buffered spec that does not read waits to be resolved, and its error comes back as a
+    /// plain value with the inner path and the line of its entry. It used to travel through a
+    /// thread-local beside the serde error.
     #[test]
-    fn buffered_error_records_the_inner_path_and_line() {
-        let _ = take_buffered_detail();
+    fn buffered_error_comes_back_with_the_inner_path_and_line() {
+        #[derive(Debug, Deserialize)]
+        struct Raw {
+            spec: SpecInput,
+        }
         let text = "spec:\n  min_particles: 3\n  max_particles: lots\n  type: mcl\n";
-        let e = serde_saphyr::from_str::<Entry>(text).unwrap_err();
-        assert!(e.to_string().contains("expected usize"), "{e}");
-        let d = take_buffered_detail().unwrap();
+        let r: Raw = serde_saphyr::from_str(text).unwrap();
+        let SpecInput::Buffered(b) = r.spec else {
+            panic!("read though it is wrong: {r:?}")
+        };
+        assert_eq!(b.first_location().line(), 2);
+        let e = b.resolve(None).unwrap_err();
+        assert!(e.message.contains("expected usize"), "{e:?}");
+        let d = e.detail.unwrap();
         assert_eq!(d.inner_path, "max_particles");
         assert_eq!(d.at.line(), 3);
-        assert_eq!(take_buffered_detail(), None);
+        // Through serde alone (no place to keep it), the same error is a serde error.
+        let e = serde_saphyr::from_str::<Entry>(text).unwrap_err();
+        assert!(e.to_string().contains("expected usize"), "{e}");
+        // A buffered spec that reads cleanly is read at once.
+        let ok: Raw = serde_saphyr::from_str("spec: {max_particles: 30, type: mcl}\n").unwrap();
+        assert!(
+            matches!(&ok.spec, SpecInput::Ready(s) if matches!(**s, LocalizerSpec::Mcl(_))),
+            "{ok:?}"
+        );
     }
 
     #[test]

@@ -11,10 +11,12 @@ use serde_saphyr::Spanned;
 use super::drive::OdometrySpec;
 use super::error::SpecError;
 use super::lidar::LidarSpec;
-use super::localizer_spec::take_buffered_detail;
+use super::localizer_entry::LocalizerEntry;
+use super::localizer_spec::{BufferedSpec, Located};
+use super::parse_error::{bare_message, parse_error};
 use super::types::{
-    CrowdSpec, DoorState, EventSpec, FrictionZoneSpec, LocalizerEntry, LocalizerMapSpec, MapSource,
-    PhysicsSpec, PoseSpec, RegionSpec, RobotSpec, RouteSpec, TaskSpec,
+    CrowdSpec, DoorState, EventSpec, FrictionZoneSpec, LocalizerMapSpec, MapSource, PhysicsSpec,
+    PoseSpec, RegionSpec, RobotSpec, RouteSpec, TaskSpec,
 };
 use crate::scoring::LocalizedCriterion;
 
@@ -96,93 +98,6 @@ pub struct ScenarioSpec {
     pub localizers: Option<Vec<LocalizerEntry>>,
 }
 
-/// The path rendered the way a user reads it: `task.kidnap_at_s`, `localizers[0].spec`,
-/// without serde-saphyr's internal `.value` of a `Spanned` field.
-fn clean_path(p: &str) -> String {
-    let s = p
-        .strip_suffix(".value")
-        .unwrap_or(p)
-        .replace(".value.", ".");
-    if s.is_empty() { ".".into() } else { s }
-}
-
-/// serde-saphyr's message without its "line L column C: " prefix (we print our own).
-fn bare_message(e: &serde_saphyr::Error) -> String {
-    let m = e.without_snippet().to_string();
-    if let Some(rest) = m.strip_prefix("line ")
-        && let Some(idx) = rest.find(": ")
-    {
-        let head = &rest[..idx];
-        if head
-            .split(" column ")
-            .all(|n| n.chars().all(|c| c.is_ascii_digit()))
-        {
-            return rest[idx + 2..].to_string();
-        }
-    }
-    m
-}
-
-/// `m` without serde-saphyr's trailing " at line L, column C" (we print our own, and for a
-/// buffered localizer spec it would name the wrong place).
-fn strip_location_suffix(m: &str) -> &str {
-    let mut m = m;
-    while let Some(idx) = m.rfind(" at line ") {
-        let tail = &m[idx + " at line ".len()..];
-        let ok = tail.split_once(", column ").is_some_and(|(l, c)| {
-            !l.is_empty()
-                && l.chars().all(|ch| ch.is_ascii_digit())
-                && !c.is_empty()
-                && c.chars().all(|ch| ch.is_ascii_digit())
-        });
-        if !ok {
-            break;
-        }
-        m = &m[..idx];
-    }
-    m
-}
-
-/// serde-saphyr's terse scalar errors ("invalid u64") say what was expected, not what was
-/// found: name both, with the scalar read from the text at the error's location.
-fn explain_scalar(message: &str, text: &str, line: u64, column: u64) -> Option<String> {
-    let ty = message.strip_prefix("invalid ")?;
-    let expected = match ty {
-        "u8" | "u16" | "u32" | "u64" | "usize" => "an unsigned integer",
-        "i8" | "i16" | "i32" | "i64" | "isize" => "an integer",
-        "f32" | "f64" => "a number",
-        "bool" => "true or false",
-        _ => return None,
-    };
-    let l = text.lines().nth(line.checked_sub(1)? as usize)?;
-    let rest: String = l.chars().skip(column.checked_sub(1)? as usize).collect();
-    let token = rest.split([',', '}', ']', '#']).next().unwrap_or("").trim();
-    Some(format!("expected {expected} ({ty}), found `{token}`"))
-}
-
-/// The key of an "unknown field `key`" message.
-fn unknown_key(message: &str) -> Option<&str> {
-    let rest = message.strip_prefix("unknown field `")?;
-    rest.split('`').next()
-}
-
-/// The first `key:` at or after line `from` (1-based), as (line, column).
-fn find_key(text: &str, key: &str, from: u64) -> Option<(u64, u64)> {
-    text.lines()
-        .enumerate()
-        .skip(from.saturating_sub(1) as usize)
-        .find_map(|(i, l)| {
-            let pat = format!("{key}:");
-            l.find(&pat)
-                .filter(|&c| {
-                    c == 0
-                        || !l.as_bytes()[c - 1].is_ascii_alphanumeric()
-                            && l.as_bytes()[c - 1] != b'_'
-                })
-                .map(|c| (i as u64 + 1, c as u64 + 1))
-        })
-}
-
 impl ScenarioSpec {
     /// Overrides the trial count (`--trials`): the value keeps its place in the file, so a
     /// later error about it still names its line.
@@ -190,61 +105,66 @@ impl ScenarioSpec {
         self.trials.value = n;
     }
 
-    /// Parses one scenario from YAML `text`; `file` names it in errors. Only the format is
+    /// Parses one scenario from YAML `text`; `file` names it in errors, and a localizer's
+    /// relative `nav2_params` resolves against the current directory. Only the format is
     /// checked here; see [`crate::spec::validate`] for values.
     pub fn from_yaml_str(text: &str, file: &str) -> Result<ScenarioSpec, SpecError> {
+        Self::from_yaml_str_in(text, file, None).map(|(s, _)| s)
+    }
+
+    /// [`ScenarioSpec::from_yaml_str`] with relative `nav2_params` resolved against `base`;
+    /// also returns the notes of the Nav2 parameter files read.
+    pub fn from_yaml_str_in(
+        text: &str,
+        file: &str,
+        base: Option<&Path>,
+    ) -> Result<(ScenarioSpec, Vec<String>), SpecError> {
         let path = RefCell::new(String::new());
-        let _ = take_buffered_detail();
         let r = serde_saphyr::with_deserializer_from_str(text, |de| {
             serde_path_to_error::deserialize(de).map_err(|e| {
                 *path.borrow_mut() = e.path().to_string();
                 e.into_inner()
             })
         });
-        r.map_err(|e| {
+        let mut spec: ScenarioSpec = r.map_err(|e| {
             let loc = e.location();
-            let mut message = strip_location_suffix(&bare_message(&e)).to_string();
-            let mut line = loc.map_or(0, |l| l.line());
-            let mut column = loc.map_or(0, |l| l.column());
-            let mut field = clean_path(&path.borrow());
-            // A localizer spec that had to be buffered (`type` not its first key) knows the
-            // inner path and the line of the entry it lies in.
-            if let Some(d) = take_buffered_detail() {
-                field = format!("{field}.{}", d.inner_path);
-                if d.at.line() > 0 {
-                    line = d.at.line();
-                    column = d.at.column();
+            let at = (loc.map_or(0, |l| l.line()), loc.map_or(0, |l| l.column()));
+            parse_error(text, file, &path.borrow(), at, &bare_message(&e), None)
+        })?;
+        let notes = spec.resolve_localizers(base).map_err(|(i, b, l)| {
+            let at = b.first_location();
+            parse_error(
+                text,
+                file,
+                &format!("localizers[{i}].spec"),
+                (at.line(), at.column()),
+                &l.message,
+                l.detail,
+            )
+        })?;
+        Ok((spec, notes))
+    }
+
+    /// Reads every localizer spec still pending (see [`LocalizerEntry::pending`]), relative
+    /// `nav2_params` against `base`; returns the Nav2 files' notes, or the first entry that
+    /// does not read: its index, its mapping and where it went wrong.
+    pub fn resolve_localizers(
+        &mut self,
+        base: Option<&Path>,
+    ) -> Result<Vec<String>, (usize, BufferedSpec, Located)> {
+        let mut notes = Vec::new();
+        for (i, e) in self.localizers.iter_mut().flatten().enumerate() {
+            if let Some(b) = e.pending.take() {
+                match b.resolve(base) {
+                    Ok((spec, n)) => {
+                        e.spec = Some(spec);
+                        notes.extend(n);
+                    }
+                    Err(l) => return Err((i, b, l)),
                 }
-                let leaf = d.inner_path.rsplit('.').next().unwrap_or("");
-                if d.inner_path.contains('.')
-                    && let Some((l, c)) = find_key(text, leaf, line)
-                {
-                    line = l;
-                    column = c;
-                }
             }
-            // Inside an internally tagged enum (a localizer's `spec: {type: ...}`) serde
-            // buffers the mapping and the location falls back to the mapping's start; an
-            // unknown key can still be found by name on the following lines.
-            if let Some(key) = unknown_key(&message)
-                && !field.ends_with(key)
-                && let Some((l, c)) = find_key(text, key, line)
-            {
-                line = l;
-                column = c;
-                field = format!("{field}.{key}");
-            }
-            if let Some(m) = explain_scalar(&message, text, line, column) {
-                message = m;
-            }
-            SpecError::Parse {
-                file: file.to_string(),
-                line,
-                column,
-                field,
-                message,
-            }
-        })
+        }
+        Ok(notes)
     }
 
     /// Reads and parses a scenario file.
@@ -406,12 +326,5 @@ mod tests {
         )
         .unwrap();
         assert_eq!(a.localizers, b.localizers);
-    }
-
-    #[test]
-    fn clean_path_drops_spanned_value() {
-        assert_eq!(clean_path("duration_s.value"), "duration_s");
-        assert_eq!(clean_path("route.waypoints.value.0"), "route.waypoints.0");
-        assert_eq!(clean_path(""), ".");
     }
 }

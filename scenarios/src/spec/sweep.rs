@@ -11,8 +11,8 @@
 use serde_json::Value;
 
 use super::load::LoadedScenario;
+use super::localizer_entry::LocalizerEntry;
 use super::sweep_error::SweepError;
-use super::types::LocalizerEntry;
 
 /// One `key=v1,v2,...`.
 #[derive(Debug, Clone, PartialEq)]
@@ -152,6 +152,14 @@ pub fn apply_set(
                         key: set.key.clone(),
                         value: show(v),
                         reason: x.to_string(),
+                    })?;
+                spec.resolve_localizers(None)
+                    .map_err(|(_, _, l)| SweepError::Rejected {
+                        what: "scenario",
+                        name: sc.spec.name.clone(),
+                        key: set.key.clone(),
+                        value: show(v),
+                        reason: l.message,
                     })?;
                 spec.name = append_label(&sc.spec.name, &format!("{}={}", set.key, show(v)));
                 let variant = LoadedScenario {

@@ -146,12 +146,10 @@ impl Suite {
             + Sync
             + 'static,
     {
-        self.add(LocalizerEntry {
-            name: name.to_string(),
-            spec: None,
-            external: None,
-            custom: Some(CustomLocalizer::new(name, factory)),
-        })
+        self.add(LocalizerEntry::custom(
+            name,
+            CustomLocalizer::new(name, factory),
+        ))
     }
 
     /// Adds an external localizer process to every scenario, under `name`.
@@ -159,13 +157,7 @@ impl Suite {
         if let Err(why) = spec.resolve_program() {
             return self.fail(name, format!("external command: {why}"));
         }
-        let entry = LocalizerEntry {
-            name: name.to_string(),
-            spec: None,
-            external: Some(spec),
-            custom: None,
-        };
-        self.add(entry)
+        self.add(LocalizerEntry::external(name, spec))
     }
 
     fn fail(mut self, name: &str, why: String) -> Self {

@@ -115,14 +115,7 @@ impl<'a> Simulation<'a> {
         for (id, st) in &s.doors {
             world.set_door(id, st.is_open())?;
         }
-        let overrides: Vec<(String, bool)> = s
-            .localizer_map
-            .doors
-            .iter()
-            .map(|(k, v)| (k.clone(), v.is_open()))
-            .collect();
-        let raster = world.rasterize(s.localizer_map.resolution_m, &overrides)?;
-        let map = Arc::new(bridge::localizer_map(&raster)?);
+        let map = Arc::new(bridge::localizer_map(&localizer_raster(&mut world, s)?)?);
         let reach = p.model.footprint.reach();
         let (start, path) = plan_route(
             &p.plan,
@@ -354,6 +347,18 @@ impl<'a> Simulation<'a> {
             scene: self.scene,
         }
     }
+}
+
+/// The world rasterized for the localizers' map: at the scenario's resolution, with the doors
+/// as the scenario says the localizers believe them.
+fn localizer_raster(world: &mut World, s: &ScenarioSpec) -> Result<world::OccupancyGrid, SimError> {
+    let overrides: Vec<(String, bool)> = s
+        .localizer_map
+        .doors
+        .iter()
+        .map(|(k, v)| (k.clone(), v.is_open()))
+        .collect();
+    Ok(world.rasterize(s.localizer_map.resolution_m, &overrides)?)
 }
 
 /// The kidnap time of a trial: fixed, or uniform in the window (seeded by `kidnap`).
