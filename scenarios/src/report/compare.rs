@@ -19,6 +19,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::compare_paired::compare_runs;
+use super::finding::{Finding, Pair};
 use crate::results::RunResult;
 use crate::results::{Aggregate, Summary};
 
@@ -150,16 +151,16 @@ impl Tolerances {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Comparison {
     /// Changes beyond tolerance for the worse.
-    pub regressions: Vec<String>,
+    pub regressions: Vec<Finding>,
     /// Changes beyond tolerance for the better.
-    pub improvements: Vec<String>,
+    pub improvements: Vec<Finding>,
     /// Pairs compared.
     pub compared: usize,
     /// Of them, pairs compared trial by trial (the rest by their aggregates).
     pub paired: usize,
     /// Changes for the worse that too few trials cannot decide (not a regression, but not to
     /// be missed: give the scenario more trials).
-    pub undecided: Vec<String>,
+    pub undecided: Vec<Finding>,
 }
 
 impl Comparison {
@@ -204,7 +205,7 @@ fn rel(old: f64, new: f64) -> f64 {
 
 fn metric(
     c: &mut Comparison,
-    id: &str,
+    id: &Pair,
     what: &str,
     old: Option<f64>,
     new: Option<f64>,
@@ -215,49 +216,64 @@ fn metric(
         (Some(o), Some(n)) => {
             let r = rel(o, n);
             if r > share && n - o > abs_floor {
-                c.regressions.push(format!(
-                    "{id}: {what} {o:.3} -> {n:.3} (+{:.0}%, tolerance {:.0}%)",
-                    100.0 * r,
-                    100.0 * share
+                c.regressions.push(id.finding(
+                    what,
+                    format!(
+                        "{what} {o:.3} -> {n:.3} (+{:.0}%, tolerance {:.0}%)",
+                        100.0 * r,
+                        100.0 * share
+                    ),
                 ));
             } else if -r > share && o - n > abs_floor {
                 c.improvements
-                    .push(format!("{id}: {what} {o:.3} -> {n:.3} ({:.0}%)", 100.0 * r));
+                    .push(id.finding(what, format!("{what} {o:.3} -> {n:.3} ({:.0}%)", 100.0 * r)));
             }
         }
         (Some(o), None) => c
             .regressions
-            .push(format!("{id}: {what} {o:.3} -> never/none")),
+            .push(id.finding(what, format!("{what} {o:.3} -> never/none"))),
         (None, Some(n)) => c
             .improvements
-            .push(format!("{id}: {what} never/none -> {n:.3}")),
+            .push(id.finding(what, format!("{what} never/none -> {n:.3}"))),
         (None, None) => {}
     }
 }
 
 fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances) {
-    let id = format!("{} / {}", b.scenario, b.localizer);
+    let id = &Pair {
+        scenario: &b.scenario,
+        localizer: &b.localizer,
+    };
     if n.success.clearly_below(&b.success) {
-        c.regressions.push(format!(
-            "{id}: success {}/{} [{:.2}-{:.2}] -> {}/{} [{:.2}-{:.2}] (intervals no longer overlap)",
-            b.success.successes, b.success.trials, b.success.lo95, b.success.hi95,
-            n.success.successes, n.success.trials, n.success.lo95, n.success.hi95
+        c.regressions.push(id.finding(
+            "success",
+            format!(
+                "success {}/{} [{:.2}-{:.2}] -> {}/{} [{:.2}-{:.2}] (intervals no longer overlap)",
+                b.success.successes,
+                b.success.trials,
+                b.success.lo95,
+                b.success.hi95,
+                n.success.successes,
+                n.success.trials,
+                n.success.lo95,
+                n.success.hi95
+            ),
         ));
     } else if b.success.clearly_below(&n.success) {
-        c.improvements.push(format!(
-            "{id}: success {:.2} -> {:.2}",
-            b.success.rate, n.success.rate
+        c.improvements.push(id.finding(
+            "success",
+            format!("success {:.2} -> {:.2}", b.success.rate, n.success.rate),
         ));
     }
     if n.failures > b.failures {
-        c.regressions.push(format!(
-            "{id}: failed runs {} -> {}",
-            b.failures, n.failures
+        c.regressions.push(id.finding(
+            "failed runs",
+            format!("failed runs {} -> {}", b.failures, n.failures),
         ));
     }
     metric(
         c,
-        &id,
+        id,
         "rmse_position_m",
         b.rmse_position_m.median,
         n.rmse_position_m.median,
@@ -267,7 +283,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
     if let (Some(bs), Some(ns)) = (&b.converge_time_s, &n.converge_time_s) {
         metric(
             c,
-            &id,
+            id,
             "converge_time_s (median)",
             bs.median,
             ns.median,
@@ -278,7 +294,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
     if let (Some(bs), Some(ns)) = (&b.recovery_time_s, &n.recovery_time_s) {
         metric(
             c,
-            &id,
+            id,
             "recovery_time_s (median)",
             bs.median,
             ns.median,
@@ -289,7 +305,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
     if let Some(share) = t.cost_share {
         metric(
             c,
-            &id,
+            id,
             "ms_per_update (median)",
             b.ms_per_update_median,
             n.ms_per_update_median,
@@ -312,12 +328,19 @@ pub fn compare(baseline: &Summary, new: &Summary, t: &Tolerances) -> Comparison 
     let mut c = Comparison::default();
     for b in &baseline.aggregates {
         match new.aggregate(&b.scenario, &b.localizer) {
-            None => c
-                .regressions
-                .push(format!("{} / {}: missing in NEW", b.scenario, b.localizer)),
+            None => c.regressions.push(
+                Pair {
+                    scenario: &b.scenario,
+                    localizer: &b.localizer,
+                }
+                .finding("missing", "missing in NEW".into()),
+            ),
             Some(n) => {
                 c.compared += 1;
-                let id = format!("{} / {}", b.scenario, b.localizer);
+                let id = Pair {
+                    scenario: &b.scenario,
+                    localizer: &b.localizer,
+                };
                 if compare_runs(&mut c, &id, &runs_of(baseline, b), &runs_of(new, n), t) {
                     c.paired += 1;
                 } else {

@@ -13,6 +13,7 @@
 //! success test's business), and only with at least [`MIN_QUANTITY_PAIRS`] such trials.
 
 use super::compare::{Comparison, Tolerances};
+use super::finding::Pair;
 use super::paired::{mcnemar_p, mean_diff};
 use crate::results::RunResult;
 
@@ -95,7 +96,7 @@ fn quantities(t: &Tolerances) -> Vec<Quantity> {
 /// than [`MIN_PAIRS`] trials were simulated on both sides, for the aggregate rules to decide.
 pub(super) fn compare_runs(
     c: &mut Comparison,
-    id: &str,
+    id: &Pair,
     base: &[&RunResult],
     new: &[&RunResult],
     t: &Tolerances,
@@ -122,17 +123,17 @@ pub(super) fn compare_runs(
         let won = pairs.iter().filter(|(b, n)| !good(b) && good(n)).count() as u32;
         let p = mcnemar_p(lost, won);
         let text = format!(
-            "{id}: {what} lost in {lost} and gained in {won} of {n} paired trials (McNemar p = {p:.3})"
+            "{what} lost in {lost} and gained in {won} of {n} paired trials (McNemar p = {p:.3})"
         );
         if p < t.alpha && lost > won {
-            c.regressions.push(text);
+            c.regressions.push(id.finding(what, text));
         } else if p < t.alpha && won > lost {
-            c.improvements.push(text);
+            c.improvements.push(id.finding(what, text));
         } else if lost > won && mcnemar_p(lost + won, 0) >= t.alpha {
             // Even all of them lost could not reach alpha: too few trials to decide.
-            c.undecided.push(format!(
-                "{text}: too few trials to decide at alpha {}",
-                t.alpha
+            c.undecided.push(id.finding(
+                what,
+                format!("{text}: too few trials to decide at alpha {}", t.alpha),
             ));
         }
     };
@@ -143,8 +144,9 @@ pub(super) fn compare_runs(
     let fb = pairs.iter().filter(|(b, _)| b.failure.is_some()).count();
     let fnew = pairs.iter().filter(|(_, n)| n.failure.is_some()).count();
     if fnew > fb {
-        c.regressions.push(format!(
-            "{id}: failed (diverged / NaN / crashed) runs {fb} -> {fnew} of {n} paired trials"
+        c.regressions.push(id.finding(
+            "failed runs",
+            format!("failed (diverged / NaN / crashed) runs {fb} -> {fnew} of {n} paired trials"),
         ));
     }
     for q in quantities(t) {
@@ -158,7 +160,7 @@ pub(super) fn compare_runs(
 /// tolerance is listed as undecided.
 fn compare_quantity(
     c: &mut Comparison,
-    id: &str,
+    id: &Pair,
     pairs: &[(&RunResult, &RunResult)],
     q: &Quantity,
 ) {
@@ -177,26 +179,29 @@ fn compare_quantity(
     if both.len() < MIN_QUANTITY_PAIRS {
         let mean = diffs.iter().sum::<f64>() / diffs.len() as f64;
         if mean > tol {
-            c.undecided.push(format!(
-                "{id}: {} {mean:+.3} {} over only {} paired trial(s) (tolerance {tol:.3}): too \
-                 few trials to decide",
+            c.undecided.push(id.finding(
                 q.what,
-                q.unit,
-                both.len()
+                format!(
+                    "{} {mean:+.3} {} over only {} paired trial(s) (tolerance {tol:.3}): too \
+                     few trials to decide",
+                    q.what,
+                    q.unit,
+                    both.len()
+                ),
             ));
         }
         return;
     }
     let Some(m) = mean_diff(&diffs) else { return };
     let text = format!(
-        "{id}: {} {:+.3} {} [{:+.3}, {:+.3}] over {} paired trials (baseline mean {:.3}, \
+        "{} {:+.3} {} [{:+.3}, {:+.3}] over {} paired trials (baseline mean {:.3}, \
          tolerance {tol:.3})",
         q.what, m.mean, q.unit, m.lo, m.hi, m.n, base_mean
     );
     if m.lo > tol {
-        c.regressions.push(text);
+        c.regressions.push(id.finding(q.what, text));
     } else if m.hi < -tol {
-        c.improvements.push(text);
+        c.improvements.push(id.finding(q.what, text));
     }
 }
 
@@ -227,13 +232,11 @@ mod tests {
         let mut c = Comparison::default();
         let (b, n): (Vec<&RunResult>, Vec<&RunResult>) =
             (base.iter().collect(), new.iter().collect());
-        assert!(compare_runs(
-            &mut c,
-            "s / l",
-            &b,
-            &n,
-            &Tolerances::default()
-        ));
+        let id = Pair {
+            scenario: "s",
+            localizer: "l",
+        };
+        assert!(compare_runs(&mut c, &id, &b, &n, &Tolerances::default()));
         c
     }
 
@@ -248,7 +251,7 @@ mod tests {
         assert!(
             c.regressions
                 .iter()
-                .any(|r| r.contains("success lost in 8 and gained in 0 of 10")),
+                .any(|r| r.what == "success" && r.text.contains("lost in 8 and gained in 0 of 10")),
             "{c:?}"
         );
         // 2 of 10: p = 0.5, not flagged as a success regression.
@@ -256,10 +259,7 @@ mod tests {
             .map(|t| run(t, if t < 2 { 1.0 } else { 0.05 }))
             .collect();
         let c = compare_sets(&base, &two);
-        assert!(
-            !c.regressions.iter().any(|r| r.contains("success")),
-            "{c:?}"
-        );
+        assert!(!c.regressions.iter().any(|r| r.what == "success"), "{c:?}");
     }
 
     /// Four trials all lost cannot reach p < 0.05 (2 / 2^4 = 0.125): said to be undecided,
@@ -269,14 +269,11 @@ mod tests {
         let base: Vec<RunResult> = (0..4).map(|t| run(t, 0.05)).collect();
         let lost: Vec<RunResult> = (0..4).map(|t| run(t, 1.0)).collect();
         let c = compare_sets(&base, &lost);
+        assert!(!c.regressions.iter().any(|r| r.what == "success"), "{c:?}");
         assert!(
-            !c.regressions.iter().any(|r| r.contains("success")),
-            "{c:?}"
-        );
-        assert!(
-            c.undecided
-                .iter()
-                .any(|r| r.contains("success lost in 4") && r.contains("too few")),
+            c.undecided.iter().any(|r| r.what == "success"
+                && r.text.contains("lost in 4")
+                && r.text.contains("too few")),
             "{c:?}"
         );
     }
@@ -293,7 +290,7 @@ mod tests {
         assert!(
             c.regressions
                 .iter()
-                .any(|r| r.contains("rmse_position_m +0.050")),
+                .any(|r| r.to_string().contains("rmse_position_m +0.050")),
             "{c:?}"
         );
     }

@@ -3,6 +3,7 @@
 pub mod compare;
 mod compare_paired;
 pub mod files;
+mod finding;
 pub mod merge;
 pub mod merge_error;
 pub mod paired;
@@ -13,6 +14,7 @@ pub mod scorecard;
 
 pub use crate::results::{Aggregate, SCHEMA_VERSION, Summary, aggregate};
 pub use compare::{Comparison, ToleranceValueError, Tolerances, TolerancesError, compare};
+pub use finding::Finding;
 pub use merge::merge;
 pub use parts::{MergeError, Part, check_out, find_parts, merge_parts, read_part};
 pub use progress::ProgressReporter;

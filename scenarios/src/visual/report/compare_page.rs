@@ -8,6 +8,7 @@ use std::path::Path;
 use super::error::ReportError;
 use super::figures::success_bars_of;
 use super::page::{STYLE, esc};
+use crate::report::Finding;
 use crate::report::compare::Comparison;
 use crate::report::files::write_atomic;
 use crate::results::{Aggregate, Summary};
@@ -112,11 +113,11 @@ fn verdict_section(baseline: &Summary, candidate: &Summary, comparison: &Compari
         let _ = write!(
             body,
             "<li class=\"regression-item\"><b>worse</b>: {}</li>",
-            esc(r)
+            esc(&r.to_string())
         );
     }
     for r in &comparison.improvements {
-        let _ = write!(body, "<li>better: {}</li>", esc(r));
+        let _ = write!(body, "<li>better: {}</li>", esc(&r.to_string()));
     }
     body
 }
@@ -144,10 +145,10 @@ fn side_by_side(
     for (sc, loc) in keys {
         let b = baseline.aggregate(sc, loc);
         let n = candidate.aggregate(sc, loc);
-        let id = format!("{sc} / {loc}:");
-        let class = if comparison.regressions.iter().any(|r| r.starts_with(&id)) {
+        let of_row = |f: &Finding| f.scenario == sc && f.localizer == loc;
+        let class = if comparison.regressions.iter().any(of_row) {
             "regression"
-        } else if comparison.improvements.iter().any(|r| r.starts_with(&id)) {
+        } else if comparison.improvements.iter().any(of_row) {
             "improvement"
         } else {
             ""
