@@ -163,25 +163,17 @@ const MAX_FN_LINES: usize = 80;
 /// Product files over [`MAX_FILE_LINES`] not yet split, with their length when they were
 /// listed. The list only shrinks: a listed file may not grow, and one that fits is refused
 /// here until its entry goes.
-const LARGE_FILES: &[(&str, usize)] = &[
-    ("localizers/src/grid/belief.rs", 434),
-    ("localizers/src/proposal/from_sensor.rs", 448),
-];
+const LARGE_FILES: &[(&str, usize)] = &[];
 
 /// Functions over [`MAX_FN_LINES`] not yet split: (file, function, length when listed). The
 /// same ratchet as [`LARGE_FILES`].
 const LONG_FUNCTIONS: &[(&str, &str, usize)] = &[
     // Numeric kernels: one loop nest each over the grid or the particle set.
-    ("localizers/src/grid/belief.rs", "set_gaussian", 81),
+    ("localizers/src/grid/initial.rs", "set_gaussian", 81),
     ("localizers/src/grid/belief.rs", "correct", 113),
     ("localizers/src/grid/estimate.rs", "dominant_mode", 97),
     ("localizers/src/grid/motion.rs", "predict", 135),
     ("localizers/src/pf/cluster.rs", "dominant_cluster", 104),
-    // To be split into named steps.
-    ("localizers/src/proposal/from_sensor.rs", "propose", 92),
-    ("localizers/src/grid/sensor.rs", "prepare", 82),
-    ("scenarios/src/rosbag/messages/schemas.rs", "schema", 84),
-    ("scenarios/src/trajectory/mcap_file.rs", "parse_mcap", 84),
 ];
 
 /// The product source files: every crate's `src/` (not its tests, benches or examples), and

@@ -5,6 +5,7 @@
 mod belief;
 mod config;
 mod estimate;
+mod initial;
 mod layout;
 mod localizer;
 mod motion;

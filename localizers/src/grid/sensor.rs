@@ -154,20 +154,7 @@ impl LikelihoodLookup {
         layout: &GridLayout,
         cfg: &GridConfig,
     ) -> Result<PreparedScan, LocalizerError> {
-        let finite = scan.range_max.is_finite()
-            && scan.range_max > 0.0
-            && scan.angle_min.is_finite()
-            && scan.angle_increment.is_finite();
-        if !finite {
-            return Err(LocalizerError::invalid(
-                "scan",
-                "finite angle_min, angle_increment and range_max > 0",
-                format!(
-                    "angle_min {}, angle_increment {}, range_max {}",
-                    scan.angle_min, scan.angle_increment, scan.range_max
-                ),
-            ));
-        }
+        check_geometry(scan)?;
         let n = scan.ranges.len();
         let step = if n > 1 {
             ((n - 1) / (cfg.max_beams - 1)).max(1)
@@ -217,17 +204,22 @@ impl LikelihoodLookup {
                 self.deltas.push((dy * pw + dx) as i32);
             }
         }
+        self.fill_table(cfg, z_rand, used.len());
+        Ok(PreparedScan { beams: used.len() })
+    }
+
+    /// The likelihood per distance code for this scan's `z_rand` density, stored divided by
+    /// the largest value (distance 0), so every factor is in (0, 1] and four of them multiply
+    /// safely in f32; `log_scale` restores the evidence of `beams` beams.
+    fn fill_table(&mut self, cfg: &GridConfig, z_rand: f64, beams: usize) {
         self.sigma = cfg.effective_sigma_hit();
-        // Stored divided by the largest value (distance 0), so every factor is in (0, 1] and
-        // four of them multiply safely in f32; `log_scale` restores the evidence.
         let denom = 2.0 * self.sigma * self.sigma;
         let top = cfg.z_hit + z_rand;
         for code in 0..CODES {
             let d = code as f64 / 255.0 * self.max_dist;
             self.table[code] = ((cfg.z_hit * (-d * d / denom).exp() + z_rand) / top) as f32;
         }
-        self.log_scale = used.len() as f64 * top.ln();
-        Ok(PreparedScan { beams: used.len() })
+        self.log_scale = beams as f64 * top.ln();
     }
 
     /// ln of the constant factor by which [`Self::likelihood`] is scaled down from
@@ -271,6 +263,25 @@ impl LikelihoodLookup {
         let k = self.beams;
         self.product(self.base[c] as usize, &self.deltas[j * k..(j + 1) * k])
     }
+}
+
+/// Refuses a scan whose geometry (angle_min, angle_increment, range_max) is not finite.
+fn check_geometry(scan: &LaserScan) -> Result<(), LocalizerError> {
+    let finite = scan.range_max.is_finite()
+        && scan.range_max > 0.0
+        && scan.angle_min.is_finite()
+        && scan.angle_increment.is_finite();
+    if finite {
+        return Ok(());
+    }
+    Err(LocalizerError::invalid(
+        "scan",
+        "finite angle_min, angle_increment and range_max > 0",
+        format!(
+            "angle_min {}, angle_increment {}, range_max {}",
+            scan.angle_min, scan.angle_increment, scan.range_max
+        ),
+    ))
 }
 
 #[cfg(test)]

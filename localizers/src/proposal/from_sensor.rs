@@ -58,15 +58,16 @@ use crate::core::{Pose2, normalize_angle};
 use super::base_scan::BaseScan;
 use super::config::FromSensorConfig;
 use super::feature_transform::FeatureTransform;
+use super::fine::{Candidate, importance_draw};
 use super::scorer::LikelihoodScorer;
 use crate::models::sample_standard_normal as standard_normal;
 
 /// Precomputed tables of one map for proposing poses from scans.
 #[derive(Debug, Clone)]
 pub struct FromSensor {
-    config: FromSensorConfig,
+    pub(super) config: FromSensorConfig,
     width: usize,
-    resolution: f64,
+    pub(super) resolution: f64,
     origin_x: f64,
     origin_y: f64,
     features: FeatureTransform,
@@ -77,13 +78,13 @@ pub struct FromSensor {
 
 /// One free cell of the band index.
 #[derive(Debug, Clone, Copy)]
-struct BandCell {
+pub(super) struct BandCell {
     /// Centre-to-centre distance to the nearest occupied cell, m.
     dist: f32,
     /// Cell index, `iy * width + ix`.
-    cell: u32,
+    pub(super) cell: u32,
     /// Direction from the cell centre to the closest point of its nearest occupied cell, rad.
-    dir: f32,
+    pub(super) dir: f32,
     /// Its cosine and sine, so the coarse sweep rotates by the anchor's bearing without trig.
     cos: f32,
     sin: f32,
@@ -102,16 +103,9 @@ pub struct ProposalBatch {
 }
 
 /// Beams a score is summed over, and how many of the worst are left out.
-struct Subset {
+pub(super) struct Subset {
     beams: Vec<usize>,
     drop: usize,
-}
-
-/// One scored candidate.
-#[derive(Debug, Clone, Copy)]
-struct Candidate {
-    pose: Pose2,
-    score: f64,
 }
 
 impl FromSensor {
@@ -228,51 +222,9 @@ impl FromSensor {
         let coarse_beams = self.subset(scan, cfg.coarse_beams);
         let heading_beams = self.subset(scan, cfg.heading_beams);
         let score_beams = self.subset(scan, cfg.max_beams);
-        // Coarse sweep: (score, anchor slot, band cell) for every visited cell.
-        let mut coarse: Vec<(f64, usize, BandCell)> = Vec::new();
-        for (slot, &(a, band)) in anchors.iter().enumerate() {
-            let bearing = scan.beams[a].bearing;
-            let (sb, cb) = bearing.sin_cos();
-            let visited: Vec<BandCell> = if band.len() <= cfg.coarse_budget {
-                band.to_vec()
-            } else {
-                let stride = band.len() as f64 / cfg.coarse_budget as f64;
-                let offset = rng.random::<f64>() * stride;
-                (0..cfg.coarse_budget)
-                    .map(|k| band[((offset + k as f64 * stride) as usize).min(band.len() - 1)])
-                    .collect()
-            };
-            for c in visited {
-                // Heading dir - bearing by the angle-difference identities.
-                let (cd, sd) = (c.cos as f64, c.sin as f64);
-                let (co, si) = (cd * cb + sd * sb, sd * cb - cd * sb);
-                let (sx, sy) = self.cell_centre(c.cell as usize);
-                let x = sx - (co * scan.origin_x - si * scan.origin_y);
-                let y = sy - (si * scan.origin_x + co * scan.origin_y);
-                let score = self.scorer.score_trimmed_cs(
-                    x,
-                    y,
-                    co,
-                    si,
-                    scan,
-                    &coarse_beams.beams,
-                    coarse_beams.drop,
-                );
-                coarse.push((score, slot, c));
-            }
-        }
+        let mut coarse = self.coarse_sweep(scan, &anchors, &coarse_beams, rng);
         let swept = coarse.len();
-        let keep = cfg.fine_candidates.min(swept).max(1);
-        let by_score = |a: &(f64, usize, BandCell), b: &(f64, usize, BandCell)| {
-            b.0.total_cmp(&a.0)
-                .then(a.1.cmp(&b.1))
-                .then(a.2.cell.cmp(&b.2.cell))
-        };
-        if keep < swept {
-            coarse.select_nth_unstable_by(keep - 1, by_score);
-            coarse.truncate(keep);
-        }
-        coarse.sort_by(by_score);
+        best_first(&mut coarse, cfg.fine_candidates);
         // Fine stage: heading search about the sensor, then the full score.
         let mut pool: Vec<Candidate> = coarse
             .iter()
@@ -304,6 +256,46 @@ impl FromSensor {
         batch
     }
 
+    /// Step 2, the coarse sweep: (score on `beams`, anchor slot, band cell) for every cell
+    /// visited in each anchor's band (all of it up to `coarse_budget` cells, else an even
+    /// stride from a random offset).
+    fn coarse_sweep(
+        &self,
+        scan: &BaseScan,
+        anchors: &[(usize, &[BandCell])],
+        beams: &Subset,
+        rng: &mut FilterRng,
+    ) -> Vec<(f64, usize, BandCell)> {
+        let budget = self.config.coarse_budget;
+        let mut coarse = Vec::new();
+        for (slot, &(a, band)) in anchors.iter().enumerate() {
+            let bearing = scan.beams[a].bearing;
+            let (sb, cb) = bearing.sin_cos();
+            let visited: Vec<BandCell> = if band.len() <= budget {
+                band.to_vec()
+            } else {
+                let stride = band.len() as f64 / budget as f64;
+                let offset = rng.random::<f64>() * stride;
+                (0..budget)
+                    .map(|k| band[((offset + k as f64 * stride) as usize).min(band.len() - 1)])
+                    .collect()
+            };
+            for c in visited {
+                // Heading dir - bearing by the angle-difference identities.
+                let (cd, sd) = (c.cos as f64, c.sin as f64);
+                let (co, si) = (cd * cb + sd * sb, sd * cb - cd * sb);
+                let (sx, sy) = self.cell_centre(c.cell as usize);
+                let x = sx - (co * scan.origin_x - si * scan.origin_y);
+                let y = sy - (si * scan.origin_x + co * scan.origin_y);
+                let score =
+                    self.scorer
+                        .score_trimmed_cs(x, y, co, si, scan, &beams.beams, beams.drop);
+                coarse.push((score, slot, c));
+            }
+        }
+        coarse
+    }
+
     /// `n` evenly spaced beams of `scan` with the count of worst ones to leave out.
     fn subset(&self, scan: &BaseScan, n: usize) -> Subset {
         let beams = scan.evenly_spaced(n);
@@ -313,136 +305,33 @@ impl FromSensor {
 
     /// The trimmed likelihood-field score of `pose` on `subset`.
     #[inline]
-    fn eval(&self, pose: &Pose2, scan: &BaseScan, subset: &Subset) -> f64 {
+    pub(super) fn eval(&self, pose: &Pose2, scan: &BaseScan, subset: &Subset) -> f64 {
         self.scorer
             .score_trimmed(pose, scan, &subset.beams, subset.drop)
     }
 
     /// World coordinates of the centre of cell `cell`.
     #[inline]
-    fn cell_centre(&self, cell: usize) -> (f64, f64) {
+    pub(super) fn cell_centre(&self, cell: usize) -> (f64, f64) {
         (
             self.origin_x + ((cell % self.width) as f64 + 0.5) * self.resolution,
             self.origin_y + ((cell / self.width) as f64 + 0.5) * self.resolution,
         )
     }
-
-    /// The base pose with heading `theta` whose sensor sits at the centre of band cell `c`.
-    #[inline]
-    fn anchored_pose(&self, scan: &BaseScan, c: BandCell, theta: f64) -> Pose2 {
-        let (sx, sy) = self.cell_centre(c.cell as usize);
-        let (s, co) = theta.sin_cos();
-        Pose2::new(
-            sx - (co * scan.origin_x - s * scan.origin_y),
-            sy - (s * scan.origin_x + co * scan.origin_y),
-            normalize_angle(theta),
-        )
-    }
-
-    /// The best of the headings `theta0 + k * heading_step`, `|k| <= heading_steps`, with the
-    /// sensor kept at cell `c`, scored on `beams`.
-    fn best_heading(&self, scan: &BaseScan, c: BandCell, theta0: f64, beams: &Subset) -> Pose2 {
-        let k = self.config.heading_steps as i64;
-        let mut best = self.anchored_pose(scan, c, theta0);
-        let mut best_score = f64::NEG_INFINITY;
-        for step in -k..=k {
-            let pose = self.anchored_pose(scan, c, theta0 + step as f64 * self.config.heading_step);
-            let s = self.eval(&pose, scan, beams);
-            if s > best_score {
-                best_score = s;
-                best = pose;
-            }
-        }
-        best
-    }
-
-    /// Polishes up to `refine_top` distinct good candidates of `pool` in place by a compass
-    /// (pattern) search over (x, y, theta): try one step each way per axis, move to the best
-    /// improvement, halve the steps when nothing improves. Candidates are taken best first,
-    /// skipping any within two cells and two heading steps of one already taken (neighbouring
-    /// band cells of one place would all climb to the same optimum). Mode-seeking on purpose:
-    /// twin places then reach the same score, so the importance draw keeps both.
-    fn refine_best(&self, pool: &mut [Candidate], scan: &BaseScan, beams: &Subset) {
-        if self.config.refine_top == 0 || self.config.refine_iterations == 0 {
-            return;
-        }
-        let mut order: Vec<usize> = (0..pool.len()).collect();
-        order.sort_by(|&a, &b| pool[b].score.total_cmp(&pool[a].score).then(a.cmp(&b)));
-        let (near_xy, near_th) = (
-            2.0 * self.resolution,
-            2.0 * self.config.heading_step.max(1e-3),
-        );
-        let mut taken: Vec<Pose2> = Vec::with_capacity(self.config.refine_top);
-        for i in order {
-            if taken.len() == self.config.refine_top {
-                break;
-            }
-            let p = pool[i].pose;
-            if taken
-                .iter()
-                .any(|t| t.distance(&p) < near_xy && t.heading_error(&p) < near_th)
-            {
-                continue;
-            }
-            taken.push(p);
-            let (mut step_xy, mut step_th) = (self.resolution, self.config.heading_step.max(1e-3));
-            let mut cur = pool[i];
-            for _ in 0..self.config.refine_iterations {
-                let moves = [
-                    (step_xy, 0.0, 0.0),
-                    (-step_xy, 0.0, 0.0),
-                    (0.0, step_xy, 0.0),
-                    (0.0, -step_xy, 0.0),
-                    (0.0, 0.0, step_th),
-                    (0.0, 0.0, -step_th),
-                ];
-                let mut best = cur;
-                for (dx, dy, dt) in moves {
-                    let pose = Pose2::new(
-                        cur.pose.x + dx,
-                        cur.pose.y + dy,
-                        normalize_angle(cur.pose.theta + dt),
-                    );
-                    let score = self.eval(&pose, scan, beams);
-                    if score > best.score {
-                        best = Candidate { pose, score };
-                    }
-                }
-                if best.score > cur.score {
-                    cur = best;
-                } else {
-                    step_xy *= 0.5;
-                    step_th *= 0.5;
-                }
-            }
-            pool[i] = cur;
-        }
-    }
 }
 
-/// Indices of `n` pool entries drawn with probability proportional to `exp(score / kappa)` by
-/// a low-variance (systematic) draw: one uniform, `n` evenly spaced pointers.
-fn importance_draw(pool: &[Candidate], n: usize, kappa: f64, rng: &mut FilterRng) -> Vec<usize> {
-    let max = pool
-        .iter()
-        .map(|c| c.score)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let weights: Vec<f64> = pool
-        .iter()
-        .map(|c| ((c.score - max) / kappa).exp())
-        .collect();
-    let total: f64 = weights.iter().sum();
-    let step = total / n as f64;
-    let mut pointer = rng.random::<f64>() * step;
-    let mut out = Vec::with_capacity(n);
-    let (mut i, mut cumulative) = (0usize, weights[0]);
-    for _ in 0..n {
-        while pointer > cumulative && i + 1 < weights.len() {
-            i += 1;
-            cumulative += weights[i];
-        }
-        out.push(i);
-        pointer += step;
+/// Keeps the `keep` best of the coarse sweep (at least one), best first; ties by anchor slot,
+/// then cell, so the order never depends on the sort's internals.
+fn best_first(coarse: &mut Vec<(f64, usize, BandCell)>, keep: usize) {
+    let keep = keep.min(coarse.len()).max(1);
+    let by_score = |a: &(f64, usize, BandCell), b: &(f64, usize, BandCell)| {
+        b.0.total_cmp(&a.0)
+            .then(a.1.cmp(&b.1))
+            .then(a.2.cell.cmp(&b.2.cell))
+    };
+    if keep < coarse.len() {
+        coarse.select_nth_unstable_by(keep - 1, by_score);
+        coarse.truncate(keep);
     }
-    out
+    coarse.sort_by(by_score);
 }

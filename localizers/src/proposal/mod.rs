@@ -4,6 +4,7 @@
 mod base_scan;
 mod config;
 mod feature_transform;
+mod fine;
 mod from_sensor;
 mod injector;
 mod scorer;

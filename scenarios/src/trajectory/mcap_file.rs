@@ -110,34 +110,43 @@ pub fn parse_mcap(bytes: &[u8], file: &Path, wanted: &[&str]) -> Result<RawBag, 
             "expected the closing magic bytes after the footer".into(),
         ));
     }
-    let mut topics: Vec<(String, String)> = Vec::new();
-    let mut ids: Vec<&u16> = ix.channels.keys().collect();
-    ids.sort();
-    for id in ids {
-        let (topic, schema) = &ix.channels[id];
-        let ty = ix.schemas.get(schema).cloned().unwrap_or_default();
-        if !topics.iter().any(|(t, _)| t == topic) {
-            topics.push((topic.clone(), ty));
+    ix.into_bag(file, wanted)
+}
+
+impl Index {
+    /// The bag the index describes: each topic once with its schema's type (channels in id
+    /// order), and the messages of `wanted` topics in file order.
+    fn into_bag(self, file: &Path, wanted: &[&str]) -> Result<RawBag, TrajectoryError> {
+        let mut topics: Vec<(String, String)> = Vec::new();
+        let mut ids: Vec<&u16> = self.channels.keys().collect();
+        ids.sort();
+        for id in ids {
+            let (topic, schema) = &self.channels[id];
+            // A channel may name schema 0 (none): its type is then empty.
+            let ty = self.schemas.get(schema).cloned().unwrap_or_default();
+            if !topics.iter().any(|(t, _)| t == topic) {
+                topics.push((topic.clone(), ty));
+            }
         }
-    }
-    let mut messages = Vec::new();
-    for (offset, channel, data) in ix.pending {
-        let Some((topic, _)) = ix.channels.get(&channel) else {
-            return Err(TrajectoryError::at(
-                file,
-                Location::Offset(offset),
-                format!("message on unknown channel {channel}"),
-            ));
-        };
-        if wanted.contains(&topic.as_str()) {
-            messages.push(RawMessage {
-                topic: topic.clone(),
-                location: Location::Offset(offset),
-                data,
-            });
+        let mut messages = Vec::new();
+        for (offset, channel, data) in self.pending {
+            let Some((topic, _)) = self.channels.get(&channel) else {
+                return Err(TrajectoryError::at(
+                    file,
+                    Location::Offset(offset),
+                    format!("message on unknown channel {channel}"),
+                ));
+            };
+            if wanted.contains(&topic.as_str()) {
+                messages.push(RawMessage {
+                    topic: topic.clone(),
+                    location: Location::Offset(offset),
+                    data,
+                });
+            }
         }
+        Ok(RawBag { topics, messages })
     }
-    Ok(RawBag { topics, messages })
 }
 
 /// Reads an MCAP file keeping the messages of `wanted` topics.
