@@ -284,7 +284,7 @@ localizers:
 /// apartment) is the harness's failure: named on stderr with its trial, seed and reason, in
 /// no localizer's denominator, and the run exits 1 (runs failed; 2 is kept for bad input)
 /// unless `--allow-sim-failures`. It exited 2, like a bad input, before exit codes were
-/// decided in one place.
+/// decided in one place; its reason was bare text before it was typed.
 #[test]
 fn a_simulation_failure_is_named_left_out_and_fails_the_run() {
     let d = tmp("simfail");
@@ -318,6 +318,15 @@ fn a_simulation_failure_is_named_left_out_and_fails_the_run() {
     assert_eq!(a["runs"], 0, "{a}");
     assert_eq!(a["simulation_failures"], 2);
     assert_eq!(a["failures"], 0, "no localizer failed");
+    // Typed in result.json: the part that refused, then its message.
+    let why = &s["runs"][0]["simulation_failure"];
+    assert_eq!(why["kind"], "setup", "{why}");
+    assert!(
+        why["message"]
+            .as_str()
+            .is_some_and(|m| m.starts_with("no free kidnap target 40 m away")),
+        "{why}"
+    );
     assert!(
         results.join("index.html").is_file(),
         "the report is still written"

@@ -6,7 +6,7 @@
 use std::sync::Arc;
 
 use crate::log::SensorLog;
-use crate::results::{Meta, RunResult, Summary};
+use crate::results::{Meta, RunResult, SimulationFailure, Summary};
 use crate::rosbag::TrackStep;
 use crate::scoring::StepRecord;
 use crate::spec::ScenarioSpec;
@@ -32,7 +32,7 @@ pub struct TrialOutcome {
     pub trial: u32,
     /// The recorded log (with its scene), or why the world could not be simulated: then every
     /// run is a simulation failure with no steps.
-    pub log: Result<SensorLog, String>,
+    pub log: Result<SensorLog, SimulationFailure>,
     /// The runs replayed this time, in the scenario's localizer order.
     pub runs: Vec<TrialRun>,
     /// Runs of this trial reused from an interrupted run (no steps or track kept).
@@ -72,7 +72,7 @@ pub enum RunnerEvent {
         /// Trial.
         trial: u32,
         /// Why.
-        error: String,
+        error: SimulationFailure,
     },
     /// One localizer run finished (or was reused).
     RunFinished {

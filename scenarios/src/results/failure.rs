@@ -1,6 +1,7 @@
-//! Why a localizer's run was stopped early: a typed reason, stored in `result.json` as
-//! `{"kind": ..., ...}` so that tools can count failures by kind without parsing messages.
-//! Its `Display` is the one-line text the progress bar, the scorecard and the report print.
+//! Why a localizer's run was stopped early, or why a trial's world could not be simulated:
+//! typed reasons, stored in `result.json` as `{"kind": ..., ...}` so that tools can count
+//! failures by kind without parsing messages. Their `Display` is the one-line text the
+//! progress bar, the scorecard and the report print.
 
 use std::fmt;
 
@@ -141,6 +142,64 @@ impl From<FailureWire> for RunFailure {
     }
 }
 
+/// Why a trial's world could not be simulated (then none of its runs is a localizer's
+/// result). Stored as `{"kind": ..., "message": ...}`; printed as its message.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(from = "SimulationFailureWire")]
+pub struct SimulationFailure {
+    /// Which part refused.
+    pub kind: SimulationFailureKind,
+    /// What it said.
+    pub message: String,
+}
+
+/// The part of the simulation that failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SimulationFailureKind {
+    /// The world refused something (an event's door, a person's start...).
+    World,
+    /// The robot refused something (its spawn, a teleport...).
+    Robot,
+    /// No random tour could be drawn.
+    Tour,
+    /// No valid placement or plan was found (a kidnap target, a start).
+    Setup,
+    /// The world's map could not be given to the localizers.
+    Bridge,
+    /// Recorded by an older build as bare text.
+    Unclassified,
+}
+
+impl fmt::Display for SimulationFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+/// What `result.json` may hold for a simulation failure: the typed form, or older bare text.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum SimulationFailureWire {
+    Typed {
+        kind: SimulationFailureKind,
+        message: String,
+    },
+    Text(String),
+}
+
+impl From<SimulationFailureWire> for SimulationFailure {
+    fn from(w: SimulationFailureWire) -> SimulationFailure {
+        match w {
+            SimulationFailureWire::Typed { kind, message } => SimulationFailure { kind, message },
+            SimulationFailureWire::Text(message) => SimulationFailure {
+                kind: SimulationFailureKind::Unclassified,
+                message,
+            },
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -184,6 +243,22 @@ mod tests {
             }
         );
         assert_eq!(f.to_string(), "diverged at t = 1.00 s: test");
+        let sim: SimulationFailure = serde_json::from_str("\"no free kidnap target\"").unwrap();
+        assert_eq!(sim.kind, SimulationFailureKind::Unclassified);
+        assert_eq!(sim.to_string(), "no free kidnap target");
+        let typed = SimulationFailure {
+            kind: SimulationFailureKind::Tour,
+            message: "no free start pose for the random tour".into(),
+        };
+        let json = serde_json::to_string(&typed).unwrap();
+        assert_eq!(
+            json,
+            r#"{"kind":"tour","message":"no free start pose for the random tour"}"#
+        );
+        assert_eq!(
+            serde_json::from_str::<SimulationFailure>(&json).unwrap(),
+            typed
+        );
         // A kind this build does not know is refused, not guessed.
         assert!(
             serde_json::from_str::<RunFailure>(r#"{"kind": "melted", "message": "x"}"#).is_err()

@@ -16,7 +16,7 @@ mod task;
 
 pub use aggregate::{Aggregate, aggregate};
 pub use cost::{CostFigures, LocalizerCost};
-pub use failure::RunFailure;
+pub use failure::{RunFailure, SimulationFailure, SimulationFailureKind};
 pub use key::RunKey;
 pub use meta::{Meta, PartitionSource, git_revision};
 pub use partition::{Partition, PartitionParseError};

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::failure::RunFailure;
+use super::failure::{RunFailure, SimulationFailure};
 use super::key::RunKey;
 use super::task::TaskKind;
 use crate::scoring::{
@@ -46,7 +46,7 @@ pub struct RunResult {
     /// Why the world could not be simulated, when it could not: then nothing was replayed,
     /// the run is no localizer's result, and aggregates leave it out of every denominator.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub simulation_failure: Option<String>,
+    pub simulation_failure: Option<SimulationFailure>,
     /// [`trace_digest`] of the run's steps: a run with the digest of an earlier trial of the
     /// same scenario and localizer repeats it, and aggregates count it once.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -96,7 +96,7 @@ impl RunResult {
         task: TaskKind,
         localizer_kind: &str,
         config_digest: String,
-        why: String,
+        why: SimulationFailure,
         c: &LocalizedCriterion,
     ) -> RunResult {
         let mut r = RunResult::score(

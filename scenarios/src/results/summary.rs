@@ -2,8 +2,8 @@
 //! seeds. The schema is versioned (`schema_version`); a reader refuses a version it does not
 //! know. Field units are in the names (`_s`, `_m`, `_deg`, `_ms`).
 //!
-//! Schema 3 (2 stored a run's `failure` as bare text, read as
-//! [`super::RunFailure::Unclassified`]; 1 counted scans as steps and is refused):
+//! Schema 3 (2 stored a run's `failure` and `simulation_failure` as bare text, read as their
+//! `unclassified` kinds; 1 counted scans as steps and is refused):
 //! - `schema_version` (3), `locbench_version`, `master_seed`, `git_revision` ("unknown" when
 //!   not in a git checkout), `partition` (e.g. `hash:1/4`, or null for a whole run),
 //!   `interrupted` (only present, as `true`, when a signal stopped the run early);
@@ -133,7 +133,7 @@ impl Summary {
                     .iter()
                     .any(|(sc, t, _)| *sc == r.key.scenario && *t == r.key.trial)
             {
-                out.push((&r.key.scenario, r.key.trial, why));
+                out.push((&r.key.scenario, r.key.trial, &why.message));
             }
         }
         out

@@ -17,7 +17,8 @@ use super::simulation::simulate;
 use crate::events::{Reporter, RunnerEvent, TrialOutcome, TrialRun};
 use crate::log::SensorLog;
 use crate::results::{
-    Meta, Partition, PartitionSource, RunKey, RunResult, SCHEMA_VERSION, Summary, git_revision,
+    Meta, Partition, PartitionSource, RunKey, RunResult, SCHEMA_VERSION, SimulationFailure,
+    Summary, git_revision,
 };
 use crate::seed::{derive_seed, stable_hash};
 use crate::spec::LocalizerEntry;
@@ -157,7 +158,7 @@ fn run_simulation(
 ) -> Vec<RunResult> {
     let s = &p.scenario.spec;
     let trial = job.trial;
-    let sim = simulate(p, opts.master_seed, trial).map_err(|e| e.to_string());
+    let sim = simulate(p, opts.master_seed, trial).map_err(|e| e.failure());
     reporter.on_event(&match &sim {
         Ok(log) => RunnerEvent::Simulated {
             scenario: s.name.clone(),
@@ -211,7 +212,7 @@ fn run_localizer(
     e: &LocalizerEntry,
     digest: String,
     trial: u32,
-    sim: &Result<SensorLog, String>,
+    sim: &Result<SensorLog, SimulationFailure>,
     seed: u64,
     opts: &RunOptions,
 ) -> TrialRun {

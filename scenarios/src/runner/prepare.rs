@@ -3,6 +3,7 @@
 use robots::{DriveConfig, RobotModel, UrdfOptions};
 use world::{MapSpec, World, WorldConfig};
 
+use crate::results::{SimulationFailure, SimulationFailureKind};
 use crate::spec::error::{At, SpecError, invalid};
 use crate::spec::load::LoadedScenario;
 use crate::spec::validate::{FreeSpace, validate_geometry};
@@ -28,6 +29,23 @@ pub enum SimError {
     /// The world's map could not be given to the localizers.
     #[error(transparent)]
     Bridge(#[from] crate::bridge::BridgeError),
+}
+
+impl SimError {
+    /// The failure recorded against the trial's runs: which part refused, and its message.
+    pub fn failure(&self) -> SimulationFailure {
+        let kind = match self {
+            SimError::World(_) => SimulationFailureKind::World,
+            SimError::Robot(_) => SimulationFailureKind::Robot,
+            SimError::Setup(_) => SimulationFailureKind::Setup,
+            SimError::Tour(_) => SimulationFailureKind::Tour,
+            SimError::Bridge(_) => SimulationFailureKind::Bridge,
+        };
+        SimulationFailure {
+            kind,
+            message: self.to_string(),
+        }
+    }
 }
 
 /// What every trial of a scenario shares: the map and the robot, loaded and checked once.

@@ -2,7 +2,7 @@
 
 use super::format::{median, table, times};
 use super::*;
-use crate::results::{Summary, TaskKind};
+use crate::results::{SimulationFailure, SimulationFailureKind, Summary, TaskKind};
 use crate::scoring::Spread;
 
 #[test]
@@ -96,7 +96,10 @@ fn a_failed_simulation_is_in_no_localizer_s_denominator() {
         TaskKind::Tracking,
         "amcl",
         "d".into(),
-        "no reachable goal for the random tour".into(),
+        SimulationFailure {
+            kind: SimulationFailureKind::Tour,
+            message: "no reachable goal for the random tour".into(),
+        },
         &c,
     );
     assert!(!failed.success());
