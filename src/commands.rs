@@ -163,8 +163,8 @@ pub(crate) fn read_summaries_to_compare(base: &Path, new: &Path) -> Result<(Summ
         );
     }
     Ok((
-        Summary::from_json(&bt, &bf.display().to_string())?,
-        Summary::from_json(&nt, &nf.display().to_string())?,
+        Summary::from_json_readable(&bt, &bf.display().to_string())?,
+        Summary::from_json_readable(&nt, &nf.display().to_string())?,
     ))
 }
 

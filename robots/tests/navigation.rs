@@ -104,7 +104,7 @@ fn a_start_in_a_pocket_is_refused_with_where_it_was() {
         err,
         TourError::Pocket {
             draws: 1,
-            clearance: 0.25,
+            clearance_m: 0.25,
             last: Some(inside)
         }
     );

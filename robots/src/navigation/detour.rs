@@ -1,7 +1,7 @@
 //! A door closed across the robot's route (a door event, or a random tour planned while it was
 //! open) would hold the robot for the rest of the run: the route follower has no map, so it
 //! waits, backs off and retries forever. A real robot's planner sees the closed door in its
-//! costmap and goes another way; the runner plays that planner. When the follower has backed
+//! costmap and goes another way; `detour_route` plays that planner (the scenario runner, which has the map, calls it). When the follower has backed
 //! off [`DETOUR_AFTER_BACK_OFFS`] times since the last check and the map, with the doors as
 //! they are now, says the path ahead is blocked, [`detour_route`] re-plans from the robot to
 //! the first waypoint further along that it can still reach. A person in the way leaves the

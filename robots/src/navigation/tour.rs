@@ -26,14 +26,14 @@ pub enum TourError {
     /// Every start drawn (or the one given) lies in a pocket of free space.
     #[error(
         "every one of {draws} start pose(s) of the random tour lies in a pocket of less than \
-         {MIN_REGION_M2} m^2 of free space at clearance {clearance:.2} m{}",
+         {MIN_REGION_M2} m^2 of free space at clearance {clearance_m:.2} m{}",
         last.map_or(String::new(), |p| format!(", the last at ({:.2}, {:.2})", p.x, p.y))
     )]
     Pocket {
         /// Starts tried.
         draws: usize,
         /// The tour's clearance, m.
-        clearance: f64,
+        clearance_m: f64,
         /// The last start tried.
         last: Option<Pose2>,
     },
@@ -117,7 +117,7 @@ pub fn random_tour(
     }
     Err(TourError::Pocket {
         draws,
-        clearance: r,
+        clearance_m: r,
         last,
     })
 }

@@ -102,15 +102,26 @@ impl Summary {
         serde_json::from_str::<Version>(text).map(|v| v.schema_version)
     }
 
-    /// Parses a `summary.json` (`file` names it in errors), refusing schema versions not in
-    /// [`READABLE_SCHEMA_VERSIONS`].
+    /// Parses a `summary.json` of this build's schema ([`SCHEMA_VERSION`]; `file` names it in
+    /// errors), refusing other versions: what `merge`, `report` and `--resume` need, since
+    /// they write the result back.
     pub fn from_json(text: &str, file: &str) -> Result<Summary, SummaryReadError> {
+        Self::from_json_of(text, file, &[SCHEMA_VERSION])
+    }
+
+    /// Parses a `summary.json` of any schema in [`READABLE_SCHEMA_VERSIONS`], for readers that
+    /// only compare (a baseline written by an older build).
+    pub fn from_json_readable(text: &str, file: &str) -> Result<Summary, SummaryReadError> {
+        Self::from_json_of(text, file, &READABLE_SCHEMA_VERSIONS)
+    }
+
+    fn from_json_of(text: &str, file: &str, versions: &[u32]) -> Result<Summary, SummaryReadError> {
         let version =
             Summary::schema_version_of(text).map_err(|e| SummaryReadError::NotASummary {
                 file: file.into(),
                 reason: e.to_string(),
             })?;
-        if !READABLE_SCHEMA_VERSIONS.contains(&version) {
+        if !versions.contains(&version) {
             return Err(SummaryReadError::Version {
                 file: file.into(),
                 found: version,
@@ -144,5 +155,33 @@ impl Summary {
         self.aggregates
             .iter()
             .find(|a| a.scenario == scenario && a.localizer == localizer)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `merge`, `report` and `--resume` write what they read back, so they read only this
+    /// schema; `compare` also reads schema 2 (whose failures are text). When schema 2 became
+    /// readable for `compare`, `merge` took schema 2 parts too and wrote a mixed directory.
+    #[test]
+    fn only_compare_reads_an_older_schema() {
+        let s = Summary::from_runs(Vec::new(), 1, "r".into(), None);
+        let mut v = serde_json::to_value(&s).unwrap();
+        v["schema_version"] = serde_json::json!(2);
+        let old = v.to_string();
+        assert!(matches!(
+            Summary::from_json(&old, "old.json"),
+            Err(SummaryReadError::Version { found: 2, .. })
+        ));
+        assert_eq!(
+            Summary::from_json_readable(&old, "old.json")
+                .unwrap()
+                .schema_version,
+            2
+        );
+        v["schema_version"] = serde_json::json!(1);
+        assert!(Summary::from_json_readable(&v.to_string(), "older.json").is_err());
     }
 }

@@ -18,9 +18,8 @@ use super::metadata::{Durability, TopicInfo, offered_qos_profiles};
 pub const CDR_LE_HEADER: [u8; 4] = [0x00, 0x01, 0x00, 0x00];
 
 /// A message CDR-encoded as a ROS 2 middleware would put it on the wire.
-pub fn to_cdr<T: Serialize>(msg: &T) -> Result<Vec<u8>, String> {
-    let body =
-        cdr_encoding::to_vec::<T, byteorder::LittleEndian>(msg).map_err(|e| e.to_string())?;
+pub fn to_cdr<T: Serialize>(msg: &T) -> Result<Vec<u8>, cdr_encoding::Error> {
+    let body = cdr_encoding::to_vec::<T, byteorder::LittleEndian>(msg)?;
     let mut out = Vec::with_capacity(body.len() + 4);
     out.extend_from_slice(&CDR_LE_HEADER);
     out.extend_from_slice(&body);
@@ -125,10 +124,10 @@ impl BagFile {
         msg: &T,
     ) -> Result<(), RosbagError> {
         let t = &mut self.topics[topic.0];
-        let data = to_cdr(msg).map_err(|message| RosbagError::Cdr {
+        let data = to_cdr(msg).map_err(|e| RosbagError::Cdr {
             path: self.path.clone(),
             topic: t.info.name.clone(),
-            message,
+            message: e.to_string(),
         })?;
         let header = mcap::records::MessageHeader {
             channel_id: t.channel,

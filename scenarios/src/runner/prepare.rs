@@ -59,10 +59,11 @@ pub struct Prepared {
     pub model: RobotModel,
     /// The drive, with the scenario's odometry calibration.
     pub drive: DriveConfig,
-    /// The validated scenario in plain form (route, events, kidnap), what trials simulate.
+    /// The validated scenario in plain form (route, events, kidnap), what trials simulate. A
+    /// snapshot of `scenario` taken by [`prepare`]: change the scenario, then prepare again.
     pub plan: Scenario,
-    /// The configuration as JSON, serialized once here so that what the config digests and
-    /// fingerprints hash cannot fail later.
+    /// The configuration as JSON, serialized once by [`prepare`] so that what the config
+    /// digests and fingerprints hash cannot fail later; a snapshot like `plan`.
     pub config_json: ConfigJson,
 }
 

@@ -132,6 +132,22 @@ pub fn finish(
     if spec.localizers.is_none() {
         spec.localizers = Some(default_localizers());
     }
+    // A spec deserialized by the caller may hold localizer specs still to be read; those the
+    // parse of a file read already are gone from `pending`, so this reads nothing twice.
+    spec.resolve_localizers(base).map_err(|(i, _, l)| {
+        let at = l.detail.as_ref().map_or(At::default(), |d| At::from(d.at));
+        let inner = l
+            .detail
+            .map(|d| format!(".{}", d.inner_path))
+            .unwrap_or_default();
+        invalid(
+            source,
+            at,
+            &format!("localizers[{i}].spec{inner}"),
+            "a localizer spec that reads",
+            l.message,
+        )
+    })?;
     validate_values(&spec, source)?;
     for (i, l) in spec.localizers.iter_mut().flatten().enumerate() {
         if let Some(x) = &mut l.external {
@@ -246,6 +262,27 @@ mod tests {
         names.sort();
         names.dedup();
         assert_eq!(names.len(), l.len());
+    }
+
+    /// A scenario deserialized by a caller (not parsed from a file) may hold a localizer spec
+    /// still to be read; `finish` reads it and refuses a bad one by its field, where
+    /// validation would otherwise only see an entry with no localizer.
+    #[test]
+    fn finish_reads_a_pending_localizer_spec() {
+        let j = |max: serde_json::Value| {
+            serde_json::json!({
+                "name": "p", "duration_s": 5,
+                "route": {"waypoints": [[1, 1], [2, 1]]}, "task": {"type": "tracking"},
+                "localizers": [{"name": "m", "spec": {"max_particles": max, "type": "mcl"}}]
+            })
+        };
+        let bad: ScenarioSpec = serde_json::from_value(j(serde_json::json!("lots"))).unwrap();
+        assert!(bad.localizers.as_ref().unwrap()[0].pending.is_some());
+        let e = finish(bad, "p.json", None).unwrap_err();
+        assert_eq!(e.field(), Some("localizers[0].spec.max_particles"), "{e}");
+        let good: ScenarioSpec = serde_json::from_value(j(serde_json::json!(300))).unwrap();
+        let l = finish(good, "p.json", None).unwrap();
+        assert_eq!(l.localizers()[0].kind(), "mcl");
     }
 
     #[test]

@@ -167,13 +167,14 @@ impl ScenarioSpec {
         Ok(notes)
     }
 
-    /// Reads and parses a scenario file.
+    /// Reads and parses a scenario file; a localizer's relative `nav2_params` resolves
+    /// against the file's directory, as [`crate::spec::load_file`] does.
     pub fn from_yaml_file(path: &Path) -> Result<ScenarioSpec, SpecError> {
         let text = std::fs::read_to_string(path).map_err(|error| SpecError::Io {
             file: path.to_path_buf(),
             error,
         })?;
-        Self::from_yaml_str(&text, &path.display().to_string())
+        Self::from_yaml_str_in(&text, &path.display().to_string(), path.parent()).map(|(s, _)| s)
     }
 
     /// Number of trials.

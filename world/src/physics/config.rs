@@ -36,8 +36,8 @@ pub struct WorldConfig {
     /// calibration error, the seeded 2 m/s wall-ramming test that allows 5 mm of contact
     /// softness, door and person contacts) holds at this step. Rapier's step costs about the
     /// same whatever its length, so a simulated second costs 0.75x what it did at 0.01 s
-    /// (Rusty's route with 10 people, 2026-12-14: 946 M -> 723 M instructions per 120 simulated
-    /// s).
+    /// (measured 2026-12-14 on a robots-only route loop with 10 people, not the suite's path:
+    /// 946 M -> 723 M instructions per 120 simulated s).
     #[serde(default = "default_dt")]
     pub dt: f64,
     /// Rapier's speculative-contact distance, metres (`normalized_prediction_distance` at
@@ -51,12 +51,12 @@ pub struct WorldConfig {
     pub prediction_distance: f64,
     /// Run rapier's incremental broad-phase BVH optimization every step (default false).
     /// The pass only rebuilds subtrees for query speed; the trajectories were the same without
-    /// it wherever compared (Rusty's route with 10, 20 and 40 people: the same final pose and
+    /// it wherever compared (a robot route with 10, 20 and 40 people: the same final pose and
     /// back-offs; pinned by a test for 12 walkers over 60 s, 3 seeds, bit for bit). In these
-    /// worlds, a few dozen static solids
-    /// and up to a few dozen moving discs re-inserted as they move, it cost 12% of a step and
-    /// bought nothing: without it 1501x -> 1715x real time per core (10 people, 1200 s), and
-    /// no slow-down over an hour simulated (1709x at 3600 s). Rapier recommends it for scenes
+    /// worlds, a few dozen static solids and up to a few dozen moving discs re-inserted as
+    /// they move, it cost 12% of a step and bought nothing (measured 2026-12-14 on a
+    /// robots-only route loop, not the suite's path: 1501x -> 1715x real time per core with 10
+    /// people over 1200 s, and no slow-down over an hour simulated). Rapier recommends it for scenes
     /// whose many moving bodies drift far from where they were inserted; turn it on for such
     /// a world.
     #[serde(default)]

@@ -29,8 +29,8 @@ fn gaussian(rng: &mut Xoshiro256PlusPlus) -> f64 {
 }
 
 /// The initial belief of a run that starts at `start` on `map`, a global one seeded by
-/// `seeding` (draws from `rng`, the `init` stream). A tracking belief's mean is the start moved by one draw of its own covariance, so
-/// a localizer is not handed the truth.
+/// `seeding` (draws from `rng`, the `init` stream). A tracking belief's mean is the start
+/// moved by one draw of its own covariance, so a localizer is not handed the truth.
 pub(super) fn initial_belief(
     task: &TaskSpec,
     seeding: Seeding,

@@ -33,6 +33,15 @@ pub(super) fn validate_localizers(s: &ScenarioSpec, file: &str) -> Result<(), Sp
                 format!("{:?}", l.name),
             ));
         }
+        if l.pending.is_some() {
+            return Err(invalid(
+                file,
+                none,
+                &format!("localizers[{i}].spec"),
+                "a localizer spec that reads (resolved by ScenarioSpec::resolve_localizers)",
+                "a spec not yet resolved",
+            ));
+        }
         if l.source().is_none() {
             return Err(invalid(
                 file,
