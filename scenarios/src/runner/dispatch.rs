@@ -4,7 +4,7 @@
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use super::evaluate::{Replay, failed_from_start, panic_text, replay, replay_with};
+use super::evaluate::{Replay, failed_from_start, replay, replay_built};
 use crate::external::replay_external;
 use crate::log::SensorLog;
 use crate::results::RunFailure;
@@ -34,21 +34,8 @@ pub fn replay_entry(
                 seed,
                 run: key.clone(),
             };
-            match catch_unwind(AssertUnwindSafe(|| custom.build(&ctx))) {
-                Ok(Ok(l)) => replay_with(log, l, regions, record),
-                Ok(Err(e)) => failed_from_start(
-                    log,
-                    RunFailure::BuildFailed {
-                        message: e.to_string(),
-                    },
-                ),
-                Err(p) => failed_from_start(
-                    log,
-                    RunFailure::BuildPanicked {
-                        message: panic_text(&*p),
-                    },
-                ),
-            }
+            let built = catch_unwind(AssertUnwindSafe(|| custom.build(&ctx)));
+            replay_built(log, built, regions, record)
         }
         None => failed_from_start(
             log,

@@ -5,7 +5,7 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::time::Instant;
 
-use localizers::{Diagnostics, Estimate, Localizer, LocalizerSpec};
+use localizers::{Diagnostics, Estimate, Localizer, LocalizerError, LocalizerSpec};
 
 use crate::log::{SensorLog, StartBelief, Tick};
 use crate::results::RunFailure;
@@ -73,6 +73,17 @@ pub fn replay(
     let built = catch_unwind(AssertUnwindSafe(|| {
         localizers::build(spec, log.map.clone(), log.mount, seed)
     }));
+    replay_built(log, built, regions, record)
+}
+
+/// Replays `log` into what building a localizer gave (its panic caught): a build error or
+/// panic is the run's failure from the first tick.
+pub(crate) fn replay_built(
+    log: &SensorLog,
+    built: std::thread::Result<Result<Box<dyn Localizer>, LocalizerError>>,
+    regions: &[RegionSpec],
+    record: Option<usize>,
+) -> Replay {
     match built {
         Ok(Ok(l)) => replay_with(log, l, regions, record),
         Ok(Err(e)) => failed_from_start(
