@@ -6,9 +6,9 @@ mod common;
 
 use std::f64::consts::PI;
 
-use common::{apartment_with_rusty, run};
+use common::{apartment_with_rusty, run, rusty_following};
 use rand::{RngExt, SeedableRng};
-use robots::navigation::{Driver, FollowerConfig, random_tour};
+use robots::navigation::random_tour;
 use robots::{DriveConfig, Robot, RobotModel};
 use world::people::CrowdSpec;
 use world::{LidarNoise, LidarSpec, Pose2, World, WorldConfig, Xoshiro256PlusPlus};
@@ -220,14 +220,7 @@ fn trajectory(seed: u64) -> Vec<u64> {
             keep_clear: vec![[start.x, start.y, 1.0]],
         })
         .unwrap();
-    let mut robot = Robot::spawn(
-        &mut world,
-        &RobotModel::rusty(),
-        start,
-        &DriveConfig::default(),
-    )
-    .unwrap();
-    let mut driver = Driver::new(tour.waypoints, FollowerConfig::default(), 20.0).unwrap();
+    let (mut robot, mut driver) = rusty_following(&mut world, start, tour.waypoints);
     let lidar = LidarSpec {
         noise: LidarNoise::typical(),
         ..LidarSpec::default()

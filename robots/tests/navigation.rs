@@ -1,6 +1,9 @@
 //! Planning on the world's navigation grid, random tours on any map, and the route follower
 //! driving Rusty through the Apartment.
 
+mod common;
+
+use common::rusty_following;
 use rand::SeedableRng;
 use robots::navigation::{
     Driver, FollowerConfig, FollowerState, TourError, obstacle_ahead, random_tour,
@@ -139,13 +142,6 @@ fn random_tour_on_a_ros_map() {
     let tour = random_tour(&nav, 0.2, 4, None, &mut rng).unwrap();
     assert_eq!(tour.goals.len(), 4);
     assert_clear(&nav, (tour.start.x, tour.start.y), &tour.waypoints, 0.2);
-}
-
-/// Rusty spawned at `start` with a 20 Hz driver for `path` (default follower settings).
-fn rusty_following(world: &mut World, start: Pose2, path: Vec<(f64, f64)>) -> (Robot, Driver) {
-    let robot = Robot::spawn(world, &RobotModel::rusty(), start, &DriveConfig::default()).unwrap();
-    let driver = Driver::new(path, FollowerConfig::default(), 20.0).unwrap();
-    (robot, driver)
 }
 
 fn drive(world: &mut World, robot: &mut Robot, driver: &mut Driver, seconds: f64) -> FollowerState {

@@ -1,8 +1,15 @@
 //! Shared helpers for the physics tests.
 #![allow(dead_code)]
 
-use robots::{DriveConfig, Robot, RobotModel};
+use robots::{DriveConfig, Driver, FollowerConfig, Robot, RobotModel};
 use world::{Pose2, World};
+
+/// Rusty spawned at `start` with a 20 Hz driver for `path` (default follower settings).
+pub fn rusty_following(world: &mut World, start: Pose2, path: Vec<(f64, f64)>) -> (Robot, Driver) {
+    let robot = Robot::spawn(world, &RobotModel::rusty(), start, &DriveConfig::default()).unwrap();
+    let driver = Driver::new(path, FollowerConfig::default(), 20.0).unwrap();
+    (robot, driver)
+}
 
 /// The Apartment with Rusty spawned at `pose`.
 pub fn apartment_with_rusty(pose: Pose2, config: &DriveConfig) -> (World, Robot) {

@@ -203,10 +203,12 @@ fn rel(old: f64, new: f64) -> f64 {
     }
 }
 
+/// The aggregate rule for one field (`what`, shown as `label`, e.g. `recovery_time_s
+/// (median)`): a regression when the median grew by more than `share` and `abs_floor`.
 fn metric(
     c: &mut Comparison,
     id: &Pair,
-    what: &str,
+    (what, label): (&str, &str),
     old: Option<f64>,
     new: Option<f64>,
     share: f64,
@@ -219,22 +221,22 @@ fn metric(
                 c.regressions.push(id.finding(
                     what,
                     format!(
-                        "{what} {o:.3} -> {n:.3} (+{:.0}%, tolerance {:.0}%)",
+                        "{label} {o:.3} -> {n:.3} (+{:.0}%, tolerance {:.0}%)",
                         100.0 * r,
                         100.0 * share
                     ),
                 ));
             } else if -r > share && o - n > abs_floor {
-                c.improvements
-                    .push(id.finding(what, format!("{what} {o:.3} -> {n:.3} ({:.0}%)", 100.0 * r)));
+                let text = format!("{label} {o:.3} -> {n:.3} ({:.0}%)", 100.0 * r);
+                c.improvements.push(id.finding(what, text));
             }
         }
         (Some(o), None) => c
             .regressions
-            .push(id.finding(what, format!("{what} {o:.3} -> never/none"))),
+            .push(id.finding(what, format!("{label} {o:.3} -> never/none"))),
         (None, Some(n)) => c
             .improvements
-            .push(id.finding(what, format!("{what} never/none -> {n:.3}"))),
+            .push(id.finding(what, format!("{label} never/none -> {n:.3}"))),
         (None, None) => {}
     }
 }
@@ -274,7 +276,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
     metric(
         c,
         id,
-        "rmse_position_m",
+        ("rmse_position_m", "rmse_position_m"),
         b.rmse_position_m.median,
         n.rmse_position_m.median,
         t.rmse_share,
@@ -284,7 +286,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
         metric(
             c,
             id,
-            "converge_time_s (median)",
+            ("converge_time_s", "converge_time_s (median)"),
             bs.median,
             ns.median,
             t.time_share,
@@ -295,7 +297,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
         metric(
             c,
             id,
-            "recovery_time_s (median)",
+            ("recovery_time_s", "recovery_time_s (median)"),
             bs.median,
             ns.median,
             t.time_share,
@@ -306,7 +308,7 @@ fn compare_pair(c: &mut Comparison, b: &Aggregate, n: &Aggregate, t: &Tolerances
         metric(
             c,
             id,
-            "ms_per_update (median)",
+            ("ms_per_update", "ms_per_update (median)"),
             b.ms_per_update_median,
             n.ms_per_update_median,
             share,
@@ -350,4 +352,25 @@ pub fn compare(baseline: &Summary, new: &Summary, t: &Tolerances) -> Comparison 
         }
     }
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The aggregate rule names the field a finding is about as the paired rule does; its
+    /// qualifier stays in the text. (The qualifier was once part of the name.)
+    #[test]
+    fn the_aggregate_rule_names_the_field_and_keeps_the_qualifier_in_the_text() {
+        let p = Pair {
+            scenario: "k",
+            localizer: "amcl",
+        };
+        let mut c = Comparison::default();
+        let field = ("recovery_time_s", "recovery_time_s (median)");
+        metric(&mut c, &p, field, Some(1.0), Some(9.0), 0.2, 0.5);
+        let g = &c.regressions[0];
+        assert_eq!(g.what, "recovery_time_s");
+        assert!(g.to_string().contains("(median) 1.000 -> 9.000"), "{g}");
+    }
 }

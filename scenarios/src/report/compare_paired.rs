@@ -118,12 +118,13 @@ pub(super) fn compare_runs(
         return false;
     }
     let n = pairs.len();
-    let mut yes_no = |what: &str, good: fn(&RunResult) -> bool| {
+    // `what` names the outcome in findings; `label` in their text.
+    let mut yes_no = |what: &str, label: &str, good: fn(&RunResult) -> bool| {
         let lost = pairs.iter().filter(|(b, n)| good(b) && !good(n)).count() as u32;
         let won = pairs.iter().filter(|(b, n)| !good(b) && good(n)).count() as u32;
         let p = mcnemar_p(lost, won);
         let text = format!(
-            "{what} lost in {lost} and gained in {won} of {n} paired trials (McNemar p = {p:.3})"
+            "{label} lost in {lost} and gained in {won} of {n} paired trials (McNemar p = {p:.3})"
         );
         if p < t.alpha && lost > won {
             c.regressions.push(id.finding(what, text));
@@ -137,8 +138,8 @@ pub(super) fn compare_runs(
             ));
         }
     };
-    yes_no("success", RunResult::success);
-    yes_no("right mode (no held wrong mode)", |r| {
+    yes_no("success", "success", RunResult::success);
+    yes_no("right mode", "right mode (no held wrong mode)", |r| {
         !r.global.is_some_and(|g| g.wrong_mode)
     });
     let fb = pairs.iter().filter(|(b, _)| b.failure.is_some()).count();

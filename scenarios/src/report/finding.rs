@@ -13,8 +13,8 @@ pub struct Finding {
     pub localizer: String,
     /// What changed, the same name whichever rule decided: a result field
     /// (`rmse_position_m`, `recovery_time_s`, `ms_per_update`, ...), `success`, `right mode`,
-    /// `failed runs`, or `missing` (the pair is absent from the new results). The rule's
-    /// qualifier (`(median)`, `(no held wrong mode)`) is in `text`, not here.
+    /// `failed runs`, or `missing` (the pair is absent from the new results). A rule's
+    /// qualifier (`(median)`, `(no held wrong mode)`) is in `text` only.
     pub what: String,
     /// The change with its figures, as printed after `scenario / localizer: `.
     pub text: String,
@@ -34,14 +34,12 @@ pub(super) struct Pair<'a> {
 }
 
 impl Pair<'_> {
-    /// A finding about `what` of this pair (a qualifier in parentheses after the name, as in
-    /// `recovery_time_s (median)`, is left out of [`Finding::what`]).
+    /// A finding about `what` of this pair.
     pub fn finding(&self, what: &str, text: String) -> Finding {
-        let name = what.split(" (").next().unwrap_or(what);
         Finding {
             scenario: self.scenario.to_string(),
             localizer: self.localizer.to_string(),
-            what: name.to_string(),
+            what: what.to_string(),
             text,
         }
     }
@@ -60,12 +58,5 @@ mod tests {
         let f = p.finding("recovery_time_s", "recovery_time_s +5.900 s".into());
         assert_eq!(f.to_string(), "kidnapped / amcl: recovery_time_s +5.900 s");
         assert_eq!(f.what, "recovery_time_s");
-        // The aggregate rule's qualifier stays in the text: both rules name the same field.
-        let g = p.finding(
-            "recovery_time_s (median)",
-            "recovery_time_s (median) 1.0 -> 9.0".into(),
-        );
-        assert_eq!(g.what, "recovery_time_s");
-        assert!(g.to_string().ends_with("(median) 1.0 -> 9.0"));
     }
 }

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 /// succeeds. (A world that could not be simulated is no localizer's failure: see
 /// [`super::RunResult::simulation_failure`].)
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", from = "FailureWire")]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum RunFailure {
     /// The localizer could not be built from its spec (the localizer's own error).
     BuildFailed {
@@ -97,55 +97,9 @@ impl fmt::Display for RunFailure {
     }
 }
 
-/// What `result.json` may hold: the tagged form, or the bare text of an older build.
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum FailureWire {
-    Typed(TypedFailure),
-    Text(String),
-}
-
-/// [`RunFailure`]'s tagged form without the `from` hook (which would recurse).
-#[derive(Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-enum TypedFailure {
-    BuildFailed { message: String },
-    BuildPanicked { message: String },
-    InitializeFailed { message: String },
-    InitializePanicked { message: String },
-    Diverged { t_s: f64, message: String },
-    Panicked { t_s: f64, message: String },
-    NonFiniteEstimate { t_s: f64, estimate: String },
-    External { message: String },
-    Unclassified { message: String },
-}
-
-impl From<FailureWire> for RunFailure {
-    fn from(w: FailureWire) -> RunFailure {
-        use TypedFailure as T;
-        match w {
-            FailureWire::Text(message) => RunFailure::Unclassified { message },
-            FailureWire::Typed(t) => match t {
-                T::BuildFailed { message } => RunFailure::BuildFailed { message },
-                T::BuildPanicked { message } => RunFailure::BuildPanicked { message },
-                T::InitializeFailed { message } => RunFailure::InitializeFailed { message },
-                T::InitializePanicked { message } => RunFailure::InitializePanicked { message },
-                T::Diverged { t_s, message } => RunFailure::Diverged { t_s, message },
-                T::Panicked { t_s, message } => RunFailure::Panicked { t_s, message },
-                T::NonFiniteEstimate { t_s, estimate } => {
-                    RunFailure::NonFiniteEstimate { t_s, estimate }
-                }
-                T::External { message } => RunFailure::External { message },
-                T::Unclassified { message } => RunFailure::Unclassified { message },
-            },
-        }
-    }
-}
-
 /// Why a trial's world could not be simulated (then none of its runs is a localizer's
 /// result). Stored as `{"kind": ..., "message": ...}`; printed as its message.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(from = "SimulationFailureWire")]
 pub struct SimulationFailure {
     /// Which part refused.
     pub kind: SimulationFailureKind,
@@ -177,32 +131,69 @@ impl fmt::Display for SimulationFailure {
     }
 }
 
-/// What `result.json` may hold for a simulation failure: the typed form, or older bare text.
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum SimulationFailureWire {
-    Typed {
-        kind: SimulationFailureKind,
-        message: String,
-    },
-    Text(String),
+/// A failure that an older build (schema 2) stored as bare text.
+pub(super) trait FromText {
+    /// The failure of that text, of its `unclassified` kind.
+    fn from_text(message: String) -> Self;
 }
 
-impl From<SimulationFailureWire> for SimulationFailure {
-    fn from(w: SimulationFailureWire) -> SimulationFailure {
-        match w {
-            SimulationFailureWire::Typed { kind, message } => SimulationFailure { kind, message },
-            SimulationFailureWire::Text(message) => SimulationFailure {
-                kind: SimulationFailureKind::Unclassified,
-                message,
-            },
+impl FromText for RunFailure {
+    fn from_text(message: String) -> Self {
+        RunFailure::Unclassified { message }
+    }
+}
+
+impl FromText for SimulationFailure {
+    fn from_text(message: String) -> Self {
+        SimulationFailure {
+            kind: SimulationFailureKind::Unclassified,
+            message,
         }
     }
+}
+
+/// `deserialize_with` for an optional failure field of `result.json`: null or absent, the
+/// typed form this build writes, or schema 2's bare text (read as its `unclassified` kind).
+pub(super) fn read_failure<'de, D, T>(d: D) -> Result<Option<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de> + FromText,
+{
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Wire<T> {
+        Typed(T),
+        Text(String),
+    }
+    Ok(Option::<Wire<T>>::deserialize(d)?.map(|w| match w {
+        Wire::Typed(t) => t,
+        Wire::Text(m) => T::from_text(m),
+    }))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A `result.json`'s failure fields as `RunResult` reads them.
+    #[derive(Debug, Deserialize)]
+    struct Fields {
+        #[serde(default, deserialize_with = "read_failure")]
+        failure: Option<RunFailure>,
+        #[serde(default, deserialize_with = "read_failure")]
+        simulation_failure: Option<SimulationFailure>,
+    }
+
+    fn failure_of(json: &str) -> Result<Option<RunFailure>, serde_json::Error> {
+        serde_json::from_str::<Fields>(&format!("{{\"failure\": {json}}}")).map(|f| f.failure)
+    }
+
+    fn simulation_failure_of(json: &str) -> SimulationFailure {
+        serde_json::from_str::<Fields>(&format!("{{\"simulation_failure\": {json}}}"))
+            .unwrap()
+            .simulation_failure
+            .unwrap()
+    }
 
     #[test]
     fn stored_tagged_and_read_back_with_the_text_the_reports_print() {
@@ -235,7 +226,9 @@ mod tests {
 
     #[test]
     fn bare_text_of_an_older_build_reads_as_unclassified() {
-        let f: RunFailure = serde_json::from_str("\"diverged at t = 1.00 s: test\"").unwrap();
+        let f = failure_of("\"diverged at t = 1.00 s: test\"")
+            .unwrap()
+            .unwrap();
         assert_eq!(
             f,
             RunFailure::Unclassified {
@@ -243,7 +236,7 @@ mod tests {
             }
         );
         assert_eq!(f.to_string(), "diverged at t = 1.00 s: test");
-        let sim: SimulationFailure = serde_json::from_str("\"no free kidnap target\"").unwrap();
+        let sim = simulation_failure_of("\"no free kidnap target\"");
         assert_eq!(sim.kind, SimulationFailureKind::Unclassified);
         assert_eq!(sim.to_string(), "no free kidnap target");
         let typed = SimulationFailure {
@@ -255,13 +248,8 @@ mod tests {
             json,
             r#"{"kind":"tour","message":"no free start pose for the random tour"}"#
         );
-        assert_eq!(
-            serde_json::from_str::<SimulationFailure>(&json).unwrap(),
-            typed
-        );
+        assert_eq!(simulation_failure_of(&json), typed);
         // A kind this build does not know is refused, not guessed.
-        assert!(
-            serde_json::from_str::<RunFailure>(r#"{"kind": "melted", "message": "x"}"#).is_err()
-        );
+        assert!(failure_of(r#"{"kind": "melted", "message": "x"}"#).is_err());
     }
 }

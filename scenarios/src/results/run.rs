@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::failure::{RunFailure, SimulationFailure};
+use super::failure::{RunFailure, SimulationFailure, read_failure};
 use super::key::RunKey;
 use super::task::TaskKind;
 use crate::scoring::{
@@ -28,6 +28,7 @@ pub struct RunResult {
     /// Simulated duration, seconds.
     pub duration_s: f64,
     /// Why the localizer was stopped early (diverged, NaN, panic), if it was: a scored failure.
+    #[serde(default, deserialize_with = "read_failure")]
     pub failure: Option<RunFailure>,
     /// Error statistics over the whole run (every task).
     pub tracking: TrackingScore,
@@ -45,7 +46,11 @@ pub struct RunResult {
     pub criterion: Option<LocalizedCriterion>,
     /// Why the world could not be simulated, when it could not: then nothing was replayed,
     /// the run is no localizer's result, and aggregates leave it out of every denominator.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        deserialize_with = "read_failure",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub simulation_failure: Option<SimulationFailure>,
     /// [`trace_digest`] of the run's steps: a run with the digest of an earlier trial of the
     /// same scenario and localizer repeats it, and aggregates count it once.

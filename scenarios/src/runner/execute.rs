@@ -99,7 +99,8 @@ pub fn run(prepared: &[Prepared], opts: &RunOptions, reporter: &dyn Reporter) ->
                 interrupted.store(true, Ordering::SeqCst);
                 return job.done.clone();
             }
-            run_simulation(&prepared[job.scenario], job, opts, reporter)
+            let digests = &plan.digests[job.scenario];
+            run_simulation(&prepared[job.scenario], job, digests, opts, reporter)
         })
         .collect();
     let mut runs = plan.reused;
@@ -153,6 +154,7 @@ fn planned(prepared: &[Prepared], opts: &RunOptions, plan: &Plan, git: &str) -> 
 fn run_simulation(
     p: &Prepared,
     job: &Job,
+    digests: &[String],
     opts: &RunOptions,
     reporter: &dyn Reporter,
 ) -> Vec<RunResult> {
@@ -171,12 +173,11 @@ fn run_simulation(
             error: error.clone(),
         },
     });
-    let digests = config_digests(p, opts.master_seed);
     let entries: Vec<(&LocalizerEntry, &String)> = p
         .scenario
         .localizers()
         .iter()
-        .zip(&digests)
+        .zip(digests)
         .filter(|(e, _)| !job.done.iter().any(|d| d.key.localizer == e.name))
         .collect();
     let seed = derive_seed(opts.master_seed, &p.scenario.seed_name, trial, "localizer");

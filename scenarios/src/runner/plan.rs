@@ -27,6 +27,9 @@ pub(super) struct Plan {
     pub todo: Vec<Job>,
     /// Localizer runs in total, reused ones included.
     pub total_runs: usize,
+    /// Per prepared scenario, the config digest of each of its localizers (in the order of
+    /// `LoadedScenario::localizers`): hashed once here, for the resume check and the runs.
+    pub digests: Vec<Vec<String>>,
 }
 
 impl Plan {
@@ -39,9 +42,13 @@ impl Plan {
             reused: Vec::new(),
             todo: Vec::new(),
             total_runs: 0,
+            digests: prepared
+                .iter()
+                .map(|p| config_digests(p, opts.master_seed))
+                .collect(),
         };
         for (i, p) in prepared.iter().enumerate() {
-            let digests = config_digests(p, opts.master_seed);
+            let digests = &plan.digests[i];
             for t in 0..p.scenario.spec.trial_count() {
                 if opts
                     .partition
@@ -50,7 +57,7 @@ impl Plan {
                     continue;
                 }
                 let mut done = Vec::new();
-                for (e, digest) in p.scenario.localizers().iter().zip(&digests) {
+                for (e, digest) in p.scenario.localizers().iter().zip(digests) {
                     plan.total_runs += 1;
                     let key = RunKey {
                         scenario: p.scenario.spec.name.clone(),

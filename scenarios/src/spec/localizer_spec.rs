@@ -109,18 +109,6 @@ impl BufferedSpec {
     }
 }
 
-/// `deserialize_with` for a localizer spec read on its own (tests, tools): a buffered spec is
-/// resolved at once, with no base directory, and its error becomes a serde error.
-pub fn deserialize<'de, D: de::Deserializer<'de>>(d: D) -> Result<LocalizerSpec, D::Error> {
-    match SpecInput::deserialize(d)? {
-        SpecInput::Ready(s) => Ok(*s),
-        SpecInput::Buffered(b) => b
-            .resolve(None)
-            .map(|(s, _)| s)
-            .map_err(|l| de::Error::custom(l.message)),
-    }
-}
-
 impl<'de> Deserialize<'de> for SpecInput {
     fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<SpecInput, D::Error> {
         d.deserialize_map(SpecVisitor)
@@ -316,6 +304,18 @@ fn buffered(entries: &[(String, Spanned<serde_json::Value>)]) -> Result<Localize
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A localizer spec read on its own: a buffered spec is resolved at once, with no base
+    /// directory, and its error becomes a serde error.
+    fn deserialize<'de, D: de::Deserializer<'de>>(d: D) -> Result<LocalizerSpec, D::Error> {
+        match SpecInput::deserialize(d)? {
+            SpecInput::Ready(s) => Ok(*s),
+            SpecInput::Buffered(b) => b
+                .resolve(None)
+                .map(|(s, _)| s)
+                .map_err(|l| de::Error::custom(l.message)),
+        }
+    }
 
     #[derive(Debug, Deserialize)]
     struct Entry {

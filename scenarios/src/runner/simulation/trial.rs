@@ -81,8 +81,6 @@ struct Simulation<'a> {
     reach: f64,
     start: Pose2,
     streams: Streams,
-    /// The scenario's events in time order (stable: file order among equal times).
-    events: &'a [Event],
     next_event: usize,
     /// People added by events, by name.
     people: Vec<(String, PersonId)>,
@@ -164,7 +162,6 @@ impl<'a> Simulation<'a> {
                 kidnap,
                 glitch: stream("glitch"),
             },
-            events: &p.plan.events,
             next_event: 0,
             people: Vec::new(),
             kidnap_at,
@@ -180,8 +177,10 @@ impl<'a> Simulation<'a> {
     /// Applies every event due by `t`: doors, people appearing and leaving, LiDAR glitches;
     /// each is logged with the next tick.
     fn apply_due_events(&mut self, t: f64) -> Result<(), SimError> {
-        while self.next_event < self.events.len() && self.events[self.next_event].at_s <= t + 1e-9 {
-            let e = &self.events[self.next_event];
+        // The plan's events are in time order (file order among equal times).
+        let events: &'a [Event] = &self.plan.events;
+        while self.next_event < events.len() && events[self.next_event].at_s <= t + 1e-9 {
+            let e = &events[self.next_event];
             self.next_event += 1;
             match &e.kind {
                 EventKind::Door { id, open } => {
