@@ -72,14 +72,27 @@ impl Pose2 {
     }
 }
 
+/// Below this translation between two odometry poses, metres, the direction of travel is not
+/// computed (rot1 = 0): Nav2's `DifferentialMotionModel` threshold. A turn in place reports
+/// micrometres of translation, whose bearing is noise; taken at face value it gives rot1 and
+/// rot2 of about +-1.4 rad each, and `alpha4 * (rot1^2 + rot2^2)` then spreads the translation
+/// of every particle by about a metre in one update.
+pub const ROT1_MIN_TRANSLATION_M: f64 = 0.01;
+
 /// The control of the odometry motion model (Probabilistic Robotics, Table 5.5/5.6): the
 /// relative motion between two odometry poses decomposed as an initial rotation, a
 /// translation and a final rotation.
+///
+/// `trans` is signed: a move backwards is `rot1` within (-pi/2, pi/2] and a negative `trans`,
+/// not a half-turn, a drive and another half-turn (Nav2 takes rot1 modulo pi for the noise in
+/// the same way; here the decomposition itself does it, so every model that reads the control
+/// sees a reverse as a reverse).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct OdometryControl {
-    /// First rotation, radians.
+    /// First rotation, radians, within (-pi/2, pi/2] (0 for a translation below
+    /// [`ROT1_MIN_TRANSLATION_M`]).
     pub rot1: f64,
-    /// Translation, metres.
+    /// Translation, metres: negative when the robot drove backwards.
     pub trans: f64,
     /// Second rotation, radians.
     pub rot2: f64,
@@ -88,19 +101,41 @@ pub struct OdometryControl {
 impl OdometryControl {
     /// The control that takes odometry pose `prev` to `next`, both in the odom frame.
     ///
-    /// For a near-zero translation rot1 is defined as 0, so that pure rotations are reported
-    /// entirely in rot2 rather than as an arbitrary atan2 of noise.
+    /// Below [`ROT1_MIN_TRANSLATION_M`] rot1 is 0 and the translation is the move along the
+    /// heading at `prev` (negative backwards); the sideways part of so short a move, at most
+    /// a centimetre and on a differential drive only wheel slip, is dropped. Otherwise the
+    /// decomposition is exact: [`OdometryControl::apply`] to `prev` gives `next`.
     pub fn between(prev: &Pose2, next: &Pose2) -> Self {
         let dx = next.x - prev.x;
         let dy = next.y - prev.y;
-        let trans = dx.hypot(dy);
-        let rot1 = if trans < 1e-9 {
-            0.0
+        let distance = dx.hypot(dy);
+        let (rot1, trans) = if distance < ROT1_MIN_TRANSLATION_M {
+            let (s, c) = prev.theta.sin_cos();
+            (0.0, dx * c + dy * s)
         } else {
-            normalize_angle(dy.atan2(dx) - prev.theta)
+            let bearing = normalize_angle(dy.atan2(dx) - prev.theta);
+            if bearing.abs() > std::f64::consts::FRAC_PI_2 {
+                // Backwards: the bearing of the tail, and a negative translation.
+                (normalize_angle(bearing - std::f64::consts::PI), -distance)
+            } else {
+                (bearing, distance)
+            }
         };
         let rot2 = normalize_angle(next.theta - prev.theta - rot1);
         Self { rot1, trans, rot2 }
+    }
+
+    /// The same motion decomposed the other way round: rot1 turned by pi and the translation
+    /// negated (a forward move read as a reverse of the tail, or back). `apply` gives the same
+    /// pose; the motion model's density compares a hypothesis in whichever form is nearer the
+    /// odometry's, so its value does not jump where a bearing crosses +-pi/2.
+    pub fn flipped(&self) -> Self {
+        let rot1 = normalize_angle(self.rot1 + std::f64::consts::PI);
+        Self {
+            rot1,
+            trans: -self.trans,
+            rot2: normalize_angle(self.rot2 - std::f64::consts::PI),
+        }
     }
 
     /// Applies the control to a pose in any frame (the noise-free odometry motion model).

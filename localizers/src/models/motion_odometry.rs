@@ -141,7 +141,8 @@ pub fn control_between(x_prev: &Pose2, x_t: &Pose2) -> OdometryControl {
 /// log p(x_t | u, x_prev), Table 5.5 in log space: the product of three zero-mean normal
 /// densities of the control deviations, with the variances of [`OdometryMotionParams::variances`].
 /// A zero variance makes that factor a Dirac: the log density is then `+inf` for an exact match
-/// and `-inf` otherwise.
+/// and `-inf` otherwise. The hypothesis is decomposed forwards or as a reverse, whichever
+/// form's rot1 is nearer the odometry's (see [`OdometryControl::flipped`]).
 pub fn log_motion_model_odometry(
     x_t: &Pose2,
     u: &OdometryControl,
@@ -149,6 +150,13 @@ pub fn log_motion_model_odometry(
     params: &OdometryMotionParams,
 ) -> f64 {
     let hat = control_between(x_prev, x_t);
+    let alt = hat.flipped();
+    let hat = if normalize_angle(u.rot1 - alt.rot1).abs() < normalize_angle(u.rot1 - hat.rot1).abs()
+    {
+        alt
+    } else {
+        hat
+    };
     let [v1, vt, v2] = params.variances(u);
     let d1 = normalize_angle(u.rot1 - hat.rot1);
     let dt = u.trans - hat.trans;

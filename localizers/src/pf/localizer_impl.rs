@@ -51,7 +51,7 @@ impl<S: SensorModel + 'static, R: Recovery + 'static> Localizer for ParticleFilt
             Some(prev) => {
                 let u = OdometryControl::between(&prev, odom_pose);
                 let turned = normalize_angle(odom_pose.theta - prev.theta).abs();
-                if u.trans < self.config.update_min_d && turned < self.config.update_min_a {
+                if u.trans.abs() < self.config.update_min_d && turned < self.config.update_min_a {
                     // Not moved enough: no prediction, no correction; odometry accumulates.
                     let mut d = Diagnostics {
                         particle_count: self.particles().len(),
