@@ -7,7 +7,8 @@ use std::sync::Arc;
 
 use grid_support::{apartment, mount, odom_of, scan_at};
 use localizers::{
-    GridConfig, GridLocalizer, Initialization, Localizer, LocalizerError, OdometryControl, Pose2,
+    CellState, GridConfig, GridLocalizer, Initialization, Localizer, LocalizerError, OccupancyGrid,
+    OdometryControl, Pose2,
 };
 
 fn grid(cfg: GridConfig) -> GridLocalizer {
@@ -150,10 +151,16 @@ fn memory_at_the_operating_points() {
     let map = apartment();
     let p = Pose2::new(5.5, 3.0, std::f64::consts::PI);
     let scan = scan_at(&map, &mount(), &p);
+    let u = OdometryControl {
+        rot1: 0.0,
+        trans: 0.3,
+        rot2: 0.0,
+    };
     for (xy, yaw) in [(0.8, 45.0), (0.3, 15.0), (0.15, 5.0)] {
         let mut loc = grid(GridConfig::with_resolution(xy, yaw));
         loc.initialize(&Initialization::Global).unwrap();
-        loc.update(&odom_of(&p), &scan, false).unwrap();
+        // A prediction from the uniform belief touches every free cell and its rim.
+        loc.step(&u, &scan).unwrap();
         let dense = loc.marginal_xy();
         let pose = loc.pose_cell_count();
         let bytes = loc.memory_bytes().unwrap();
@@ -162,14 +169,64 @@ fn memory_at_the_operating_points() {
             dense.0 * dense.1 * loc.yaw_bins(),
             bytes as f64 / pose as f64
         );
-        // Belief (4) + correction scratch (8) per stored pose cell, two dense f32 prediction
-        // rows per dense cell, plus the per-map lookup (about 0.5 MB for a 12 m sensor).
-        let expected = pose * 12 + dense.0 * dense.1 * loc.yaw_bins() * 8;
+        // Belief (4) + correction scratch (8) per stored pose cell, at most two f32 prediction
+        // rows per touched planar cell (the free ones and a rim of walls: under 1.5 x free
+        // here), 8 bytes of slots per dense planar cell, and the per-map lookup (about 0.5 MB
+        // for a 12 m sensor).
+        let floor = pose * 12;
+        let ceiling = pose * 12 + (pose as f64 * 1.5) as usize * 8 + dense.0 * dense.1 * 8;
         assert!(
-            bytes >= expected && bytes < expected + 700_000,
-            "{bytes} vs {expected}"
+            bytes >= floor && bytes < ceiling + 700_000,
+            "{bytes} vs [{floor}, {ceiling} + 0.7 MB]"
         );
     }
+}
+
+/// Guards the grid's memory on a large scanned map. Its prediction scratch was two dense f32
+/// rows per planar cell of the map's bounding box (2 x 267 x 267 x 72 x 4 = 41 MB here, 133 MiB
+/// on a 50 m building), though the belief lives on free cells only; now the rows exist for the
+/// cells a prediction touches.
+#[test]
+fn memory_scales_with_free_area_not_bounding_box() {
+    // 40 m x 40 m at 0.05 m, all unknown but a walled 6 m x 6 m room in one corner.
+    let (w, h) = (800usize, 800usize);
+    let cells = (0..w * h)
+        .map(|i| {
+            let (ix, iy) = (i % w, i / w);
+            match (ix, iy) {
+                (20..=140, 20..=140) if ix == 20 || ix == 140 || iy == 20 || iy == 140 => {
+                    CellState::Occupied
+                }
+                (21..=139, 21..=139) => CellState::Free,
+                _ => CellState::Unknown,
+            }
+        })
+        .collect();
+    let map = OccupancyGrid::new(w, h, 0.05, 0.0, 0.0, cells).unwrap();
+    let mut loc = GridLocalizer::new(
+        Arc::new(map.clone()),
+        mount(),
+        GridConfig::with_resolution(0.15, 5.0),
+    )
+    .unwrap();
+    loc.initialize(&Initialization::Global).unwrap();
+    let p = Pose2::new(3.0, 3.0, 0.5);
+    let scan = scan_at(&map, &mount(), &p);
+    let u = OdometryControl {
+        rot1: 0.0,
+        trans: 0.3,
+        rot2: 0.1,
+    };
+    for _ in 0..3 {
+        loc.step(&u, &scan).unwrap();
+    }
+    let pose = loc.pose_cell_count();
+    let bytes = loc.memory_bytes().unwrap();
+    // 40 x 40 free planar cells x 72 bins; the dense grid is 267 x 267.
+    assert_eq!(pose, 1600 * 72);
+    // Belief and scratch on free cells (under 3.5 MB with the rim), 0.6 MB of slots, and the
+    // lookup of 1 byte per map cell padded by the 12 m reach (1280^2 = 1.6 MB).
+    assert!(bytes < 6_000_000, "{bytes} bytes for {pose} pose cells");
 }
 
 #[test]

@@ -22,12 +22,15 @@ use super::sensor::LikelihoodLookup;
 /// looked up from per-map tables, the chapter's coarsening correction, and a kidnap floor.
 ///
 /// Memory ([`Localizer::memory_bytes`]): 4 bytes of belief and 8 of correction scratch
-/// per stored pose cell, 8 bytes of prediction scratch per dense pose cell (two f32 rows per
-/// planar cell, so mass can cross a wall cell between the x and y passes), and the per-map
-/// lookup (one byte per map cell, padded by the sensor's reach: 0.5 MB for 12 m on a 12 x 9 m
-/// map at 0.05 m). On that map with a 12 m LiDAR: 0.56 MB at 0.8 m x 45 deg, 1.08 MB at
-/// 0.3 m x 15 deg, 6.7 MB at 0.15 m x 5 deg (274 032 free of 345 600 pose cells; the belief
-/// itself is 1.1 MB).
+/// per stored pose cell, up to 8 bytes of prediction scratch per pose cell a prediction
+/// touches (two f32 rows per planar cell, so mass can cross a wall cell between the x and y
+/// passes: the free cells and a rim), 8 bytes of row slots per planar cell of the bounding
+/// box, and the per-map lookup (one byte per map cell, padded by the sensor's reach: 0.5 MB
+/// for 12 m on a 12 x 9 m map at 0.05 m). So on a large scanned map, mostly walls, unknown
+/// and outside, memory follows the free area. On the Apartment with a 12 m LiDAR, after a
+/// prediction from a uniform belief: 0.57 MB at 0.8 m x 45 deg, 1.10 MB at 0.3 m x 15 deg,
+/// 6.7 MB at 0.15 m x 5 deg (274 032 free of 345 600 pose cells; the belief itself is
+/// 1.1 MB).
 ///
 /// Cost per update: the prediction is about (x taps + y taps + heading taps) x bins
 /// multiply-adds per live planar cell, the correction `max_beams` gathers per live pose cell,

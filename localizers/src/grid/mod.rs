@@ -9,6 +9,7 @@ mod initial;
 mod layout;
 mod localizer;
 mod motion;
+mod row_pool;
 mod rows;
 mod sensor;
 

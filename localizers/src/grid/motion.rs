@@ -13,6 +13,7 @@ use crate::core::{OdometryControl, normalize_angle};
 
 use super::config::GridConfig;
 use super::layout::{GridLayout, NO_CELL};
+use super::row_pool::RowPool;
 use super::rows::{madd_row, row_sum};
 
 /// Standard deviations of the prediction kernel: planar (metres) and heading (radians).
@@ -111,45 +112,40 @@ impl AxisKernel {
 /// heading convolution shared by every cell. Each pass is a multiply-add of whole
 /// `yaw_bins`-long rows, and only rows that hold mass are visited (selective updating), so
 /// the cost is about (x taps + y taps + heading taps) x bins per live cell instead of their
-/// product. The dense scratch (2 x width x height x bins f32) lets mass cross a wall cell on
-/// the x pass and land in free space on the y pass, exactly as the direct 3D scatter would.
+/// product. The scratch rows are addressed by dense (x, y) cell, so mass can cross a wall cell
+/// on the x pass and land in free space on the y pass, exactly as the direct 3D scatter would;
+/// but a row exists only for a cell some pass touched (a pool grown on demand, 4 bytes of slot
+/// per dense planar cell), so on a large scanned map, mostly walls, unknown and outside, the
+/// scratch scales with the free area the belief covers, not with the map's bounding box.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Predictor {
-    /// After the x pass, dense rows `(iy * width + ix) * bins`; zero between predictions.
-    after_x: Vec<f32>,
-    /// After the y pass; zero between predictions.
-    after_y: Vec<f32>,
-    /// Per dense (x, y) cell: 1 when its `after_x` / `after_y` row is listed.
-    mark_x: Vec<u8>,
-    mark_y: Vec<u8>,
-    /// Dense rows holding mass after each pass.
-    rows_x: Vec<u32>,
-    rows_y: Vec<u32>,
+    /// The x pass's rows (`slot * bins`); zero between predictions.
+    x_pass: RowPool,
+    /// The y pass's rows; zero between predictions.
+    y_pass: RowPool,
+    /// The y pass's slots in dense order.
+    order: Vec<u32>,
     kx: AxisKernel,
     ky: AxisKernel,
     shifts: Vec<f64>,
 }
 
 impl Predictor {
-    /// Scratch for a grid of `layout`'s size.
+    /// Scratch for a grid of `layout`'s size (rows are allocated by the first predictions).
     pub fn new(layout: &GridLayout) -> Self {
         let dense = layout.width * layout.height;
         Self {
-            after_x: vec![0.0; dense * layout.yaw_bins],
-            after_y: vec![0.0; dense * layout.yaw_bins],
-            mark_x: vec![0; dense],
-            mark_y: vec![0; dense],
+            x_pass: RowPool::new(dense, layout.yaw_bins),
+            y_pass: RowPool::new(dense, layout.yaw_bins),
             ..Self::default()
         }
     }
 
     /// Heap bytes held by the scratch.
     pub fn memory_bytes(&self) -> usize {
-        (self.after_x.capacity() + self.after_y.capacity()) * 4
-            + self.mark_x.capacity()
-            + self.mark_y.capacity()
-            + (self.rows_x.capacity() + self.rows_y.capacity()) * 4
-            + (self.kx.w.capacity() + self.ky.w.capacity()) * 4
+        self.x_pass.memory_bytes()
+            + self.y_pass.memory_bytes()
+            + (self.kx.w.capacity() + self.ky.w.capacity() + self.order.capacity()) * 4
             + self.shifts.capacity() * 8
     }
 
@@ -200,16 +196,8 @@ impl Predictor {
                 if !(0..w).contains(&(ix as i64 + ox)) {
                     continue; // off the map: the mass is dropped
                 }
-                let dst_row = (row + ox) as usize;
-                madd_row(
-                    &mut self.after_x[dst_row * t..(dst_row + 1) * t],
-                    src,
-                    &self.kx.w[kk * t..(kk + 1) * t],
-                );
-                if self.mark_x[dst_row] == 0 {
-                    self.mark_x[dst_row] = 1;
-                    self.rows_x.push(dst_row as u32);
-                }
+                let dst = self.x_pass.row_mut((row + ox) as usize);
+                madd_row(dst, src, &self.kx.w[kk * t..(kk + 1) * t]);
             }
         }
         for &c in active {
@@ -218,43 +206,33 @@ impl Predictor {
         }
 
         // y pass.
-        for &r in &self.rows_x {
-            let r = r as usize;
-            self.mark_x[r] = 0;
+        for slot in 0..self.x_pass.len() {
+            let r = self.x_pass.dense_of(slot);
             let y = (r / layout.width) as i64;
-            let src = &mut self.after_x[r * t..(r + 1) * t];
+            let src = self.x_pass.slot_row(slot);
             for kk in 0..self.ky.n {
                 let oy = self.ky.lo as i64 + kk as i64;
                 if !(0..h).contains(&(y + oy)) {
                     continue;
                 }
-                let dst_row = (r as i64 + oy * w) as usize;
-                madd_row(
-                    &mut self.after_y[dst_row * t..(dst_row + 1) * t],
-                    src,
-                    &self.ky.w[kk * t..(kk + 1) * t],
-                );
-                if self.mark_y[dst_row] == 0 {
-                    self.mark_y[dst_row] = 1;
-                    self.rows_y.push(dst_row as u32);
-                }
+                let dst = self.y_pass.row_mut((r as i64 + oy * w) as usize);
+                madd_row(dst, src, &self.ky.w[kk * t..(kk + 1) * t]);
             }
-            src.fill(0.0);
         }
-        self.rows_x.clear();
+        self.x_pass.clear();
 
-        // Heading convolution into the free cells' rows; the new live set.
-        self.rows_y.sort_unstable();
+        // Heading convolution into the free cells' rows (in dense order, so the live set comes
+        // out sorted); the new live set.
         next_active.clear();
         let mut total = 0.0f64;
-        for &r in &self.rows_y {
-            let r = r as usize;
-            self.mark_y[r] = 0;
-            let src = &mut self.after_y[r * t..(r + 1) * t];
+        self.y_pass.sorted_slots(&mut self.order);
+        for &slot in &self.order {
+            let slot = slot as usize;
+            let r = self.y_pass.dense_of(slot);
+            let src = self.y_pass.slot_row(slot);
             let c = layout.index[r];
             if c == NO_CELL {
-                src.fill(0.0); // a wall or outside the map: the robot is not there
-                continue;
+                continue; // a wall or outside the map: the robot is not there
             }
             let c = c as usize;
             let out = &mut belief[c * t..(c + 1) * t];
@@ -270,14 +248,13 @@ impl Predictor {
                     *d += wt * s;
                 }
             }
-            src.fill(0.0);
             let mass = row_sum(out) as f64;
             if mass > 0.0 {
                 total += mass;
                 next_active.push(c as u32);
             }
         }
-        self.rows_y.clear();
+        self.y_pass.clear();
         if !(total > 0.0 && total.is_finite()) {
             return Err(LocalizerError::Diverged(format!(
                 "grid prediction left no mass in free space (total {total})"
@@ -434,6 +411,6 @@ mod tests {
         want.sort_unstable();
         assert_eq!(next, want);
         // The scratch is clean for the next prediction.
-        assert!(p.after_x.iter().chain(&p.after_y).all(|&v| v == 0.0));
+        assert!(p.x_pass.is_clean() && p.y_pass.is_clean());
     }
 }
