@@ -25,6 +25,15 @@ pub(crate) enum Command {
         #[command(flatten)]
         args: RunArgs,
     },
+    /// Run the real-material matrix: a short tracking and a short kidnapped scenario for
+    /// every map_server map (`maps/**/*.yaml`) and every URDF (`urdf/*.urdf`) of a folder; what
+    /// does not load is listed with the reason.
+    Matrix {
+        /// The folder holding `maps/` and `urdf/` (e.g. `../shared/fixtures`).
+        fixtures: PathBuf,
+        #[command(flatten)]
+        args: RunArgs,
+    },
     /// Compare two summaries; exits 1 when NEW regressed beyond tolerance.
     Compare(CompareArgs),
     /// Write the report page `index.html` (and `plots/`) of a results directory.

@@ -6,6 +6,7 @@ pub mod events;
 pub mod external;
 pub mod imported;
 pub mod log;
+pub mod real_material;
 pub mod report;
 pub mod results;
 pub mod rosbag;

@@ -237,11 +237,33 @@ fn check_tour_region(
     w: &mut World,
     model: &RobotModel,
 ) -> Result<(), SpecError> {
-    let (Route::RandomTour { clearance_m, .. }, Some(start)) = (&plan.route, &plan.start) else {
+    let Route::RandomTour { clearance_m, .. } = &plan.route else {
         return Ok(());
     };
     let r = clearance_m.max(model.footprint.reach());
     let nav = w.nav_grid();
+    let Some(start) = &plan.start else {
+        // A drawn start: the map must have somewhere the robot can drive at all.
+        let largest = nav.largest_region_cells(r);
+        if !region_too_small(&nav, largest) {
+            return Ok(());
+        }
+        return Err(invalid(
+            &sc.source,
+            At::default(),
+            "route.random_tour",
+            format!(
+                "a map with at least {MIN_REGION_M2} m^2 of connected free space where the \
+                 robot fits (clearance {r:.2} m: the larger of clearance_m and the footprint's \
+                 reach {:.2} m)",
+                model.footprint.reach()
+            ),
+            format!(
+                "a largest region of {:.2} m^2",
+                region_area_m2(&nav, largest)
+            ),
+        ));
+    };
     let cells = tour_region_cells(&nav, (start.x, start.y), r).len();
     if !region_too_small(&nav, cells) {
         return Ok(());

@@ -143,7 +143,7 @@ impl NavGrid {
     }
 
     /// Passable cells in row-major order, bottom row first.
-    fn passable_iter(&self, r: f64) -> impl Iterator<Item = (usize, usize)> + '_ {
+    pub(super) fn passable_iter(&self, r: f64) -> impl Iterator<Item = (usize, usize)> + '_ {
         (0..self.height)
             .flat_map(|cy| (0..self.width).map(move |cx| (cx, cy)))
             .filter(move |&(cx, cy)| self.passable(cx, cy, r))

@@ -15,9 +15,42 @@ impl NavGrid {
             return Vec::new();
         }
         let mut seen = vec![false; self.width * self.height];
-        let mut queue = VecDeque::from([(cx, cy)]);
-        seen[cy * self.width + cx] = true;
+        let mut cells = Vec::new();
+        self.flood((cx, cy), r, &mut seen, &mut cells);
+        cells.sort_unstable_by_key(|&(x, y)| (y, x));
+        cells
+    }
+
+    /// The number of cells of the largest connected region where a disc of radius `r` fits
+    /// (0 when it fits nowhere): whether a map has room for a robot to drive at all.
+    pub fn largest_region_cells(&self, r: f64) -> usize {
+        let mut seen = vec![false; self.width * self.height];
+        let mut cells = Vec::new();
+        let mut largest = 0;
+        for (x, y) in self.passable_iter(r) {
+            if seen[y * self.width + x] {
+                continue;
+            }
+            cells.clear();
+            self.flood((x, y), r, &mut seen, &mut cells);
+            largest = largest.max(cells.len());
+        }
+        largest
+    }
+
+    /// Breadth-first fill of the passable cells 4-connected to passable `start`, marking them
+    /// in `seen` and listing them in `cells`.
+    fn flood(
+        &self,
+        start: (usize, usize),
+        r: f64,
+        seen: &mut [bool],
+        cells: &mut Vec<(usize, usize)>,
+    ) {
+        let mut queue = VecDeque::from([start]);
+        seen[start.1 * self.width + start.0] = true;
         while let Some((x, y)) = queue.pop_front() {
+            cells.push((x, y));
             let mut visit = |nx: usize, ny: usize| {
                 let i = ny * self.width + nx;
                 if !seen[i] && self.passable(nx, ny, r) {
@@ -38,10 +71,6 @@ impl NavGrid {
                 visit(x, y + 1);
             }
         }
-        (0..self.height)
-            .flat_map(|y| (0..self.width).map(move |x| (x, y)))
-            .filter(|&(x, y)| seen[y * self.width + x])
-            .collect()
     }
 }
 
@@ -76,6 +105,8 @@ mod tests {
         assert!(right.iter().all(|&(x, y)| g.center(x, y).0 > 2.0));
         // Both halves together are every passable cell.
         assert_eq!(left.len() + right.len(), g.passable_count(0.2));
+        assert_eq!(g.largest_region_cells(0.2), left.len().max(right.len()));
+        assert_eq!(g.largest_region_cells(5.0), 0);
         // Inside a wall: no region.
         let (wx, wy) = g.cell(2.0, 1.0).unwrap();
         assert!(g.region(wx, wy, 0.2).is_empty());
