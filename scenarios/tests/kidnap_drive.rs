@@ -108,3 +108,35 @@ fn a_fixed_start_in_a_pocket_is_refused_up_front() {
     assert!(e.starts_with("pocket.yaml:4:8: field `start`"), "{e}");
     assert!(e.contains("m^2 of free space"), "{e}");
 }
+
+/// Guards the up-front check of a drawn tour start: a map with no connected 1 m^2 where the
+/// robot fits used to run, and every trial failed in the simulation ("every one of 20 start
+/// poses ... lies in a pocket"), after the whole suite had been scheduled.
+#[test]
+fn a_map_too_narrow_for_the_robot_is_refused_before_running() {
+    // A 2.8 m x 1.2 m corridor: a tour fits at 0.3 m clearance (1.3 m^2), not at 0.65 m.
+    let dir = std::env::temp_dir().join(format!("locbench-narrow-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let map = dir.join("corridor.yaml");
+    std::fs::write(
+        &map,
+        "name: corridor\nbounds: [0, 0, 3.2, 1.6]\nwalls:\n  - {from: [0, 0.1], to: [3.2, 0.1], thickness: 0.2}\n  - {from: [0, 1.5], to: [3.2, 1.5], thickness: 0.2}\n  - {from: [0.1, 0], to: [0.1, 1.6], thickness: 0.2}\n  - {from: [3.1, 0], to: [3.1, 1.6], thickness: 0.2}\n",
+    )
+    .unwrap();
+    let scenario = |clearance: f64| {
+        format!(
+            "name: narrow\ntrials: 1\nduration_s: 5\nmap: {{file: {}}}\nroute:\n  random_tour: {{goals: 2, clearance_m: {clearance}}}\ntask: {{type: tracking}}\n",
+            map.display()
+        )
+    };
+    let wide = scenarios::spec::load_str(&scenario(0.65), "narrow.yaml", None).unwrap();
+    let e = prepare(&wide).unwrap_err().to_string();
+    assert!(e.contains("field `route.random_tour`"), "{e}");
+    assert!(e.contains("clearance 0.65 m"), "{e}");
+    assert!(e.contains("a largest region of 0.00 m^2"), "{e}");
+    let narrow = scenarios::spec::load_str(&scenario(0.3), "narrow.yaml", None).unwrap();
+    if let Err(e) = prepare(&narrow) {
+        panic!("{e}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
