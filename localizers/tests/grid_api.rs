@@ -104,8 +104,9 @@ fn diagnostics_marginal_and_memory() {
         m.iter()
             .all(|&v| v == 0.0 || (v - uniform).abs() < 1e-6 * uniform.max(1.0))
     );
-    // Memory: at least the f32 belief plus the two dense prediction rows per planar cell.
-    let floor_bytes = loc.pose_cell_count() * 4 + 2 * 40 * 30 * 24 * 4;
+    // Memory: at least the f32 belief and the f64 correction scratch per pose cell (no
+    // prediction has run, so the prediction's rows are not allocated yet).
+    let floor_bytes = loc.pose_cell_count() * 12;
     assert!(
         loc.memory_bytes().unwrap() > floor_bytes,
         "{}",
@@ -116,8 +117,11 @@ fn diagnostics_marginal_and_memory() {
         .update(&odom_of(&p), &scan_at(&map, &mount(), &p), true)
         .unwrap();
     assert!(d.corrected);
-    assert!(d.ess.is_none() && d.w_fast.is_none() && d.p_inject.is_none());
+    assert!(d.ess.is_none() && d.p_inject.is_none());
     let w_avg = d.w_avg.unwrap();
+    // The lost signal's evidence averages are seeded with the first correction's evidence.
+    assert_eq!((d.w_fast, d.w_slow), (Some(w_avg), Some(w_avg)));
+    assert!(d.lost_signal, "one scan from uniform: no clear mode yet");
     assert!(
         w_avg > 0.0 && w_avg <= 0.5 + 0.5 / 12.0,
         "per-beam evidence {w_avg}"

@@ -71,8 +71,20 @@ pub struct GridConfig {
     pub mode_threshold: f64,
     /// `lost_signal` is raised when the dominant mode holds less than this mass...
     pub lost_mode_mass: f64,
-    /// ... or when its planar standard deviation sqrt(var_x + var_y) exceeds this, metres.
+    /// ... or when its planar standard deviation sqrt(var_x + var_y) exceeds this, metres;
+    /// and only with evidence that the scans fit worse than they used to (below). An
+    /// ambiguous belief alone is not lost: on a map of similar corridors the mass splits
+    /// between look-alike places while every scan still fits.
     pub lost_mode_spread: f64,
+    /// Gain of the short-term average of the per-beam evidence (Table 8.3's `w_fast`; the
+    /// role of Nav2's `recovery_alpha_fast`, but the grid's recovery is its floor, so this
+    /// average only feeds the lost signal), in (0, 1].
+    pub surprise_alpha_fast: f64,
+    /// Gain of the long-term average (`w_slow`), in [0, `surprise_alpha_fast`].
+    pub surprise_alpha_slow: f64,
+    /// The evidence the lost signal needs: a shortfall `1 - w_fast / w_slow` above this, in
+    /// [0, 1).
+    pub lost_evidence_drop: f64,
 }
 
 impl Default for GridConfig {
@@ -99,6 +111,9 @@ impl Default for GridConfig {
             mode_threshold: 0.3,
             lost_mode_mass: 0.5,
             lost_mode_spread: 1.0,
+            surprise_alpha_fast: 0.5,
+            surprise_alpha_slow: 0.001,
+            lost_evidence_drop: 0.2,
         }
     }
 }
@@ -222,6 +237,32 @@ impl GridConfig {
             ));
         }
         check_positive("lost_mode_spread", self.lost_mode_spread)?;
+        if !(self.surprise_alpha_fast > 0.0 && self.surprise_alpha_fast <= 1.0) {
+            return Err(LocalizerError::invalid(
+                "surprise_alpha_fast",
+                "a gain in (0, 1]",
+                self.surprise_alpha_fast,
+            ));
+        }
+        if !(self.surprise_alpha_slow >= 0.0
+            && self.surprise_alpha_slow <= self.surprise_alpha_fast)
+        {
+            return Err(LocalizerError::invalid(
+                "surprise_alpha_slow",
+                format!(
+                    "a gain in [0, surprise_alpha_fast = {}]",
+                    self.surprise_alpha_fast
+                ),
+                self.surprise_alpha_slow,
+            ));
+        }
+        if !(self.lost_evidence_drop.is_finite() && (0.0..1.0).contains(&self.lost_evidence_drop)) {
+            return Err(LocalizerError::invalid(
+                "lost_evidence_drop",
+                "a shortfall in [0, 1)",
+                self.lost_evidence_drop,
+            ));
+        }
         if !(self.lost_mode_mass.is_finite() && (0.0..=1.0).contains(&self.lost_mode_mass)) {
             return Err(LocalizerError::invalid(
                 "lost_mode_mass",

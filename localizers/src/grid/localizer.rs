@@ -15,6 +15,7 @@ use super::estimate::{dominant_mode, marginal_xy};
 use super::layout::GridLayout;
 use super::motion::Predictor;
 use super::sensor::LikelihoodLookup;
+use crate::pf::SurpriseDetector;
 
 /// Grid localization (Probabilistic Robotics Table 8.1) over a map's free space: a histogram
 /// of f32 masses, one per (x, y, heading) cell whose planar centre is free, updated with a
@@ -53,6 +54,11 @@ pub struct GridLocalizer {
     latest_odom: Option<Pose2>,
     /// The dominant mode at the last filter update.
     estimate: Option<Estimate>,
+    /// The averages of the per-beam evidence the lost signal needs (Table 8.3's detector).
+    surprise: SurpriseDetector,
+    /// Whether the belief has had one clear mode since a global initialization (or was given
+    /// a prior): until then an ambiguous belief is lost without further evidence.
+    localized_once: bool,
 }
 
 impl GridLocalizer {
@@ -80,7 +86,6 @@ impl GridLocalizer {
             name: "grid".into(),
             map,
             mount,
-            cfg: config,
             layout,
             lookup,
             predictor,
@@ -89,6 +94,9 @@ impl GridLocalizer {
             last_odom: None,
             latest_odom: None,
             estimate: None,
+            surprise: SurpriseDetector::new(config.surprise_alpha_fast, config.surprise_alpha_slow),
+            localized_once: false,
+            cfg: config,
         })
     }
 
@@ -180,15 +188,25 @@ impl GridLocalizer {
         );
     }
 
-    /// The base diagnostics of the current belief.
+    /// No mode, a light one or a wide one (see `lost_mode_mass`, `lost_mode_spread`).
+    fn ambiguous(&self) -> bool {
+        self.estimate.is_none_or(|e| {
+            e.mass < self.cfg.lost_mode_mass
+                || (e.covariance[0][0] + e.covariance[1][1]).sqrt() > self.cfg.lost_mode_spread
+        })
+    }
+
+    /// The base diagnostics of the current belief. Lost is an ambiguous belief with evidence:
+    /// the scans fit worse than they used to (`1 - w_fast / w_slow` above
+    /// `lost_evidence_drop`), or no clear mode yet since a global initialization.
     fn diagnostics(&self, want_particles: bool) -> Diagnostics {
         let floor = self.cfg.kidnap_floor / self.layout.pose_count() as f64;
+        let surprised = self.surprise.p_inject() > self.cfg.lost_evidence_drop;
         Diagnostics {
             particle_count: self.belief.count_above(&self.layout, floor),
-            lost_signal: self.estimate.is_none_or(|e| {
-                e.mass < self.cfg.lost_mode_mass
-                    || (e.covariance[0][0] + e.covariance[1][1]).sqrt() > self.cfg.lost_mode_spread
-            }),
+            lost_signal: self.ambiguous() && (surprised || !self.localized_once),
+            w_fast: self.surprise.is_seeded().then_some(self.surprise.w_fast),
+            w_slow: self.surprise.is_seeded().then_some(self.surprise.w_slow),
             particles: want_particles.then(|| self.belief.particles(&self.layout)),
             ..Diagnostics::default()
         }
@@ -208,12 +226,15 @@ impl GridLocalizer {
         }
         let report = self.belief.correct(&self.layout, &self.lookup, &self.cfg)?;
         self.refresh_estimate();
+        self.localized_once |= !self.ambiguous();
+        // Per-beam geometric mean of the evidence, comparable across beam counts.
+        let w_avg = report.evidence.powf(1.0 / prepared.beams as f64);
+        self.surprise.update(w_avg);
         let mut d = self.diagnostics(want_particles);
         d.particle_count = report.above_floor;
         d.corrected = true;
         d.injected = report.reactivated;
-        // Per-beam geometric mean of the evidence, comparable across beam counts.
-        d.w_avg = Some(report.evidence.powf(1.0 / prepared.beams as f64));
+        d.w_avg = Some(w_avg);
         Ok(d)
     }
 }
@@ -231,6 +252,8 @@ impl Localizer for GridLocalizer {
             }
         }
         self.initialized = true;
+        self.surprise.reset();
+        self.localized_once = !matches!(init, Initialization::Global);
         self.last_odom = None;
         self.latest_odom = None;
         self.refresh_estimate();
@@ -272,14 +295,14 @@ impl Localizer for GridLocalizer {
         self.correct_and_report(scan, want_particles)
     }
 
-    /// The dominant mode at the last filter update, carried forward by the odometry
-    /// accumulated since (as Nav2 publishes map -> odom, so a delayed update does not make
-    /// the published pose lag the robot by up to `update_min_d`).
     /// Equal mass on the pose cell containing each pose (a cell named twice gets twice the
-    /// mass); refuses a pose in a cell without state.
+    /// mass); refuses a pose in a cell without state. The poses are a given prior, so an
+    /// ambiguous belief among them is lost only with evidence.
     fn initialize_particles(&mut self, poses: &[Pose2]) -> Result<(), LocalizerError> {
         self.belief.set_cells(&self.layout, poses)?;
         self.initialized = true;
+        self.surprise.reset();
+        self.localized_once = true;
         self.last_odom = None;
         self.latest_odom = None;
         self.refresh_estimate();
@@ -303,6 +326,9 @@ impl Localizer for GridLocalizer {
         )
     }
 
+    /// The dominant mode at the last filter update, carried forward by the odometry
+    /// accumulated since (as Nav2 publishes map -> odom, so a delayed update does not make
+    /// the published pose lag the robot by up to `update_min_d`).
     fn estimate(&self) -> Option<Estimate> {
         let mut e = self.estimate?;
         if let (Some(at), Some(now)) = (self.last_odom, self.latest_odom) {
