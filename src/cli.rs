@@ -136,6 +136,10 @@ pub(crate) struct ScanArgs {
     /// A locbench map file or a ROS map_server YAML (default: the Apartment).
     #[arg(long)]
     pub map: Option<PathBuf>,
+    /// Read a ROS map's image from DIR (the file name its YAML gives) instead of the path the
+    /// YAML names.
+    #[arg(long, value_name = "DIR")]
+    pub map_image_dir: Option<PathBuf>,
 }
 
 /// `locbench map ...`.
@@ -146,15 +150,21 @@ pub(crate) enum MapCommand {
         /// Output directory.
         #[arg(long)]
         out: PathBuf,
-        /// Cell size, metres.
-        #[arg(long, default_value_t = 0.05)]
-        resolution: f64,
+        /// Cell size, metres (default: an imported map's own, else 0.05). A map imported at
+        /// another cell size is resampled: a cell is occupied if any source cell in it is,
+        /// else free if most are, else unknown; the files are then named NAME_<R>m.
+        #[arg(long)]
+        resolution: Option<f64>,
         /// Door state overrides, `ID=open|closed`.
         #[arg(long, value_name = "ID=open|closed", value_parser = door_override)]
         door: Vec<(String, bool)>,
         /// A locbench map file or a ROS map_server YAML (default: the Apartment).
         #[arg(long)]
         map: Option<PathBuf>,
+        /// Read a ROS map's image from DIR (the file name its YAML gives) instead of the path
+        /// the YAML names (map_saver often writes absolute paths of another machine).
+        #[arg(long, value_name = "DIR")]
+        map_image_dir: Option<PathBuf>,
     },
     /// Render a map to PNG.
     Show {
@@ -167,6 +177,10 @@ pub(crate) enum MapCommand {
         /// A locbench map file or a ROS map_server YAML (default: the Apartment).
         #[arg(long)]
         map: Option<PathBuf>,
+        /// Read a ROS map's image from DIR (the file name its YAML gives) instead of the path
+        /// the YAML names (map_saver often writes absolute paths of another machine).
+        #[arg(long, value_name = "DIR")]
+        map_image_dir: Option<PathBuf>,
     },
 }
 

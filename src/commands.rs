@@ -61,25 +61,25 @@ pub(crate) fn report_command(results: &Path, out: Option<PathBuf>, png: bool) ->
     Ok(Outcome::Success)
 }
 
-/// `locbench map export`: the map in ROS map_server form.
-pub(crate) fn map_export(
-    map: Option<&Path>,
-    out: &Path,
-    resolution: f64,
-    doors: &[(String, bool)],
-) -> Result<Outcome> {
-    let (yaml, pgm) = world::commands::map_export(map, out, resolution, doors)?;
-    println!("{}\n{}", yaml.display(), pgm.display());
+/// `locbench map export`: the map in ROS map_server form; says so on stderr when the map is
+/// resampled to another cell size.
+pub(crate) fn map_export(req: world::commands::ExportRequest) -> Result<Outcome> {
+    let e = world::commands::map_export(&req)?;
+    if let Some(own) = e.resampled_from {
+        eprintln!("resampling from {own} m to {} m", e.resolution);
+    }
+    println!("{}\n{}", e.yaml.display(), e.pgm.display());
     Ok(Outcome::Success)
 }
 
 /// `locbench map show`: the map as a PNG.
 pub(crate) fn map_show(
     map: Option<&Path>,
+    image_dir: Option<&Path>,
     out: &Path,
     doors: &[(String, bool)],
 ) -> Result<Outcome> {
-    world::commands::map_show(map, out, doors)?;
+    world::commands::map_show(map, image_dir, out, doors)?;
     println!("{}", out.display());
     Ok(Outcome::Success)
 }
@@ -91,6 +91,7 @@ pub(crate) fn scan_command(a: ScanArgs) -> Result<Outcome> {
     }
     let s = world::commands::scan(&world::commands::ScanRequest {
         map: a.map,
+        image_dir: a.map_image_dir,
         pose: world::Pose2::new(a.x, a.y, a.yaw),
         noise: a.noise == "on",
         doors: a.door,

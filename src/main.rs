@@ -60,8 +60,20 @@ fn real_main() -> Result<Outcome> {
                 resolution,
                 door,
                 map,
-            } => commands::map_export(map.as_deref(), &out, resolution, &door),
-            MapCommand::Show { out, door, map } => commands::map_show(map.as_deref(), &out, &door),
+                map_image_dir,
+            } => commands::map_export(world::commands::ExportRequest {
+                map,
+                image_dir: map_image_dir,
+                out_dir: out,
+                resolution,
+                doors: door,
+            }),
+            MapCommand::Show {
+                out,
+                door,
+                map,
+                map_image_dir,
+            } => commands::map_show(map.as_deref(), map_image_dir.as_deref(), &out, &door),
         },
         Command::Scan(a) => commands::scan_command(a),
         Command::Score {

@@ -16,9 +16,13 @@ use crate::people::CrowdSpec;
 use crate::physics::WorldConfig;
 use crate::render::RenderOptions;
 
-/// The map at `path` (locbench map file or ROS map_server YAML), or the Apartment.
-pub fn load_map(path: Option<&Path>) -> Result<MapSpec, WorldError> {
-    path.map_or_else(|| Ok(MapSpec::apartment()), MapSpec::from_any_file)
+/// The map at `path` (locbench map file or ROS map_server YAML, its image read from
+/// `image_dir` when one is given), or the Apartment.
+pub fn load_map(path: Option<&Path>, image_dir: Option<&Path>) -> Result<MapSpec, WorldError> {
+    path.map_or_else(
+        || Ok(MapSpec::apartment()),
+        |p| MapSpec::from_any_file_with(p, image_dir),
+    )
 }
 
 /// A world for `map` with `doors` applied.
@@ -40,19 +44,69 @@ pub fn world_with_doors(
     Ok(w)
 }
 
-/// `locbench map export`: rasterizes `map` (the Apartment when `None`) at `resolution` metres
-/// per cell with `doors` (`(id, open)`) applied, and writes `out_dir/<map name>.yaml` and
-/// `.pgm`; returns their paths.
-pub fn map_export(
-    map: Option<&Path>,
-    out_dir: &Path,
-    resolution: f64,
-    doors: &[(String, bool)],
-) -> Result<(PathBuf, PathBuf), WorldError> {
-    let spec = load_map(map)?;
-    let w = world_with_doors(&spec, doors, 0)?;
-    let grid = w.rasterize(resolution, &[])?;
-    crate::ros_map::export(&grid, out_dir, &spec.name)
+/// What `locbench map export` asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExportRequest {
+    /// Map file, or `None` for the Apartment.
+    pub map: Option<PathBuf>,
+    /// Where a map_server YAML's image is read from instead of its `image` path.
+    pub image_dir: Option<PathBuf>,
+    /// Output directory.
+    pub out_dir: PathBuf,
+    /// Cell size, metres; `None`: the map's own (an imported map's), else 0.05.
+    pub resolution: Option<f64>,
+    /// Door overrides, `(id, open)`.
+    pub doors: Vec<(String, bool)>,
+}
+
+/// What `locbench map export` wrote.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exported {
+    /// The map_server YAML.
+    pub yaml: PathBuf,
+    /// The PGM it names.
+    pub pgm: PathBuf,
+    /// The cell size written, metres.
+    pub resolution: f64,
+    /// The map's own cell size when the grid was resampled from it (`grid::resample`).
+    pub resampled_from: Option<f64>,
+}
+
+/// `locbench map export`: rasterizes the map with the doors applied and writes
+/// `out_dir/<map name>.yaml` and `.pgm`. A map imported at one cell size and exported at
+/// another is rasterized at its own, then resampled by [`crate::grid::resample`]'s rule, and
+/// the files are named after the size written (`<name>_0.10m.yaml`), so they are never taken
+/// for the original.
+pub fn map_export(req: &ExportRequest) -> Result<Exported, WorldError> {
+    let spec = load_map(req.map.as_deref(), req.image_dir.as_deref())?;
+    let w = world_with_doors(&spec, &req.doors, 0)?;
+    let resolution = req.resolution.or(spec.cell_size).unwrap_or(0.05);
+    let (grid, name, resampled_from) = match spec.cell_size {
+        Some(own) if own != resolution => {
+            let grid = crate::grid::resample(&w.rasterize(own, &[])?, resolution)?;
+            let name = format!("{}_{}m", spec.name, resolution_label(resolution));
+            (grid, name, Some(own))
+        }
+        _ => (w.rasterize(resolution, &[])?, spec.name.clone(), None),
+    };
+    let (yaml, pgm) = crate::ros_map::export(&grid, &req.out_dir, &name)?;
+    Ok(Exported {
+        yaml,
+        pgm,
+        resolution,
+        resampled_from,
+    })
+}
+
+/// A cell size for a file name: two decimals when they say it exactly (`0.10`), else every
+/// digit it takes (`0.025`).
+fn resolution_label(r: f64) -> String {
+    let short = format!("{r:.2}");
+    if short.parse::<f64>() == Ok(r) {
+        short
+    } else {
+        r.to_string()
+    }
 }
 
 /// What `locbench scan` asks for.
@@ -60,6 +114,8 @@ pub fn map_export(
 pub struct ScanRequest {
     /// Map file, or `None` for the Apartment.
     pub map: Option<PathBuf>,
+    /// Where a map_server YAML's image is read from instead of its `image` path.
+    pub image_dir: Option<PathBuf>,
     /// Sensor pose in the world.
     pub pose: Pose2,
     /// True for `LidarNoise::typical()`, false for a noise-free scan.
@@ -76,7 +132,7 @@ pub struct ScanRequest {
 /// would take. People keep 0.5 m
 /// clear of the sensor so they never swallow it.
 pub fn scan(req: &ScanRequest) -> Result<LaserScan, WorldError> {
-    let spec = load_map(req.map.as_deref())?;
+    let spec = load_map(req.map.as_deref(), req.image_dir.as_deref())?;
     let mut w = world_with_doors(&spec, &req.doors, req.seed)?;
     if req.people > 0 {
         w.add_crowd(&CrowdSpec {
@@ -99,14 +155,15 @@ pub fn scan(req: &ScanRequest) -> Result<LaserScan, WorldError> {
     w.scan(req.pose, false, &lidar, None, &mut rng)
 }
 
-/// `locbench map show`: renders `map` (the Apartment when `None`) with `doors` applied to the
-/// PNG file `out`.
+/// `locbench map show`: renders `map` (the Apartment when `None`, its image read from
+/// `image_dir` when given) with `doors` applied to the PNG file `out`.
 pub fn map_show(
     map: Option<&Path>,
+    image_dir: Option<&Path>,
     out: &Path,
     doors: &[(String, bool)],
 ) -> Result<(), WorldError> {
-    let spec = load_map(map)?;
+    let spec = load_map(map, image_dir)?;
     // Validate door ids against the map before drawing.
     world_with_doors(&spec, doors, 0)?;
     let opts = RenderOptions {
@@ -124,6 +181,7 @@ mod tests {
     fn scan_command_closed_door_and_json() {
         let req = ScanRequest {
             map: None,
+            image_dir: None,
             pose: Pose2::new(6.0, 4.75, 0.0),
             noise: false,
             doors: vec![("room_b".into(), false)],

@@ -119,18 +119,18 @@ fn tb3_sandbox_loads_with_the_map_server_thresholds() {
         "tb3_sandbox: {occ} occupied cells merged into {} boxes",
         spec.boxes.len()
     );
-    // Unknown cells solid (the default of load_spec): solids cover occupied + unknown exactly.
+    // Unknown cells as unknown space (the default of load_spec): the raster is the file's
+    // grid, all three states, cell for cell.
     let solid = ros_map::load_spec(dir.join("tb3_sandbox.yaml")).unwrap();
     let g = World::new(&solid, WorldConfig::default())
         .unwrap()
         .rasterize(0.05, &[])
         .unwrap();
-    for (a, b) in g.data.iter().zip(&m.grid.data) {
-        assert_eq!(*a == OCCUPIED, *b != FREE);
-    }
+    assert_eq!(g.data, m.grid.data);
     println!(
-        "tb3_sandbox with unknown solid: {} boxes",
-        solid.boxes.len()
+        "tb3_sandbox with unknown space: {} boxes, {} unknown boxes",
+        solid.boxes.len(),
+        solid.unknown_boxes.len()
     );
     // And people are only placed on the map's free floor.
     let mut w = World::new(

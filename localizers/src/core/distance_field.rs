@@ -6,7 +6,8 @@
 
 use super::grid_map::{CellState, OccupancyGrid};
 
-/// Distance from every cell centre to the nearest occupied cell centre, in metres, stored as
+/// Distance from every cell centre to the nearest OCCUPIED cell centre (unknown cells are no
+/// obstacle: Nav2's `map_update_cspace` seeds only `occ_state == +1`), in metres, stored as
 /// f32 row-major with the same layout as the [`OccupancyGrid`]. Cells farther than
 /// `max_dist` are clamped to `max_dist`, so lookups need no further branch.
 #[derive(Debug, Clone)]

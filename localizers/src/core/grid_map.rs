@@ -140,7 +140,9 @@ impl OccupancyGrid {
         self.get(ix, iy)
     }
 
-    /// Indices `(ix, iy)` of every free cell, bottom row first.
+    /// Indices `(ix, iy)` of every free cell, bottom row first: where particles are drawn
+    /// (uniform initialization, injection), never unknown or occupied cells (Nav2 AMCL's
+    /// `free_space_indices` takes `occ_state == -1` only).
     pub fn free_cells(&self) -> Vec<(u32, u32)> {
         let mut out = Vec::new();
         for iy in 0..self.height {

@@ -7,6 +7,13 @@ use super::grid_map::{CellState, OccupancyGrid};
 /// nothing is hit within `max_range`. Unknown cells inside the map do not stop the ray;
 /// leaving the map does (returns `None`). A ray starting inside an occupied cell hits at 0.
 ///
+/// A deliberate difference from Nav2: AMCL's `map_calc_range` (map_range.c) stops on
+/// `occ_state > -1`, i.e. on unknown cells as well as occupied ones, and at the map's edge
+/// (returning the distance so far). Here unknown is not an obstacle: a map's unknown space is
+/// space nobody has seen, not a wall, and the simulated LiDAR sees through it (it stops at the
+/// real solids behind), so the expected range of a beam is the distance to the first OCCUPIED
+/// cell, as in Probabilistic Robotics' beam model.
+///
 /// The distance is to the boundary of the first occupied cell the ray enters, exact for the
 /// grid's geometry (not stepped at a fixed increment).
 pub fn cast(map: &OccupancyGrid, x: f64, y: f64, angle: f64, max_range: f64) -> Option<f64> {

@@ -22,8 +22,9 @@ pub struct World {
 }
 
 impl World {
-    /// Builds the world: one static collider per wall and box, one per door (disabled while the
-    /// door is open). Refuses an invalid spec or config.
+    /// Builds the world: one static collider per wall and box, one per run of unknown space
+    /// (left out of the LiDAR's grid), one per door (disabled while the door is open). Refuses
+    /// an invalid spec or config.
     pub fn new(spec: &MapSpec, config: WorldConfig) -> Result<World, WorldError> {
         let physics = Physics::new(spec, config)?;
         let static_grid =
@@ -110,9 +111,16 @@ impl World {
         self.physics.body_pose(body)
     }
 
-    /// The static colliders (walls, boxes, imported cells), in map order.
+    /// The static colliders the LiDAR sees (walls, boxes, imported occupied cells), in map
+    /// order.
     pub fn static_colliders(&self) -> &[ColliderHandle] {
         self.physics.static_colliders()
+    }
+
+    /// The colliders of the map's unknown space (solid to bodies, unseen by the LiDAR), in map
+    /// order.
+    pub fn unknown_colliders(&self) -> &[ColliderHandle] {
+        self.physics.unknown_colliders()
     }
 
     /// Opens (`open = true`) or closes a door by id. Takes effect at once for the LiDAR and at

@@ -4,8 +4,12 @@
 //! test), not when a solid covers its centre: a 0.10 m wall must still show at 0.20 m cells.
 //! Faces that lie exactly on cell borders (the Apartment's, at 0.05 m) mark only the cells on
 //! their solid side, so mirror-symmetric geometry rasterizes to a mirror-symmetric grid.
+//!
+//! A map's unknown space rasterizes to UNKNOWN (-1), under the solids (a cell both unknown and
+//! covered by a wall is occupied): the localizers' map and an export keep the map file's three
+//! states, as Nav2's map_server hands them to AMCL.
 
-use super::occupancy::{FREE, OCCUPIED, OccupancyGrid};
+use super::occupancy::{FREE, OCCUPIED, OccupancyGrid, UNKNOWN};
 use crate::error::WorldError;
 use crate::geometry::{Obstacle, Pose2, Rect};
 use crate::map::MapSpec;
@@ -20,15 +24,27 @@ pub fn rasterize_obstacles(
     extent: &Rect,
     resolution: f64,
 ) -> OccupancyGrid {
+    let mut g = free_grid(extent, resolution);
+    paint(&mut g, obstacles, extent, OCCUPIED);
+    g
+}
+
+/// A grid of free cells covering `extent` at `resolution` (at least one cell each way).
+fn free_grid(extent: &Rect, resolution: f64) -> OccupancyGrid {
     let cells = |len: f64| ((len / resolution) - 1e-9).ceil().max(1.0) as usize;
-    let (w, h) = (cells(extent.width()), cells(extent.height()));
-    let mut g = OccupancyGrid::filled(
-        w,
-        h,
+    OccupancyGrid::filled(
+        cells(extent.width()),
+        cells(extent.height()),
         resolution,
         Pose2::new(extent.x0, extent.y0, 0.0),
         FREE,
-    );
+    )
+}
+
+/// Sets to `value` every cell of `g` (whose lower-left corner is `extent`'s) that one of
+/// `obstacles` overlaps.
+fn paint(g: &mut OccupancyGrid, obstacles: &[Obstacle], extent: &Rect, value: i8) {
+    let (w, h, resolution) = (g.width, g.height, g.resolution);
     for o in obstacles {
         let bb = o.aabb();
         let lo = |v: f64, o0: f64| (((v - o0) / resolution).floor().max(0.0)) as usize;
@@ -41,12 +57,11 @@ pub fn rasterize_obstacles(
                 let y0 = extent.y0 + cy as f64 * resolution;
                 let cell = Rect::new(x0, y0, x0 + resolution, y0 + resolution);
                 if o.overlaps(&cell, EPS) {
-                    g.set(cx, cy, OCCUPIED);
+                    g.set(cx, cy, value);
                 }
             }
         }
     }
-    g
 }
 
 fn check_resolution(resolution: f64) -> Result<(), WorldError> {
@@ -62,18 +77,26 @@ fn check_resolution(resolution: f64) -> Result<(), WorldError> {
 }
 
 impl MapSpec {
-    /// Rasterizes walls, boxes and the doors that are closed (`door_open(id)` overrides the
-    /// file's state; `None` keeps it) over [`MapSpec::extent`].
+    /// Rasterizes over [`MapSpec::extent`]: unknown space UNKNOWN, then walls, boxes and the
+    /// doors that are closed (`door_open(id)` overrides the file's state; `None` keeps it)
+    /// OCCUPIED, the rest FREE.
     pub fn rasterize(
         &self,
         resolution: f64,
         door_open: impl Fn(&str) -> Option<bool>,
     ) -> Result<OccupancyGrid, WorldError> {
         check_resolution(resolution)?;
-        Ok(rasterize_obstacles(
-            &self.obstacles_with_doors(door_open),
-            &self.extent(),
-            resolution,
-        ))
+        let extent = self.extent();
+        let mut g = free_grid(&extent, resolution);
+        paint(&mut g, &self.unknown_obstacles(), &extent, UNKNOWN);
+        let mut solids = self.known_obstacles();
+        solids.extend(
+            self.doors
+                .iter()
+                .filter(|d| !door_open(&d.id).unwrap_or(d.open))
+                .map(|d| Obstacle::from_rect(&d.rect)),
+        );
+        paint(&mut g, &solids, &extent, OCCUPIED);
+        Ok(g)
     }
 }

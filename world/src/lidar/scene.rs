@@ -1,5 +1,6 @@
 //! `Scene`: what the LiDAR casts against at one instant, the rapier state plus the static grid
-//! built over its map solids, and the moving shapes of that instant. Closed doors, parentless
+//! built over its map solids, and the moving shapes of that instant. Unknown space is never
+//! cast against: it is solid to bodies but not a wall (the map does not know what is there). Closed doors, parentless
 //! colliders inserted later and every collider attached to a rigid body (people, robots) are
 //! posed at their CURRENT pose, so a door switched or a body teleported a moment ago is seen
 //! correctly without waiting for a physics step.
@@ -103,7 +104,10 @@ impl<'w> Scene<'w> {
         }
         // Parentless colliders someone inserted besides the map's (rare): listed only when the
         // collider count says there are any, so a scan stays O(bodies) on big imported maps.
-        let known = self.physics.static_colliders().len() + doors.len() + attached;
+        let known = self.physics.static_colliders().len()
+            + self.physics.unknown_colliders().len()
+            + doors.len()
+            + attached;
         if rapier.colliders.len() > known {
             for (_, c) in rapier.colliders.iter() {
                 if c.parent().is_none()
@@ -111,7 +115,7 @@ impl<'w> Scene<'w> {
                     && c.is_enabled()
                     && !matches!(
                         ColliderKind::of(c),
-                        ColliderKind::Door(_) | ColliderKind::Static(_)
+                        ColliderKind::Door(_) | ColliderKind::Static(_) | ColliderKind::Unknown(_)
                     )
                 {
                     m.push(c.shape(), *c.position());

@@ -54,6 +54,15 @@ impl MapSpec {
     /// Reads either a locbench map file or a ROS map_server YAML (recognised by its `image`
     /// key), so the CLI's `--map FILE.yaml` accepts both.
     pub fn from_any_file(path: impl AsRef<Path>) -> Result<MapSpec, WorldError> {
+        MapSpec::from_any_file_with(path, None)
+    }
+
+    /// [`MapSpec::from_any_file`]; a map_server image is read from `image_dir` (its file name
+    /// there) when one is given, as `--map-image-dir` asks.
+    pub fn from_any_file_with(
+        path: impl AsRef<Path>,
+        image_dir: Option<&Path>,
+    ) -> Result<MapSpec, WorldError> {
         #[derive(serde::Deserialize)]
         struct Probe {
             #[serde(default)]
@@ -63,7 +72,7 @@ impl MapSpec {
         let text = std::fs::read_to_string(path).map_err(|e| WorldError::io(path, "read", e))?;
         let is_ros = serde_saphyr::from_str::<Probe>(&text).is_ok_and(|p| p.image.is_some());
         if is_ros {
-            crate::ros_map::load_spec(path)
+            crate::ros_map::load_spec_with(path, image_dir)
         } else {
             MapSpec::from_yaml_str(&text, &path.display().to_string())
         }

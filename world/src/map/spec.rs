@@ -44,6 +44,20 @@ pub struct MapSpec {
     /// Named regions of the floor (for reports, rendering and "inside room X" tests).
     #[serde(default)]
     pub rooms: Vec<RoomSpec>,
+    /// Space the map does not know (a map_server file's unknown cells), as axis-aligned boxes:
+    /// solid to robots and people (nothing drives into space nobody has seen), transparent to
+    /// the LiDAR (it is not a wall: a ray goes on to the next real solid), and unknown (-1)
+    /// when rasterized, so the localizers' map and an export keep Nav2's third state.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unknown_boxes: Vec<BoxSpec>,
+    /// Unknown space as rotated strips (an imported map with a yawed origin); as
+    /// `unknown_boxes` otherwise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unknown_walls: Vec<WallSpec>,
+    /// The cell size of the grid this map was imported from, metres (a map_server file's
+    /// `resolution`); absent for drawn maps. Exporting at another cell size resamples.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cell_size: Option<f64>,
 }
 
 /// A wall: the solid of `thickness` swept along the segment `from`-`to`, ends not extended.
@@ -119,14 +133,37 @@ impl WallSpec {
 }
 
 impl MapSpec {
-    /// Solids that never change: walls and boxes (doors excluded).
-    pub fn static_obstacles(&self) -> Vec<Obstacle> {
+    /// Solids that never change and that the LiDAR sees: walls and boxes (doors excluded).
+    pub fn known_obstacles(&self) -> Vec<Obstacle> {
         let mut v: Vec<Obstacle> = self
             .walls
             .iter()
             .map(|w| w.obstacle(self.wall_thickness))
             .collect();
         v.extend(self.boxes.iter().map(|b| Obstacle::from_rect(&b.rect)));
+        v
+    }
+
+    /// The unknown space (`unknown_walls`, then `unknown_boxes`) as solids.
+    pub fn unknown_obstacles(&self) -> Vec<Obstacle> {
+        let mut v: Vec<Obstacle> = self
+            .unknown_walls
+            .iter()
+            .map(|w| w.obstacle(self.wall_thickness))
+            .collect();
+        v.extend(
+            self.unknown_boxes
+                .iter()
+                .map(|b| Obstacle::from_rect(&b.rect)),
+        );
+        v
+    }
+
+    /// Solids that never change, as bodies feel them: walls, boxes and unknown space (doors
+    /// excluded). Planners, placement and free-space tests use these.
+    pub fn static_obstacles(&self) -> Vec<Obstacle> {
+        let mut v = self.known_obstacles();
+        v.extend(self.unknown_obstacles());
         v
     }
 

@@ -3,7 +3,7 @@
 
 use std::collections::BTreeSet;
 
-use super::spec::MapSpec;
+use super::spec::{MapSpec, WallSpec};
 use crate::error::WorldError;
 use crate::geometry::Rect;
 
@@ -92,6 +92,32 @@ fn unique<'a>(
     Ok(())
 }
 
+/// Checks a list of walls (`list` names it: `walls` or `unknown_walls`).
+fn check_walls(file: &str, list: &str, walls: &[WallSpec]) -> Result<(), WorldError> {
+    for (i, w) in walls.iter().enumerate() {
+        let item = match &w.id {
+            Some(id) => format!("{list}[{i}] (id {id:?})"),
+            None => format!("{list}[{i}]"),
+        };
+        for v in w.from.iter().chain(w.to.iter()) {
+            check_number(file, &item, *v, None)?;
+        }
+        let len = (w.to[0] - w.from[0]).hypot(w.to[1] - w.from[1]);
+        if len < MIN_WALL_LENGTH {
+            return Err(WorldError::invalid(
+                file,
+                item,
+                "a wall of non-zero length (from != to)",
+                format!("from {:?} to {:?} (length {len})", w.from, w.to),
+            ));
+        }
+        if let Some(t) = w.thickness {
+            check_number(file, &format!("{item}.thickness"), t, Some(0.0))?;
+        }
+    }
+    Ok(())
+}
+
 impl MapSpec {
     /// Checks every item; `file` names the source in errors.
     pub fn validate(&self, file: &str) -> Result<(), WorldError> {
@@ -108,31 +134,27 @@ impl MapSpec {
         if let Some(b) = &self.bounds {
             check_rect(file, "bounds", b)?;
         }
-        for (i, w) in self.walls.iter().enumerate() {
-            let item = match &w.id {
-                Some(id) => format!("walls[{i}] (id {id:?})"),
-                None => format!("walls[{i}]"),
-            };
-            for v in w.from.iter().chain(w.to.iter()) {
-                check_number(file, &item, *v, None)?;
-            }
-            let len = (w.to[0] - w.from[0]).hypot(w.to[1] - w.from[1]);
-            if len < MIN_WALL_LENGTH {
-                return Err(WorldError::invalid(
-                    file,
-                    item,
-                    "a wall of non-zero length (from != to)",
-                    format!("from {:?} to {:?} (length {len})", w.from, w.to),
-                ));
-            }
-            if let Some(t) = w.thickness {
-                check_number(file, &format!("{item}.thickness"), t, Some(0.0))?;
-            }
-        }
+        check_walls(file, "walls", &self.walls)?;
         for (i, b) in self.boxes.iter().enumerate() {
             check_rect(file, &format!("boxes[{i}] (id {:?})", b.id), &b.rect)?;
         }
         unique(file, "boxes", self.boxes.iter().map(|b| b.id.as_str()))?;
+        check_walls(file, "unknown_walls", &self.unknown_walls)?;
+        for (i, b) in self.unknown_boxes.iter().enumerate() {
+            check_rect(
+                file,
+                &format!("unknown_boxes[{i}] (id {:?})", b.id),
+                &b.rect,
+            )?;
+        }
+        unique(
+            file,
+            "unknown_boxes",
+            self.unknown_boxes.iter().map(|b| b.id.as_str()),
+        )?;
+        if let Some(c) = self.cell_size {
+            check_number(file, "cell_size", c, Some(0.0))?;
+        }
         for (i, d) in self.doors.iter().enumerate() {
             check_rect(file, &format!("doors[{i}] (id {:?})", d.id), &d.rect)?;
         }

@@ -130,14 +130,17 @@ fn fixed_extras(
         .iter()
         .map(|(_, rb)| rb.colliders().len())
         .sum();
-    if rapier.colliders.len() > statics.len() + doors.len() + attached {
+    // Unknown space is left to the planner's clearance and the physics' contacts (its runs
+    // are many on a scanned map; listing them per step would cost more than the walk).
+    let unknown = physics.unknown_colliders().len();
+    if rapier.colliders.len() > statics.len() + unknown + doors.len() + attached {
         for (_, c) in rapier.colliders.iter() {
             if c.parent().is_none()
                 && c.is_enabled()
                 && !c.is_sensor()
                 && !matches!(
                     ColliderKind::of(c),
-                    ColliderKind::Door(_) | ColliderKind::Static(_)
+                    ColliderKind::Door(_) | ColliderKind::Static(_) | ColliderKind::Unknown(_)
                 )
             {
                 out.push((c.shared_shape().clone(), *c.position()));

@@ -15,6 +15,9 @@ pub enum ColliderKind {
     Door(u64),
     /// A person (the person's id).
     Person(u64),
+    /// A run of unknown space (index into the map's unknown list): solid to bodies, left out
+    /// of the LiDAR's queries.
+    Unknown(u64),
     /// Anything inserted by someone else (a robot's body, user obstacles).
     Other,
 }
@@ -22,6 +25,7 @@ pub enum ColliderKind {
 const KIND_STATIC: u128 = 1;
 const KIND_DOOR: u128 = 2;
 const KIND_PERSON: u128 = 3;
+const KIND_UNKNOWN: u128 = 4;
 
 impl ColliderKind {
     /// Encodes for `Collider::user_data`.
@@ -30,6 +34,7 @@ impl ColliderKind {
             ColliderKind::Static(i) => KIND_STATIC | ((i as u128) << 8),
             ColliderKind::Door(i) => KIND_DOOR | ((i as u128) << 8),
             ColliderKind::Person(i) => KIND_PERSON | ((i as u128) << 8),
+            ColliderKind::Unknown(i) => KIND_UNKNOWN | ((i as u128) << 8),
             ColliderKind::Other => 0,
         }
     }
@@ -41,6 +46,7 @@ impl ColliderKind {
             KIND_STATIC => ColliderKind::Static(index),
             KIND_DOOR => ColliderKind::Door(index),
             KIND_PERSON => ColliderKind::Person(index),
+            KIND_UNKNOWN => ColliderKind::Unknown(index),
             _ => ColliderKind::Other,
         }
     }
@@ -76,6 +82,7 @@ mod tests {
             ColliderKind::Static(123_456),
             ColliderKind::Door(2),
             ColliderKind::Person(99),
+            ColliderKind::Unknown(7),
             ColliderKind::Other,
         ] {
             assert_eq!(ColliderKind::from_user_data(k.to_user_data()), k);

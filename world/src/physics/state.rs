@@ -21,22 +21,32 @@ pub(crate) struct Physics {
     steps: u64,
     doors: Vec<DoorState>,
     static_colliders: Vec<ColliderHandle>,
+    unknown_colliders: Vec<ColliderHandle>,
 }
 
 impl Physics {
-    /// Builds the state: one static collider per wall and box, one per door (disabled while
-    /// the door is open). Refuses an invalid spec or config.
+    /// Builds the state: one static collider per wall and box, one per run of unknown space
+    /// (kept apart: bodies collide with it, the LiDAR does not see it), one per door
+    /// (disabled while the door is open). Refuses an invalid spec or config.
     pub(crate) fn new(spec: &MapSpec, config: WorldConfig) -> Result<Physics, WorldError> {
         let source = format!("<map {}>", spec.name);
         spec.validate(&source)?;
         config.validate()?;
         let mut rapier = empty_world(&config);
         let static_colliders: Vec<ColliderHandle> = spec
-            .static_obstacles()
+            .known_obstacles()
             .iter()
             .enumerate()
             .map(|(i, o)| {
                 rapier.insert_collider(obstacle_collider(o, ColliderKind::Static(i as u64)), None)
+            })
+            .collect();
+        let unknown_colliders: Vec<ColliderHandle> = spec
+            .unknown_obstacles()
+            .iter()
+            .enumerate()
+            .map(|(i, o)| {
+                rapier.insert_collider(obstacle_collider(o, ColliderKind::Unknown(i as u64)), None)
             })
             .collect();
         let doors = spec
@@ -55,6 +65,7 @@ impl Physics {
             steps: 0,
             doors,
             static_colliders,
+            unknown_colliders,
         })
     }
 
@@ -106,9 +117,15 @@ impl Physics {
         (&mut self.doors, &mut self.rapier.colliders)
     }
 
-    /// The static colliders (walls, boxes, imported cells), in map order.
+    /// The static colliders the LiDAR sees (walls, boxes, imported occupied cells), in map
+    /// order.
     pub(crate) fn static_colliders(&self) -> &[ColliderHandle] {
         &self.static_colliders
+    }
+
+    /// The colliders of unknown space (solid to bodies, not seen by the LiDAR), in map order.
+    pub(crate) fn unknown_colliders(&self) -> &[ColliderHandle] {
+        &self.unknown_colliders
     }
 
     /// Moves a body to `pose` and zeroes its velocities and accumulated forces (the kidnap).

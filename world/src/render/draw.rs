@@ -13,6 +13,9 @@ const FLOOR: [u8; 3] = [252, 251, 247];
 const GRID: [u8; 3] = [228, 228, 228];
 const WALL: [u8; 3] = [40, 40, 48];
 const FURNITURE: [u8; 3] = [166, 134, 102];
+/// Unknown space: mid grey, as RViz and map_server's 205 draw it, far from the walls' near
+/// black so nobody reads it as a wall.
+const UNKNOWN: [u8; 3] = [160, 160, 160];
 const DOOR_CLOSED: [u8; 3] = [222, 120, 20];
 const DOOR_OPEN: [u8; 3] = [250, 200, 140];
 const ZONE: [u8; 3] = [160, 205, 245];
@@ -139,8 +142,12 @@ fn paint_floor(c: &mut Canvas, spec: &MapSpec, view: &Rect, ppm: f64) {
     }
 }
 
-/// Furniture, walls, and the doors in the state `opts.doors` gives them (else the map's).
+/// Unknown space, furniture, walls, and the doors in the state `opts.doors` gives them (else
+/// the map's).
 fn paint_solids(c: &mut Canvas, spec: &MapSpec, opts: &RenderOptions) {
+    for o in spec.unknown_obstacles() {
+        fill_obstacle(c, &o, UNKNOWN);
+    }
     for b in &spec.boxes {
         fill_obstacle(c, &Obstacle::from_rect(&b.rect), FURNITURE);
     }
@@ -194,6 +201,24 @@ pub fn render_png(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn unknown_space_is_grey_not_a_wall() {
+        let spec = MapSpec::from_yaml_str(
+            "name: t\nbounds: [0, 0, 4, 4]\nwalls: [{from: [0, 0], to: [4, 0]}]\nunknown_boxes: [{id: u, box: [1, 1, 2, 2]}]\n",
+            "<test>",
+        )
+        .unwrap();
+        let c = render(&spec, &RenderOptions::default()).unwrap();
+        let at = |x: f64, y: f64| {
+            let (px, py) = c.to_pixel(x, y);
+            c.get(px as usize, py as usize)
+        };
+        assert_eq!(at(1.5, 1.5), UNKNOWN);
+        assert_eq!(at(2.0, 0.0), WALL);
+        assert_eq!(at(3.5, 3.5), FLOOR);
+        assert_ne!(UNKNOWN, WALL);
+    }
 
     #[test]
     fn apartment_picture_shows_walls_furniture_and_door_state() {
