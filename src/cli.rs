@@ -173,14 +173,46 @@ pub(crate) enum MapCommand {
 /// `locbench robot ...`.
 #[derive(Subcommand)]
 pub(crate) enum RobotCommand {
-    /// Print wheel separation, radius, footprint, mass and laser mount derived from a URDF.
-    Inspect {
-        /// The URDF file (default: the built-in Rusty).
-        file: Option<PathBuf>,
-        /// Print JSON.
-        #[arg(long)]
-        json: bool,
-    },
+    /// Print wheel separation, radius, footprint, mass and laser mount derived from a URDF,
+    /// and where each came from (urdf, option or fallback).
+    Inspect(InspectArgs),
+}
+
+/// `locbench robot inspect`'s file and overrides (the same as a scenario's `robot:` block).
+#[derive(Args)]
+pub(crate) struct InspectArgs {
+    /// The URDF file (default: the built-in Rusty).
+    pub file: Option<PathBuf>,
+    /// Print JSON (errors too, on stderr).
+    #[arg(long)]
+    pub json: bool,
+    /// The laser link, when the URDF has several (a scenario's `laser_link:`).
+    #[arg(long, value_name = "NAME")]
+    pub laser_link: Option<String>,
+    /// The two drive joints, left first (a scenario's `drive_joints: [LEFT, RIGHT]`).
+    #[arg(long, value_name = "LEFT,RIGHT", value_parser = joint_pair)]
+    pub drive_joints: Option<(String, String)>,
+    /// A circular footprint of this radius, m (a scenario's `footprint_radius_m:`).
+    #[arg(long, value_name = "R")]
+    pub footprint_radius: Option<f64>,
+    /// Every drive wheel's radius, m (a scenario's `wheel_radius_m:`).
+    #[arg(long, value_name = "R")]
+    pub wheel_radius: Option<f64>,
+    /// Distance between the left and right wheels, m (a scenario's `wheel_separation_m:`).
+    #[arg(long, value_name = "S")]
+    pub wheel_separation: Option<f64>,
+}
+
+/// `LEFT,RIGHT` into its two joint names.
+fn joint_pair(s: &str) -> Result<(String, String), String> {
+    match s.split_once(',') {
+        Some((l, r)) if !l.trim().is_empty() && !r.trim().is_empty() && !r.contains(',') => {
+            Ok((l.trim().to_string(), r.trim().to_string()))
+        }
+        _ => Err(format!(
+            "{s:?}: expected two joint names separated by a comma, left first (LEFT,RIGHT)"
+        )),
+    }
 }
 
 /// Options shared by `suite` and `run`.

@@ -8,7 +8,7 @@ use anyhow::{Context, Result, bail};
 use scenarios::report::{Summary, Tolerances, compare};
 use scenarios::results::READABLE_SCHEMA_VERSIONS;
 
-use crate::cli::{CompareArgs, ScanArgs};
+use crate::cli::{CompareArgs, InspectArgs, ScanArgs};
 use crate::outcome::Outcome;
 
 /// `locbench compare`: the tolerances from the file and the flags, the comparison printed (and
@@ -113,14 +113,44 @@ pub(crate) fn score_command(
     Ok(Outcome::Success)
 }
 
-/// `locbench robot inspect`: what is derived from a URDF (or the built-in Rusty).
-pub(crate) fn robot_inspect(file: Option<&Path>, json: bool) -> Result<Outcome> {
-    let model = match file {
-        Some(f) => robots::RobotModel::from_urdf_file(f, &robots::UrdfOptions::default())?,
-        None => robots::RobotModel::rusty(),
+/// `locbench robot inspect`: what is derived from a URDF (or the built-in Rusty), with the
+/// command line's overrides. With `--json` a refusal is JSON on stderr too
+/// (`{"error": {"kind", "message"}}`), so a script reads one format either way.
+pub(crate) fn robot_inspect(a: &InspectArgs) -> Result<Outcome> {
+    let options = robots::UrdfOptions {
+        base_link: None,
+        drive_joints: a.drive_joints.clone().map(|(l, r)| [l, r]),
+        laser_link: a.laser_link.clone(),
+        footprint: a.footprint_radius.map(|radius| {
+            vec![robots::FootprintShape::Circle {
+                x: 0.0,
+                y: 0.0,
+                radius,
+            }]
+        }),
+        wheel_radius: a.wheel_radius,
+        wheel_separation: a.wheel_separation,
+    };
+    let model = match &a.file {
+        Some(f) => robots::RobotModel::from_urdf_file(f, &options),
+        None if options != robots::UrdfOptions::default() => {
+            bail!(
+                "the overrides (--laser-link, --drive-joints, --footprint-radius, --wheel-*) need a URDF file"
+            )
+        }
+        None => Ok(robots::RobotModel::rusty()),
+    };
+    let model = match model {
+        Ok(m) => m,
+        Err(e) if a.json => {
+            let v = serde_json::json!({"error": {"kind": e.kind(), "message": e.to_string()}});
+            eprintln!("{}", serde_json::to_string_pretty(&v)?);
+            return Err(crate::outcome::Reported.into());
+        }
+        Err(e) => return Err(e.into()),
     };
     let report = robots::inspect::report(&model);
-    if json {
+    if a.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         println!("{report}");

@@ -71,7 +71,7 @@ fn real_main() -> Result<Outcome> {
             name,
         } => commands::score_command(&run_dir, &estimate, topic.as_deref(), &name),
         Command::Robot {
-            command: RobotCommand::Inspect { file, json },
-        } => commands::robot_inspect(file.as_deref(), json),
+            command: RobotCommand::Inspect(a),
+        } => commands::robot_inspect(&a),
     }
 }

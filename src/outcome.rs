@@ -23,6 +23,19 @@ pub(crate) enum Outcome {
     SimulationFailures(usize),
 }
 
+/// An error the command has already printed in the form the user asked for (JSON on stderr
+/// with `--json`): exit code 2, nothing printed again.
+#[derive(Debug)]
+pub(crate) struct Reported;
+
+impl std::fmt::Display for Reported {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("the error was reported above")
+    }
+}
+
+impl std::error::Error for Reported {}
+
 /// The exit code of a command's result, after printing what the user needs on stderr.
 pub(crate) fn exit_code(result: anyhow::Result<Outcome>) -> ExitCode {
     match result {
@@ -37,6 +50,9 @@ pub(crate) fn exit_code(result: anyhow::Result<Outcome>) -> ExitCode {
             ExitCode::from(1)
         }
         Err(e) => {
+            if e.downcast_ref::<Reported>().is_some() {
+                return ExitCode::from(2);
+            }
             if let Some(i) = e.downcast_ref::<Interrupted>() {
                 eprintln!("{i}");
                 return ExitCode::from(i.code);

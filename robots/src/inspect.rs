@@ -4,7 +4,7 @@ use std::fmt;
 
 use serde::Serialize;
 
-use crate::urdf::{FootprintShape, FootprintSource, RobotModel};
+use crate::urdf::{DriveKind, FootprintShape, FootprintSource, Provenance, RobotModel, Side};
 
 /// The derived numbers of a [`RobotModel`], printable as text (Display) or JSON (Serialize).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -19,8 +19,12 @@ pub struct InspectReport {
     pub wheel_separation: f64,
     /// Wheel radius, m.
     pub wheel_radius: f64,
-    /// `[left, right]` drive joint names.
+    /// `[left, right]` drive joint names (a skid steer's front wheels).
     pub drive_joints: [String; 2],
+    /// `differential` or `skid_steer`.
+    pub drive: DriveKind,
+    /// Every driven wheel.
+    pub wheels: Vec<WheelReport>,
     /// Footprint primitives in the base frame.
     pub footprint: Vec<FootprintShape>,
     /// Which rule gave the footprint.
@@ -37,6 +41,23 @@ pub struct InspectReport {
     pub laser_mount: [f64; 6],
     /// Whether the laser is upside down (scan runs clockwise).
     pub laser_inverted: bool,
+    /// Where each derived value came from: `urdf`, `option` or `fallback`.
+    pub derived_from: Provenance,
+    /// What the loader ignored or assumed, one line each.
+    pub warnings: Vec<String>,
+}
+
+/// One driven wheel in the report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WheelReport {
+    /// Its joint.
+    pub joint: String,
+    /// `left` or `right`.
+    pub side: Side,
+    /// Centre (x, y) in the base frame, m.
+    pub position: [f64; 2],
+    /// Rolling radius, m.
+    pub radius: f64,
 }
 
 /// Builds the report for `model`.
@@ -52,6 +73,19 @@ pub fn report(model: &RobotModel) -> InspectReport {
             model.left_wheel.joint.clone(),
             model.right_wheel.joint.clone(),
         ],
+        drive: model.drive,
+        wheels: model
+            .wheels
+            .iter()
+            .map(|w| WheelReport {
+                joint: w.joint.clone(),
+                side: w.side,
+                position: [w.x, w.y],
+                radius: w.radius,
+            })
+            .collect(),
+        derived_from: model.provenance,
+        warnings: model.warnings.clone(),
         footprint: model.footprint.shapes.clone(),
         footprint_source: model.footprint.source,
         mass: model.mass,
@@ -66,14 +100,37 @@ pub fn report(model: &RobotModel) -> InspectReport {
 impl fmt::Display for InspectReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "robot            {} ({})", self.name, self.source)?;
+        let d = &self.derived_from;
         writeln!(f, "base link        {}", self.base_link)?;
+        writeln!(f, "drive            {}", self.drive.label())?;
+        let side = |s: Side| {
+            let j: Vec<&str> = self
+                .wheels
+                .iter()
+                .filter(|w| w.side == s)
+                .map(|w| w.joint.as_str())
+                .collect();
+            j.join(" + ")
+        };
         writeln!(
             f,
-            "drive joints     left {}, right {}",
-            self.drive_joints[0], self.drive_joints[1]
+            "drive joints     left {}, right {} ({})",
+            side(Side::Left),
+            side(Side::Right),
+            d.drive_joints.label()
         )?;
-        writeln!(f, "wheel separation {:.4} m", self.wheel_separation)?;
-        writeln!(f, "wheel radius     {:.4} m", self.wheel_radius)?;
+        writeln!(
+            f,
+            "wheel separation {:.4} m ({})",
+            self.wheel_separation,
+            d.wheel_separation.label()
+        )?;
+        writeln!(
+            f,
+            "wheel radius     {:.4} m ({})",
+            self.wheel_radius,
+            d.wheel_radius.label()
+        )?;
         let source = match self.footprint_source {
             FootprintSource::BaseCollision => "base link collision",
             FootprintSource::BaseVisual => "base link visual (no collision primitive)",
@@ -82,7 +139,11 @@ impl fmt::Display for InspectReport {
             }
             FootprintSource::Options => "given in the options",
         };
-        writeln!(f, "footprint        from {source}")?;
+        writeln!(
+            f,
+            "footprint        from {source} ({})",
+            d.footprint.label()
+        )?;
         for shape in &self.footprint {
             match *shape {
                 FootprintShape::Circle { x, y, radius } => {
@@ -98,6 +159,13 @@ impl fmt::Display for InspectReport {
                     f,
                     "  rectangle      {length:.4} x {width:.4} m at ({x:.4}, {y:.4}) yaw {yaw:.4}"
                 )?,
+                FootprintShape::Polygon { ref points } => {
+                    let p: Vec<String> = points
+                        .iter()
+                        .map(|p| format!("({:.4}, {:.4})", p[0], p[1]))
+                        .collect();
+                    writeln!(f, "  polygon        {}", p.join(" "))?
+                }
             }
         }
         writeln!(f, "mass             {:.4} kg", self.mass)?;
@@ -108,7 +176,12 @@ impl fmt::Display for InspectReport {
         )?;
         writeln!(f, "yaw inertia      {:.6} kg m^2", self.yaw_inertia)?;
         let [x, y, z, roll, pitch, yaw] = self.laser_mount;
-        writeln!(f, "laser link       {}", self.laser_link)?;
+        writeln!(
+            f,
+            "laser link       {} ({})",
+            self.laser_link,
+            d.laser_mount.label()
+        )?;
         writeln!(
             f,
             "laser mount      x {x:.4} y {y:.4} z {z:.4} roll {roll:.4} pitch {pitch:.4} yaw {yaw:.4}"
@@ -121,6 +194,10 @@ impl fmt::Display for InspectReport {
             } else {
                 "upright (angles run counter-clockwise)"
             }
-        )
+        )?;
+        for w in &self.warnings {
+            write!(f, "\nwarning          {w}")?;
+        }
+        Ok(())
     }
 }

@@ -1,4 +1,4 @@
-//! Robots for locbench: a differential-drive robot described by URDF, driven through rapier2d
+//! Robots for locbench: a differential-drive or skid-steer robot described by URDF, driven through rapier2d
 //! with friction-limited tyres, and the wheel-encoder odometry it would report.
 
 pub mod drive;
@@ -13,6 +13,6 @@ pub use error::RobotError;
 pub use navigation::{Driver, FollowerConfig, RouteFollower, Tour, TourError, Twist, random_tour};
 pub use odometry::OdometryCalibration;
 pub use urdf::{
-    Footprint, FootprintShape, FootprintSource, LaserMount, RobotModel, UrdfError, UrdfOptions,
-    WheelSpec,
+    Derived, DriveKind, Footprint, FootprintShape, FootprintSource, LaserMount, Provenance,
+    RobotModel, Side, UrdfError, UrdfOptions, WheelSpec,
 };

@@ -42,6 +42,18 @@ pub fn insert_chassis(
                 width,
             } => ColliderBuilder::cuboid((length / 2.0) as f32, (width / 2.0) as f32)
                 .position(Pose::new(Vector::new(x as f32, y as f32), yaw as f32)),
+            FootprintShape::Polygon { ref points } => {
+                let points: Vec<Vector> = points
+                    .iter()
+                    .map(|p| Vector::new(p[0] as f32, p[1] as f32))
+                    .collect();
+                // Options are checked convex with three or more vertices, so the hull exists;
+                // should f32 rounding collapse it, the robot keeps its other shapes.
+                match ColliderBuilder::convex_hull(&points) {
+                    Some(b) => b,
+                    None => continue,
+                }
+            }
         };
         let collider = builder
             .density(0.0)

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::RobotError;
 use crate::odometry::OdometryCalibration;
-use crate::urdf::RobotModel;
+use crate::urdf::{DriveKind, RobotModel};
 
 /// Standard gravity, m/s^2 (the normal load on a wheel is its share of m g).
 pub const GRAVITY: f64 = 9.81;
@@ -50,7 +50,8 @@ pub struct DriveConfig {
     #[serde(default = "d_max_wheel_speed")]
     pub max_wheel_speed: f64,
     /// Motor torque limit per wheel, N m. Default: enough for `peak_acceleration` of the whole
-    /// mass, `m * peak_acceleration * R / 2`.
+    /// mass, `m * peak_acceleration * R / n` with `n` driven wheels (2, or 4 for a skid steer);
+    /// a skid steer's at least `m g R / n`, enough to slide a tyre sideways so it can turn.
     #[serde(default)]
     pub max_wheel_torque: Option<f64>,
     /// Acceleration the default torque limit corresponds to, m/s^2 (default 3).
@@ -64,7 +65,7 @@ pub struct DriveConfig {
     /// reflects a few percent of the robot's mass at the tyre).
     #[serde(default = "d_inertia_fraction")]
     pub wheel_inertia_fraction: f64,
-    /// Share of the weight on the two drive wheels together (0..1]; default from the URDF
+    /// Share of the weight on the drive wheels together (0..1]; default from the URDF
     /// ([`RobotModel::drive_load_fraction`]); the casters carry the rest.
     #[serde(default)]
     pub drive_load_fraction: Option<f64>,
@@ -121,7 +122,7 @@ pub struct ResolvedDrive {
     pub max_torque: f64,
     /// Wheel spin inertia, kg m^2.
     pub wheel_inertia: f64,
-    /// Normal load per drive wheel, N.
+    /// Normal load per driven wheel, N.
     pub wheel_load: f64,
     /// Normal load per caster, N (0 without casters).
     pub caster_load: f64,
@@ -152,9 +153,17 @@ impl DriveConfig {
         self.check_ranges()?;
         let r = model.wheel_radius;
         let m = model.mass;
-        let max_torque = match self.max_wheel_torque {
-            Some(t) => positive(SRC, "max_wheel_torque", t)?,
-            None => m * self.peak_acceleration * r / 2.0,
+        // Driven wheels share the push and the load: two for a differential drive, four for
+        // the usual skid steer.
+        let n = model.wheels.len() as f64;
+        let push = m * self.peak_acceleration * r / n;
+        let max_torque = match (self.max_wheel_torque, model.drive) {
+            (Some(t), _) => positive(SRC, "max_wheel_torque", t)?,
+            (None, DriveKind::Differential) => push,
+            // A skid steer turns only by sliding its wheels sideways, so its motors must be
+            // able to break a tyre loose: at least the torque of a friction coefficient of 1
+            // under the wheel's share of the weight (rubber on floor stays below that).
+            (None, DriveKind::SkidSteer) => push.max(m * GRAVITY * r / n),
         };
         let wheel_inertia = match self.wheel_inertia {
             Some(j) => positive(SRC, "wheel_inertia", j)?,
@@ -179,7 +188,7 @@ impl DriveConfig {
             max_spin: self.max_wheel_speed / r,
             max_torque,
             wheel_inertia,
-            wheel_load: weight * fraction / 2.0,
+            wheel_load: weight * fraction / n,
             caster_load: if casters == 0 {
                 0.0
             } else {

@@ -1,4 +1,11 @@
-//! [`Robot`]: a spawned differential-drive robot, stepped with the world.
+//! [`Robot`]: a spawned wheeled robot (differential drive or skid steer), stepped with the
+//! world.
+//!
+//! Each side has one motor command; every driven wheel on that side tracks it with its own
+//! motor and tyre (a skid steer's two wheels per side therefore each scrub sideways when it
+//! turns, which is what makes its effective track wider than the geometric one). Each side has
+//! one encoder, fed by the mean spin of that side's wheels, as a skid-steer controller averages
+//! its side's encoders; with one wheel per side that is the wheel's own spin.
 //!
 //! Per physics step the caller does `robot.pre_step(&mut world)` (ramp the motor references,
 //! solve motors + tyres + casters against the chassis velocity, write the new velocity into
@@ -16,7 +23,7 @@ use super::slip::SlipStats;
 use super::tyre::{CasterContact, ChassisState, WheelContact, creep_compliance, solve_contacts};
 use crate::error::RobotError;
 use crate::odometry::{DiffDriveOdometry, OdometryCalibration, WheelEncoder};
-use crate::urdf::RobotModel;
+use crate::urdf::{RobotModel, Side};
 
 /// A robot in a [`World`]: its rapier body, wheel states, encoders and odometry.
 #[derive(Debug, Clone)]
@@ -26,11 +33,14 @@ pub struct Robot {
     drive: ResolvedDrive,
     calibration: OdometryCalibration,
     motors: [MotorReference; 2],
-    spins: [f64; 2],
-    contacts: Option<[WheelContact; 2]>,
+    /// Per driven wheel (the model's `wheels` order).
+    spins: Vec<f64>,
+    /// Index of each driven wheel's side (0 left, 1 right).
+    sides: Vec<usize>,
+    contacts: Option<Vec<WheelContact>>,
     /// Wheel contact offsets from the centre of mass (world) and heading (cos, sin) when the
     /// step began.
-    before_step: Option<([[f64; 2]; 2], [f64; 2])>,
+    before_step: Option<(Vec<[f64; 2]>, [f64; 2])>,
     encoders: [WheelEncoder; 2],
     odometry: DiffDriveOdometry,
     slip: SlipStats,
@@ -41,8 +51,8 @@ pub struct Robot {
 /// The previous step's impulses, the next solve's starting point.
 #[derive(Debug, Clone, Default, PartialEq)]
 struct WarmStart {
-    motor: [f64; 2],
-    tyre: [[f64; 2]; 2],
+    motor: Vec<f64>,
+    tyre: Vec<[f64; 2]>,
 }
 
 impl Robot {
@@ -73,19 +83,32 @@ impl Robot {
         // Latch the encoders' zero counts now, so the first step's roll is integrated too
         // (latching after the first step lost it: ~1 tick of yaw when spinning up).
         odometry.update([0, 0]);
+        let n = model.wheels.len();
+        let sides = model
+            .wheels
+            .iter()
+            .map(|w| match w.side {
+                Side::Left => 0,
+                Side::Right => 1,
+            })
+            .collect();
         Ok(Robot {
             body,
             model: model.clone(),
             drive,
             calibration: cal,
             motors: [MotorReference::default(); 2],
-            spins: [0.0; 2],
+            spins: vec![0.0; n],
+            sides,
             contacts: None,
             before_step: None,
             encoders: [WheelEncoder::new(cal.ticks_per_rev); 2],
             odometry,
             slip: SlipStats::default(),
-            warm: WarmStart::default(),
+            warm: WarmStart {
+                motor: vec![0.0; n],
+                tyre: vec![[0.0; 2]; n],
+            },
             casters: vec![
                 CasterContact {
                     r: [0.0; 2],
@@ -153,34 +176,42 @@ impl Robot {
             inv_inertia: 1.0 / self.model.yaw_inertia,
         };
         let forward = [yaw_c, yaw_s];
-        let specs = [&self.model.left_wheel, &self.model.right_wheel];
-        let mut wheels: [WheelContact; 2] = std::array::from_fn(|i| {
-            let w = specs[i];
-            let at = to_world(w.x, w.y);
-            let mu = world.friction_at(at[0], at[1]);
-            let r = [at[0] - com[0], at[1] - com[1]];
-            let u = chassis.point_velocity(r);
-            let ground = u[0] * forward[0] + u[1] * forward[1];
-            WheelContact {
-                r,
-                forward,
-                radius: w.radius,
-                inv_wheel_inertia: 1.0 / d.wheel_inertia,
-                spin: self.spins[i],
-                spin_ref: self.motors[i].ramp(d.max_spin_acceleration * dt),
-                max_motor_impulse: d.max_torque * dt,
-                max_tyre_impulse: mu * d.wheel_load * dt,
-                motor_impulse: self.warm.motor[i],
-                tyre_impulse: self.warm.tyre[i],
-                long_compliance: creep_compliance(
-                    d.longitudinal_stiffness,
-                    ground,
-                    self.spins[i] * w.radius,
-                    d.wheel_load,
-                    dt,
-                ),
-            }
-        });
+        let specs = &self.model.wheels;
+        let sides = &self.sides;
+        let motors = &mut self.motors;
+        let ramped = [
+            motors[0].ramp(d.max_spin_acceleration * dt),
+            motors[1].ramp(d.max_spin_acceleration * dt),
+        ];
+        let mut wheels: Vec<WheelContact> = (0..specs.len())
+            .map(|i| {
+                let w = &specs[i];
+                let at = to_world(w.x, w.y);
+                let mu = world.friction_at(at[0], at[1]);
+                let r = [at[0] - com[0], at[1] - com[1]];
+                let u = chassis.point_velocity(r);
+                let ground = u[0] * forward[0] + u[1] * forward[1];
+                WheelContact {
+                    r,
+                    forward,
+                    radius: w.radius,
+                    inv_wheel_inertia: 1.0 / d.wheel_inertia,
+                    spin: self.spins[i],
+                    spin_ref: ramped[sides[i]],
+                    max_motor_impulse: d.max_torque * dt,
+                    max_tyre_impulse: mu * d.wheel_load * dt,
+                    motor_impulse: self.warm.motor[i],
+                    tyre_impulse: self.warm.tyre[i],
+                    long_compliance: creep_compliance(
+                        d.longitudinal_stiffness,
+                        ground,
+                        self.spins[i] * w.radius,
+                        d.wheel_load,
+                        dt,
+                    ),
+                }
+            })
+            .collect();
         // The caster contacts persist between steps: their impulses are the warm start.
         for (c, p) in self.casters.iter_mut().zip(&self.model.casters) {
             let at = to_world(p[0], p[1]);
@@ -193,13 +224,13 @@ impl Robot {
             &mut self.casters,
             d.solver_iterations,
         );
-        self.spins = [wheels[0].spin, wheels[1].spin];
-        self.contacts = Some(wheels);
-        self.before_step = Some(([wheels[0].r, wheels[1].r], forward));
+        self.spins = wheels.iter().map(|w| w.spin).collect();
+        self.before_step = Some((wheels.iter().map(|w| w.r).collect(), forward));
         self.warm = WarmStart {
-            motor: [wheels[0].motor_impulse, wheels[1].motor_impulse],
-            tyre: [wheels[0].tyre_impulse, wheels[1].tyre_impulse],
+            motor: wheels.iter().map(|w| w.motor_impulse).collect(),
+            tyre: wheels.iter().map(|w| w.tyre_impulse).collect(),
         };
+        self.contacts = Some(wheels);
         let rb = self.rigid_body_mut(world)?;
         rb.set_linvel(Vector::new(chassis.v[0] as f32, chassis.v[1] as f32), true);
         rb.set_angvel(chassis.omega as f32, true);
@@ -215,19 +246,29 @@ impl Robot {
         let rb = self.rigid_body(world)?;
         let (v, omega) = (rb.linvel(), rb.angvel() as f64);
         let v = [v.x as f64, v.y as f64];
-        let radii = [self.model.left_wheel.radius, self.model.right_wheel.radius];
-        for (i, radius) in radii.into_iter().enumerate() {
-            self.encoders[i].advance(self.spins[i], dt);
-            if let Some((r, f)) = self.before_step {
+        let side_spins = self.wheel_spins();
+        for (side, spin) in side_spins.into_iter().enumerate() {
+            self.encoders[side].advance(spin, dt);
+        }
+        for (i, w) in self.model.wheels.iter().enumerate() {
+            let radius = w.radius;
+            if let Some((r, f)) = &self.before_step {
                 let u = [v[0] - omega * r[i][1], v[1] + omega * r[i][0]];
                 let ground = (u[0] * f[0] + u[1] * f[1]) * dt;
                 let sideways = (-u[0] * f[1] + u[1] * f[0]) * dt;
-                let saturated = self.contacts.is_some_and(|k| k[i].saturated());
-                self.slip
-                    .record(i, self.spins[i] * radius * dt, ground, sideways, saturated);
+                let saturated = self.contacts.as_ref().is_some_and(|k| k[i].saturated());
+                self.slip.record(
+                    self.sides[i],
+                    self.spins[i] * radius * dt,
+                    ground,
+                    sideways,
+                    saturated,
+                );
             }
         }
-        self.before_step = None;
+        if self.before_step.take().is_some() {
+            self.slip.steps += 1;
+        }
         self.odometry.update(self.encoder_ticks());
         Ok(())
     }
@@ -264,7 +305,7 @@ impl Robot {
     pub fn teleport(&mut self, world: &mut World, true_pose: Pose2) -> Result<(), RobotError> {
         world.teleport(self.body, true_pose)?;
         // The chassis is at rest now: last step's ground impulses no longer apply.
-        self.warm.tyre = [[0.0; 2]; 2];
+        self.warm.tyre.iter_mut().for_each(|t| *t = [0.0; 2]);
         for c in &mut self.casters {
             c.impulse = [0.0; 2];
         }
@@ -276,14 +317,34 @@ impl Robot {
         [self.encoders[0].ticks(), self.encoders[1].ticks()]
     }
 
-    /// Wheel spins `[left, right]`, rad/s.
+    /// Wheel spins `[left, right]`, rad/s: each side's mean (a differential drive's wheels
+    /// themselves).
     pub fn wheel_spins(&self) -> [f64; 2] {
-        self.spins
+        let mut out = [0.0; 2];
+        for (side, slot) in out.iter_mut().enumerate() {
+            let on: Vec<f64> = (0..self.spins.len())
+                .filter(|&i| self.sides[i] == side)
+                .map(|i| self.spins[i])
+                .collect();
+            // One wheel: its spin exactly (no arithmetic, so a differential drive is what it
+            // always was).
+            *slot = match on.as_slice() {
+                [one] => *one,
+                many => many.iter().sum::<f64>() / many.len() as f64,
+            };
+        }
+        out
     }
 
-    /// The last step's wheel contacts (impulses, friction bounds), `None` before the first.
-    pub fn last_contacts(&self) -> Option<&[WheelContact; 2]> {
-        self.contacts.as_ref()
+    /// Every driven wheel's spin, rad/s, in the model's `wheels` order.
+    pub fn all_wheel_spins(&self) -> &[f64] {
+        &self.spins
+    }
+
+    /// The last step's wheel contacts (impulses, friction bounds), in the model's `wheels`
+    /// order; `None` before the first.
+    pub fn last_contacts(&self) -> Option<&[WheelContact]> {
+        self.contacts.as_deref()
     }
 
     /// Accumulated wheel-versus-ground travel.

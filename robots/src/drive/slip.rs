@@ -1,7 +1,8 @@
 //! Slip bookkeeping: how far each wheel's surface rolled versus how far the ground under it
 //! moved along the rolling direction.
 
-/// Per-wheel integrals since spawn, `[left, right]`.
+/// Per-side integrals since spawn, `[left, right]` (a skid steer's two wheels per side add up
+/// in their side's entry).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SlipStats {
     /// Integral of `spin * R dt` (true radius): what perfect encoders would report, m.
@@ -14,7 +15,7 @@ pub struct SlipStats {
     pub lateral_slide: [f64; 2],
     /// Steps in which the wheel's friction circle was binding.
     pub saturated_steps: [u64; 2],
-    /// Steps recorded.
+    /// Steps recorded (counted by the robot, once per step whatever its wheel count).
     pub steps: u64,
 }
 
@@ -33,9 +34,6 @@ impl SlipStats {
         self.slip_distance[wheel] += (rolled - ground).abs();
         if saturated {
             self.saturated_steps[wheel] += 1;
-        }
-        if wheel == 1 {
-            self.steps += 1;
         }
     }
 

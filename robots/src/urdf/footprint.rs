@@ -12,6 +12,7 @@ use urdf_rs::Geometry;
 
 use super::error::UrdfError;
 use super::geometry::{kind, xy_bounds};
+use super::provenance::Derived;
 use super::transform::Transform3;
 use super::tree::LinkTree;
 
@@ -41,6 +42,12 @@ pub enum FootprintShape {
         /// Extent across, m.
         width: f64,
     },
+    /// A convex polygon, vertices `[x, y]` in order (either direction), as Nav2's
+    /// `footprint` parameter gives it.
+    Polygon {
+        /// The vertices, m.
+        points: Vec<[f64; 2]>,
+    },
 }
 
 impl FootprintShape {
@@ -55,6 +62,56 @@ impl FootprintShape {
                 width,
                 ..
             } => x.hypot(y) + (length / 2.0).hypot(width / 2.0),
+            FootprintShape::Polygon { ref points } => {
+                points.iter().map(|p| p[0].hypot(p[1])).fold(0.0, f64::max)
+            }
+        }
+    }
+
+    /// Ok when the shape has an area: finite numbers, positive radius and sides, a polygon of
+    /// at least three vertices that is convex (the collider is its hull: a concave outline
+    /// would silently become a bigger one). `Err` says what was expected.
+    pub fn check(&self) -> Result<(), &'static str> {
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        match self {
+            FootprintShape::Circle { x, y, radius } => {
+                if finite(&[*x, *y, *radius]) && *radius > 0.0 {
+                    return Ok(());
+                }
+                Err("a circle with a finite centre and a finite radius > 0")
+            }
+            FootprintShape::Rectangle {
+                x,
+                y,
+                yaw,
+                length,
+                width,
+            } => {
+                if finite(&[*x, *y, *yaw, *length, *width]) && *length > 0.0 && *width > 0.0 {
+                    return Ok(());
+                }
+                Err("a rectangle with finite numbers and sides > 0")
+            }
+            FootprintShape::Polygon { points } => {
+                let flat: Vec<f64> = points.iter().flatten().copied().collect();
+                if points.len() < 3 || !finite(&flat) {
+                    return Err("a polygon of at least three finite [x, y] vertices");
+                }
+                let n = points.len();
+                let turns: Vec<f64> = (0..n)
+                    .map(|i| {
+                        let [a, b, c] = [points[i], points[(i + 1) % n], points[(i + 2) % n]];
+                        (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
+                    })
+                    .collect();
+                let left = turns.iter().all(|&t| t > 0.0);
+                let right = turns.iter().all(|&t| t < 0.0);
+                if left || right {
+                    Ok(())
+                } else {
+                    Err("a convex polygon with no repeated or collinear vertices")
+                }
+            }
         }
     }
 }
@@ -80,6 +137,17 @@ pub struct Footprint {
     pub shapes: Vec<FootprintShape>,
     /// Which rule produced them.
     pub source: FootprintSource,
+}
+
+impl FootprintSource {
+    /// Whether the URDF gave it, the caller did, or a fallback rule.
+    pub fn derived(self) -> Derived {
+        match self {
+            FootprintSource::BaseCollision => Derived::Urdf,
+            FootprintSource::BaseVisual | FootprintSource::EnclosingLinks => Derived::Fallback,
+            FootprintSource::Options => Derived::Option,
+        }
+    }
 }
 
 impl Footprint {

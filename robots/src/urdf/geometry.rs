@@ -58,3 +58,27 @@ pub fn kind(geometry: &Geometry) -> &'static str {
         Geometry::Mesh { .. } => "mesh",
     }
 }
+
+/// The lowest point of a primitive placed at `pose` (z in the frame `pose` maps into); `None`
+/// for a mesh, whose extent is unknown here.
+pub fn z_min(geometry: &Geometry, pose: &Transform3) -> Option<f64> {
+    let half = match geometry {
+        Geometry::Box { size } => [size[0] / 2.0, size[1] / 2.0, size[2] / 2.0],
+        Geometry::Cylinder { radius, length } => [*radius, *radius, length / 2.0],
+        Geometry::Capsule { radius, length } => [*radius, *radius, length / 2.0 + radius],
+        // A sphere's lowest point does not depend on its orientation.
+        Geometry::Sphere { radius } => return Some(pose.translation[2] - radius),
+        Geometry::Mesh { .. } => return None,
+    };
+    // The bounding box's corners bound a cylinder's lowest point from below by at most its
+    // rim's overhang; exact for the upright and lying-down cylinders URDFs use.
+    (0..8)
+        .map(|corner| {
+            pose.apply([
+                if corner & 1 == 0 { -half[0] } else { half[0] },
+                if corner & 2 == 0 { -half[1] } else { half[1] },
+                if corner & 4 == 0 { -half[2] } else { half[2] },
+            ])[2]
+        })
+        .reduce(f64::min)
+}

@@ -59,13 +59,25 @@ pub const LASER_NAMES: [&str; 10] = [
     "lidar_frame",
 ];
 
+/// The laser mount, and a warning when the chain to it passes a moving joint taken at zero.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DerivedLaser {
+    /// The mount.
+    pub mount: LaserMount,
+    /// Set when the link hangs on prismatic or revolute joints (taken at position zero).
+    pub warning: Option<String>,
+}
+
 /// Finds the laser link (named, or by the rules in [`LASER_NAMES`]) and its mount pose.
+///
+/// Prismatic and revolute joints on the way are taken at their zero position (with a
+/// warning); a continuous, floating or planar one is refused, as what hangs on it spins.
 pub fn derive_laser(
     tree: &LinkTree<'_>,
     base: usize,
     named: Option<&str>,
     source_name: &str,
-) -> Result<LaserMount, UrdfError> {
+) -> Result<DerivedLaser, UrdfError> {
     let robot = tree.robot();
     let link = match named {
         Some(name) => tree.link(name).ok_or_else(|| UrdfError::UnknownLink {
@@ -95,8 +107,20 @@ pub fn derive_laser(
                         });
                     }
                     many => {
-                        let n: Vec<&str> =
-                            many.iter().map(|&i| robot.links[i].name.as_str()).collect();
+                        let n: Vec<String> = many
+                            .iter()
+                            .map(|&i| {
+                                let m = mount(tree, base, i);
+                                format!(
+                                    "{} at (x {:.4}, y {:.4}, z {:.4}, yaw {:.1} deg)",
+                                    m.link,
+                                    m.x,
+                                    m.y,
+                                    m.z,
+                                    m.yaw.to_degrees()
+                                )
+                            })
+                            .collect();
                         return Err(UrdfError::AmbiguousLaserLink {
                             source_name: source_name.to_string(),
                             candidates: n.join(", "),
@@ -106,23 +130,43 @@ pub fn derive_laser(
             }
         },
     };
-    if let Some(j) = tree.first_moving_joint_between(link, base) {
+    if let Some(j) = tree.first_unfollowable_joint_between(link, base) {
         return Err(UrdfError::NotRigid {
             source_name: source_name.to_string(),
             link: robot.links[link].name.clone(),
             joint: robot.joints[j].name.clone(),
         });
     }
+    let moving: Vec<&str> = tree
+        .moving_joints_between(link, base)
+        .into_iter()
+        .map(|j| robot.joints[j].name.as_str())
+        .collect();
+    let warning = (!moving.is_empty()).then(|| {
+        format!(
+            "laser link {:?} hangs on the moving joint(s) {}: taken at position zero",
+            robot.links[link].name,
+            moving.join(", ")
+        )
+    });
+    Ok(DerivedLaser {
+        mount: mount(tree, base, link),
+        warning,
+    })
+}
+
+/// The pose of link `link` in the base frame, as a mount.
+fn mount(tree: &LinkTree<'_>, base: usize, link: usize) -> LaserMount {
     let pose = tree.pose_in(link, base);
     let [roll, pitch, yaw] = pose.rpy();
     let [x, y, z] = pose.translation;
-    Ok(LaserMount {
-        link: robot.links[link].name.clone(),
+    LaserMount {
+        link: tree.robot().links[link].name.clone(),
         x,
         y,
         z,
         roll,
         pitch,
         yaw,
-    })
+    }
 }

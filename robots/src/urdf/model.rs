@@ -9,14 +9,16 @@ use super::footprint::{Footprint, FootprintSource, derive_footprint};
 use super::inertia::planar_mass;
 use super::laser::{LaserMount, derive_laser};
 use super::options::UrdfOptions;
+use super::provenance::{Derived, DriveKind, Provenance};
+use super::reader::read_urdf_xml;
 use super::tree::LinkTree;
-use super::wheels::{WheelSpec, caster_points, derive_wheels};
-use super::xacro::reject_unexpanded_xacro;
+use super::wheel_set::derive_wheel_set;
+use super::wheels::{Side, WheelSpec, caster_points};
 
 /// The embedded default robot, Rusty (`robots/urdf/rusty.urdf`).
 pub const RUSTY_URDF: &str = include_str!("../../urdf/rusty.urdf");
 
-/// A differential-drive robot as the simulation sees it, all in the base frame
+/// A wheeled robot (differential drive or skid steer) as the simulation sees it, all in the base frame
 /// (REP-103: x forward, y left, z up; metres, kilograms, radians).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RobotModel {
@@ -34,18 +36,29 @@ pub struct RobotModel {
     pub center_of_mass: [f64; 2],
     /// Yaw moment of inertia about the centre of mass, kg m^2.
     pub yaw_inertia: f64,
-    /// The left drive wheel.
+    /// Differential drive or skid steer.
+    pub drive: DriveKind,
+    /// Every driven wheel, left side first, each side front first (two for a differential
+    /// drive, four for the usual skid steer).
+    pub wheels: Vec<WheelSpec>,
+    /// The left drive wheel (a skid steer's front left one).
     pub left_wheel: WheelSpec,
-    /// The right drive wheel.
+    /// The right drive wheel (a skid steer's front right one).
     pub right_wheel: WheelSpec,
-    /// Distance between the two wheel centres, m.
+    /// Distance between the two wheel centres (a skid steer: between its sides' mean lines,
+    /// the geometric track), m.
     pub wheel_separation: f64,
-    /// Mean of the two wheels' radii, m.
+    /// Mean of the drive wheels' radii, m.
     pub wheel_radius: f64,
     /// Ground points (x, y) of the casters (links named like `caster`), m.
     pub casters: Vec<[f64; 2]>,
     /// The LiDAR mount.
     pub laser_mount: LaserMount,
+    /// Where each derived value came from.
+    pub provenance: Provenance,
+    /// What the loader ignored or assumed (content urdfdom ignores too, leftover xacro in
+    /// places nothing reads, joints taken at zero), one line each.
+    pub warnings: Vec<String>,
 }
 
 impl RobotModel {
@@ -75,11 +88,13 @@ impl RobotModel {
         source_name: &str,
         options: &UrdfOptions,
     ) -> Result<RobotModel, UrdfError> {
-        reject_unexpanded_xacro(text, source_name)?;
-        let robot = urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse {
+        options.validate(source_name)?;
+        let xml = read_urdf_xml(text, source_name)?;
+        let robot = urdf_rs::read_from_string(&xml.text).map_err(|e| UrdfError::Parse {
             source_name: source_name.to_string(),
             message: e.to_string(),
         })?;
+        let mut warnings = xml.warnings;
         let tree = LinkTree::new(&robot, source_name)?;
         let base = match &options.base_link {
             Some(name) => tree.link(name).ok_or_else(|| UrdfError::UnknownLink {
@@ -105,29 +120,48 @@ impl RobotModel {
                 yaw_inertia: planar.yaw_inertia,
             });
         }
-        let [left_wheel, right_wheel] =
-            derive_wheels(&tree, base, options.drive_joints.as_ref(), source_name)?;
-        let laser_mount = derive_laser(&tree, base, options.laser_link.as_deref(), source_name)?;
-        let wheel_separation = (left_wheel.x - right_wheel.x).hypot(left_wheel.y - right_wheel.y);
-        let wheel_radius = (left_wheel.radius + right_wheel.radius) / 2.0;
+        let set = derive_wheel_set(&tree, base, options, source_name)?;
+        let laser = derive_laser(&tree, base, options.laser_link.as_deref(), source_name)?;
+        warnings.extend(laser.warning);
+        let side = |s: Side| {
+            set.wheels
+                .iter()
+                .find(|w| w.side == s)
+                .cloned()
+                .expect("every drive has a wheel on each side")
+        };
         Ok(RobotModel {
             name: robot.name.clone(),
             source: source_name.to_string(),
             base_link: robot.links[base].name.clone(),
+            provenance: Provenance {
+                drive_joints: set.joints_from,
+                wheel_radius: set.radius_from,
+                wheel_separation: set.separation_from,
+                footprint: footprint.source.derived(),
+                laser_mount: if options.laser_link.is_some() {
+                    Derived::Option
+                } else {
+                    Derived::Urdf
+                },
+            },
             footprint,
             mass: planar.mass,
             center_of_mass: planar.center_of_mass,
             yaw_inertia: planar.yaw_inertia,
             casters: caster_points(&tree, base),
-            left_wheel,
-            right_wheel,
-            wheel_separation,
-            wheel_radius,
-            laser_mount,
+            drive: set.kind,
+            left_wheel: side(Side::Left),
+            right_wheel: side(Side::Right),
+            wheels: set.wheels,
+            wheel_separation: set.separation,
+            wheel_radius: set.radius,
+            laser_mount: laser.mount,
+            warnings,
         })
     }
 
-    /// Fraction of the robot's weight carried by the two drive wheels together (0..=1).
+    /// Fraction of the robot's weight carried by the drive wheels together (0..=1).
     ///
     /// Lever rule along x between the wheel axle and the casters' mean x (statics of a beam on
     /// two supports); with no casters, or the centre of mass outside the supports, the wheels

@@ -120,8 +120,9 @@ impl<'a> LinkTree<'a> {
         self.in_root[frame].inverse().compose(&self.in_root[link])
     }
 
-    /// The first non-fixed joint on the tree path between links `a` and `b`, if any.
-    pub fn first_moving_joint_between(&self, a: usize, b: usize) -> Option<usize> {
+    /// The joints on the tree path between links `a` and `b` (from `a` up to their common
+    /// ancestor, then from `b` up to it).
+    pub fn joints_between(&self, a: usize, b: usize) -> Vec<usize> {
         let up_a = self.ancestors(a);
         let up_b = self.ancestors(b);
         // The lowest common ancestor is the first of a's ancestors that is also b's.
@@ -133,10 +134,30 @@ impl<'a> LinkTree<'a> {
                 .filter_map(|&l| self.parent_joint[l])
                 .collect()
         };
-        joints_below(&up_a)
+        let mut out = joints_below(&up_a);
+        out.extend(joints_below(&up_b));
+        out
+    }
+
+    /// The non-fixed joints on the path between links `a` and `b`, in path order.
+    pub fn moving_joints_between(&self, a: usize, b: usize) -> Vec<usize> {
+        self.joints_between(a, b)
             .into_iter()
-            .chain(joints_below(&up_b))
-            .find(|&j| self.robot.joints[j].joint_type != JointType::Fixed)
+            .filter(|&j| self.robot.joints[j].joint_type != JointType::Fixed)
+            .collect()
+    }
+
+    /// The first joint on the path between `a` and `b` that cannot be taken at its zero
+    /// position as part of a rigid chain: anything but fixed, prismatic or revolute (a bounded
+    /// suspension or a joint held at zero). Continuous, floating and planar joints move freely,
+    /// so what hangs on them is not carried by the chassis in a fixed pose.
+    pub fn first_unfollowable_joint_between(&self, a: usize, b: usize) -> Option<usize> {
+        self.joints_between(a, b).into_iter().find(|&j| {
+            !matches!(
+                self.robot.joints[j].joint_type,
+                JointType::Fixed | JointType::Prismatic | JointType::Revolute
+            )
+        })
     }
 
     /// `link`, its parent, ... up to and including the root.

@@ -1,53 +1,34 @@
-//! Detecting unexpanded xacro before the XML parser sees it.
+//! Recognising text that only exists before xacro has run.
 //!
-//! A xacro file is either rejected by the parser with an opaque message (`${base_length}` where
-//! a number belongs) or, worse, parses "fine" with every name literally `${namespace}base_link`.
-//! Both must be refused with a message that says "xacro", so the raw text is scanned first.
-//! Comments are skipped: a flattened URDF may keep `<!-- <xacro:include ...> -->` and the
-//! `xmlns:xacro` declaration, which are harmless.
+//! A xacro file is either rejected by the XML parser with an opaque message or, worse, parses
+//! "fine" with every name literally `${namespace}base_link`. A correctly flattened file, on the
+//! other hand, may still carry `${...}` or `$(find ...)` where nothing reads it: in comments
+//! (the XML reader skips those), in a Gazebo plugin's `<parameters>`, in a mesh URI. So the
+//! reader ([`super::reader`]) asks two questions of every element and value: is it xacro
+//! ([`is_xacro_element`], [`leftover`]), and does the 2-D loader use it
+//! ([`super::schema::used_attribute`])? Only xacro where it is used, or a xacro element
+//! anywhere (an unexpanded macro may stand for whole links), refuses the file; the rest is a
+//! warning on the model.
 
-use super::error::UrdfError;
+/// The substitutions that only exist before xacro has run.
+const MARKERS: [&str; 2] = ["${", "$("];
 
-/// The constructs that only exist before xacro has run.
-const MARKERS: [&str; 3] = ["${", "$(", "<xacro:"];
+/// The first xacro substitution in `value`, as a short snippet (up to the next blank or quote,
+/// at most 60 characters), or `None`.
+pub fn leftover(value: &str) -> Option<String> {
+    let at = MARKERS.iter().filter_map(|m| value.find(m)).min()?;
+    Some(
+        value[at..]
+            .chars()
+            .take_while(|c| !matches!(c, '"' | '\n' | '<' | ' '))
+            .take(60)
+            .collect(),
+    )
+}
 
-/// Returns an error naming the first xacro construct outside comments, if any.
-pub fn reject_unexpanded_xacro(text: &str, source_name: &str) -> Result<(), UrdfError> {
-    let mut rest = text;
-    let mut offset = 0;
-    loop {
-        let comment = rest.find("<!--");
-        let marker = MARKERS
-            .iter()
-            .filter_map(|m| rest.find(m))
-            .min()
-            .filter(|&m| comment.is_none_or(|c| m < c));
-        if let Some(at) = marker {
-            let start = offset + at;
-            let line = text[..start].matches('\n').count() + 1;
-            let snippet: String = text[start..]
-                .chars()
-                .take_while(|c| !matches!(c, '"' | '\n' | '>' | ' '))
-                .take(60)
-                .collect();
-            return Err(UrdfError::UnexpandedXacro {
-                source_name: source_name.to_string(),
-                line,
-                snippet,
-            });
-        }
-        let Some(c) = comment else { return Ok(()) };
-        // Skip to the end of the comment; an unterminated comment hides nothing from the parser
-        // either, so stop there.
-        // The terminator is searched after the 4-byte opener: `<!-->` does not close itself
-        // (the MP-400 file comments out xacro blocks that way).
-        let Some(end) = rest[c + 4..].find("-->") else {
-            return Ok(());
-        };
-        let skip = c + 4 + end + 3;
-        offset += skip;
-        rest = &rest[skip..];
-    }
+/// True for a xacro element (`<xacro:property>`, `<xacro:include>`, a macro call).
+pub fn is_xacro_element(name: &str) -> bool {
+    name.starts_with("xacro:")
 }
 
 #[cfg(test)]
@@ -55,37 +36,23 @@ mod tests {
     use super::*;
 
     #[test]
-    fn comments_and_namespace_declaration_pass() {
-        let text = "<robot xmlns:xacro=\"http://ros.org/wiki/xacro\">\n\
-                    <!-- <xacro:include filename=\"$(find x)/a.urdf\"/> ${x} -->\n<link name=\"a\"/>";
-        assert!(reject_unexpanded_xacro(text, "t").is_ok());
-    }
-
-    #[test]
-    fn comment_opened_with_arrow_hides_its_body() {
-        let text = "<robot>\n<!--><xacro:imu name=\"imu\"/><-->\n<link name=\"a\"/></robot>";
-        assert!(reject_unexpanded_xacro(text, "t").is_ok());
-    }
-
-    #[test]
-    fn substitution_is_found_with_its_line() {
-        let text = "<robot>\n<!-- ok -->\n<link name=\"${namespace}base_link\"/>";
-        match reject_unexpanded_xacro(text, "t.urdf") {
-            Err(UrdfError::UnexpandedXacro { line, snippet, .. }) => {
-                assert_eq!(line, 3);
-                assert_eq!(snippet, "${namespace}base_link");
-            }
-            other => panic!("expected UnexpandedXacro, got {other:?}"),
-        }
-    }
-
-    #[test]
-    fn macro_element_is_found() {
-        let text = "<robot>\n  <xacro:property name=\"r\" value=\"1\"/>\n</robot>";
-        let err = reject_unexpanded_xacro(text, "t").unwrap_err();
-        assert!(
-            err.to_string().contains("expand it with xacro first"),
-            "{err}"
+    fn substitutions_are_found_with_their_snippet() {
+        assert_eq!(
+            leftover("${namespace}base_link").as_deref(),
+            Some("${namespace}base_link")
         );
+        assert_eq!(
+            leftover("$(find irobot_create_control)/config/control.yaml").as_deref(),
+            Some("$(find")
+        );
+        assert_eq!(leftover("0.035750000000000004"), None);
+        // A lone dollar is not xacro.
+        assert_eq!(leftover("costs $5"), None);
+    }
+
+    #[test]
+    fn xacro_elements_are_recognised_by_their_prefix() {
+        assert!(is_xacro_element("xacro:property"));
+        assert!(!is_xacro_element("link"));
     }
 }

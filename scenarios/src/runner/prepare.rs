@@ -1,6 +1,6 @@
 //! Loading once per scenario what every trial shares ([`prepare`]).
 
-use robots::{DriveConfig, RobotModel, UrdfOptions};
+use robots::{DriveConfig, RobotModel, UrdfError};
 use world::{MapSpec, World, WorldConfig};
 
 use crate::results::{SimulationFailure, SimulationFailureKind};
@@ -172,15 +172,32 @@ fn scenario_map(sc: &LoadedScenario) -> Result<MapSpec, SpecError> {
     Ok(map)
 }
 
-/// The robot the scenario names (its URDF), or Rusty.
+/// The robot the scenario names (its URDF, with the scenario's overrides), or Rusty. A URDF
+/// error points at the override it is about (`robot.laser_link`, `robot.drive_joints`), else at
+/// `robot.urdf`; its message carries the URDF's own line where it has one.
 fn robot_model(sc: &LoadedScenario) -> Result<RobotModel, SpecError> {
+    let options = sc.spec.robot.urdf_options(&sc.source)?;
     match &sc.spec.robot.urdf {
         None => Ok(RobotModel::rusty()),
-        Some(p) => RobotModel::from_urdf_file(p, &UrdfOptions::default()).map_err(|e| {
+        Some(p) => RobotModel::from_urdf_file(p, &options).map_err(|e| {
+            let field = match &e {
+                UrdfError::UnknownLink {
+                    role: "laser link", ..
+                }
+                | UrdfError::AmbiguousLaserLink { .. }
+                    if options.laser_link.is_some() =>
+                {
+                    "robot.laser_link"
+                }
+                UrdfError::BadDriveJoint { .. } if options.drive_joints.is_some() => {
+                    "robot.drive_joints"
+                }
+                _ => "robot.urdf",
+            };
             invalid(
                 &sc.source,
                 At::default(),
-                "robot.urdf",
+                field,
                 "a usable URDF",
                 e.to_string(),
             )

@@ -46,7 +46,8 @@ pub struct DriveSpec {
     #[serde(default = "d_max_wheel_speed")]
     pub max_wheel_speed: f64,
     /// Motor torque limit per wheel, N m. Default: enough for `peak_acceleration` of the whole
-    /// mass, `m * peak_acceleration * R / 2`.
+    /// mass, `m * peak_acceleration * R / n` with `n` driven wheels (2, or 4 for a skid steer);
+    /// a skid steer's at least `m g R / n`, enough to slide a tyre sideways so it can turn.
     #[serde(default)]
     pub max_wheel_torque: Option<f64>,
     /// Acceleration the default torque limit corresponds to, m/s^2 (default 3).
@@ -60,7 +61,7 @@ pub struct DriveSpec {
     /// reflects a few percent of the robot's mass at the tyre).
     #[serde(default = "d_inertia_fraction")]
     pub wheel_inertia_fraction: f64,
-    /// Share of the weight on the two drive wheels together (0..1]; default from the URDF
+    /// Share of the weight on the drive wheels together (0..1]; default from the URDF
     /// ([`robots::RobotModel::drive_load_fraction`]); the casters carry the rest.
     #[serde(default)]
     pub drive_load_fraction: Option<f64>,

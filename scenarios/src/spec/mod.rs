@@ -11,6 +11,7 @@ pub mod locate;
 pub mod nav2_file;
 mod parse_error;
 pub mod plain;
+pub mod robot;
 pub mod scenario;
 pub mod sweep;
 pub mod sweep_error;
@@ -27,6 +28,7 @@ pub use load::{LoadedScenario, default_localizers, load_file, load_file_noted, l
 pub use localizer_entry::{LocalizerEntry, LocalizerSource};
 pub use nav2_file::{Nav2FileError, Nav2Params, parse_nav2_params, read_nav2_params};
 pub use plain::{Event, EventKind, Kidnap, KidnapTime, Route, RouteLimits, Scenario};
+pub use robot::RobotSpec;
 pub use scenario::ScenarioSpec;
 pub use sweep::{SetArg, apply_set, expand_file_sweeps, parse_set};
 pub use sweep_error::SweepError;

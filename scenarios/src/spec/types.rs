@@ -1,7 +1,6 @@
 //! The parts of a scenario file. Every struct refuses unknown keys; units are in the names
 //! (`_s`, `_m`, `_deg`, `_mps`) except where a ROS message fixes them (LiDAR angles in rad).
 
-use super::drive::DriveSpec;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -55,20 +54,6 @@ pub enum MapSource {
     File(PathBuf),
     /// A ROS `map_server` YAML + image; occupied cells become walls (`map: {ros: map.yaml}`).
     Ros(PathBuf),
-}
-
-/// The robot.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RobotSpec {
-    /// A URDF file; `None` is the built-in Rusty.
-    #[serde(default)]
-    pub urdf: Option<PathBuf>,
-    /// Motor, tyre and encoder parameters (the file's own [`DriveSpec`], mapped onto the robots
-    /// crate's `DriveConfig` in one place); its `odometry` part is replaced by the scenario's
-    /// `odometry` block.
-    #[serde(default)]
-    pub drive: Option<DriveSpec>,
 }
 
 /// The physics simulation's settings a scenario may change.
