@@ -193,13 +193,13 @@ pub(crate) struct InspectArgs {
     #[arg(long, value_name = "LEFT,RIGHT", value_parser = joint_pair)]
     pub drive_joints: Option<(String, String)>,
     /// A circular footprint of this radius, m (a scenario's `footprint_radius_m:`).
-    #[arg(long, value_name = "R")]
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
     pub footprint_radius: Option<f64>,
     /// Every drive wheel's radius, m (a scenario's `wheel_radius_m:`).
-    #[arg(long, value_name = "R")]
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
     pub wheel_radius: Option<f64>,
     /// Distance between the left and right wheels, m (a scenario's `wheel_separation_m:`).
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub wheel_separation: Option<f64>,
 }
 

@@ -145,28 +145,7 @@ impl fmt::Display for InspectReport {
             d.footprint.label()
         )?;
         for shape in &self.footprint {
-            match *shape {
-                FootprintShape::Circle { x, y, radius } => {
-                    writeln!(f, "  circle         r {radius:.4} m at ({x:.4}, {y:.4})")?
-                }
-                FootprintShape::Rectangle {
-                    x,
-                    y,
-                    yaw,
-                    length,
-                    width,
-                } => writeln!(
-                    f,
-                    "  rectangle      {length:.4} x {width:.4} m at ({x:.4}, {y:.4}) yaw {yaw:.4}"
-                )?,
-                FootprintShape::Polygon { ref points } => {
-                    let p: Vec<String> = points
-                        .iter()
-                        .map(|p| format!("({:.4}, {:.4})", p[0], p[1]))
-                        .collect();
-                    writeln!(f, "  polygon        {}", p.join(" "))?
-                }
-            }
+            write_shape(f, shape)?;
         }
         writeln!(f, "mass             {:.4} kg", self.mass)?;
         writeln!(
@@ -175,6 +154,14 @@ impl fmt::Display for InspectReport {
             self.center_of_mass[0], self.center_of_mass[1]
         )?;
         writeln!(f, "yaw inertia      {:.6} kg m^2", self.yaw_inertia)?;
+        self.write_laser(f)
+    }
+}
+
+impl InspectReport {
+    /// The laser's lines and the warnings.
+    fn write_laser(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let d = &self.derived_from;
         let [x, y, z, roll, pitch, yaw] = self.laser_mount;
         writeln!(
             f,
@@ -200,4 +187,31 @@ impl fmt::Display for InspectReport {
         }
         Ok(())
     }
+}
+
+/// One footprint primitive's line.
+fn write_shape(f: &mut fmt::Formatter<'_>, shape: &FootprintShape) -> fmt::Result {
+    match *shape {
+        FootprintShape::Circle { x, y, radius } => {
+            writeln!(f, "  circle         r {radius:.4} m at ({x:.4}, {y:.4})")?
+        }
+        FootprintShape::Rectangle {
+            x,
+            y,
+            yaw,
+            length,
+            width,
+        } => writeln!(
+            f,
+            "  rectangle      {length:.4} x {width:.4} m at ({x:.4}, {y:.4}) yaw {yaw:.4}"
+        )?,
+        FootprintShape::Polygon { ref points } => {
+            let p: Vec<String> = points
+                .iter()
+                .map(|p| format!("({:.4}, {:.4})", p[0], p[1]))
+                .collect();
+            writeln!(f, "  polygon        {}", p.join(" "))?
+        }
+    }
+    Ok(())
 }

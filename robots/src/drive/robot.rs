@@ -224,6 +224,16 @@ impl Robot {
             &mut self.casters,
             d.solver_iterations,
         );
+        self.keep_solution(wheels, forward);
+        let rb = self.rigid_body_mut(world)?;
+        rb.set_linvel(Vector::new(chassis.v[0] as f32, chassis.v[1] as f32), true);
+        rb.set_angvel(chassis.omega as f32, true);
+        Ok(())
+    }
+
+    /// Keeps a solved step's wheel spins, contact offsets and impulses (the next step's warm
+    /// start) and the contacts themselves.
+    fn keep_solution(&mut self, wheels: Vec<WheelContact>, forward: [f64; 2]) {
         self.spins = wheels.iter().map(|w| w.spin).collect();
         self.before_step = Some((wheels.iter().map(|w| w.r).collect(), forward));
         self.warm = WarmStart {
@@ -231,10 +241,6 @@ impl Robot {
             tyre: wheels.iter().map(|w| w.tyre_impulse).collect(),
         };
         self.contacts = Some(wheels);
-        let rb = self.rigid_body_mut(world)?;
-        rb.set_linvel(Vector::new(chassis.v[0] as f32, chassis.v[1] as f32), true);
-        rb.set_angvel(chassis.omega as f32, true);
-        Ok(())
     }
 
     /// Advances the encoders and odometry over the step the world just took, and books the

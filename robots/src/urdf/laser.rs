@@ -86,49 +86,7 @@ pub fn derive_laser(
             role: "laser link",
             known: tree.link_names(),
         })?,
-        None => match LASER_NAMES.iter().find_map(|n| tree.link(n)) {
-            Some(l) => l,
-            None => {
-                let like: Vec<usize> = (0..robot.links.len())
-                    .filter(|&i| {
-                        let n = robot.links[i].name.to_ascii_lowercase();
-                        ["laser", "lidar", "scan"].iter().any(|k| n.contains(k))
-                    })
-                    .collect();
-                match like.as_slice() {
-                    [one] => *one,
-                    [] => {
-                        return Err(UrdfError::NoLaserLink {
-                            source_name: source_name.to_string(),
-                            tried: format!(
-                                "{}, or any name containing laser/lidar/scan",
-                                LASER_NAMES.join(", ")
-                            ),
-                        });
-                    }
-                    many => {
-                        let n: Vec<String> = many
-                            .iter()
-                            .map(|&i| {
-                                let m = mount(tree, base, i);
-                                format!(
-                                    "{} at (x {:.4}, y {:.4}, z {:.4}, yaw {:.1} deg)",
-                                    m.link,
-                                    m.x,
-                                    m.y,
-                                    m.z,
-                                    m.yaw.to_degrees()
-                                )
-                            })
-                            .collect();
-                        return Err(UrdfError::AmbiguousLaserLink {
-                            source_name: source_name.to_string(),
-                            candidates: n.join(", "),
-                        });
-                    }
-                }
-            }
-        },
+        None => find_laser_link(tree, base, source_name)?,
     };
     if let Some(j) = tree.first_unfollowable_joint_between(link, base) {
         return Err(UrdfError::NotRigid {
@@ -169,4 +127,57 @@ fn mount(tree: &LinkTree<'_>, base: usize, link: usize) -> LaserMount {
         pitch,
         yaw,
     }
+}
+
+/// The laser link by the rules in [`LASER_NAMES`]; several laser-like links are refused with
+/// their poses, so the caller can choose.
+fn find_laser_link(
+    tree: &LinkTree<'_>,
+    base: usize,
+    source_name: &str,
+) -> Result<usize, UrdfError> {
+    let robot = tree.robot();
+    Ok(match LASER_NAMES.iter().find_map(|n| tree.link(n)) {
+        Some(l) => l,
+        None => {
+            let like: Vec<usize> = (0..robot.links.len())
+                .filter(|&i| {
+                    let n = robot.links[i].name.to_ascii_lowercase();
+                    ["laser", "lidar", "scan"].iter().any(|k| n.contains(k))
+                })
+                .collect();
+            match like.as_slice() {
+                [one] => *one,
+                [] => {
+                    return Err(UrdfError::NoLaserLink {
+                        source_name: source_name.to_string(),
+                        tried: format!(
+                            "{}, or any name containing laser/lidar/scan",
+                            LASER_NAMES.join(", ")
+                        ),
+                    });
+                }
+                many => {
+                    let n: Vec<String> = many
+                        .iter()
+                        .map(|&i| {
+                            let m = mount(tree, base, i);
+                            format!(
+                                "{} at (x {:.4}, y {:.4}, z {:.4}, yaw {:.1} deg)",
+                                m.link,
+                                m.x,
+                                m.y,
+                                m.z,
+                                m.yaw.to_degrees()
+                            )
+                        })
+                        .collect();
+                    return Err(UrdfError::AmbiguousLaserLink {
+                        source_name: source_name.to_string(),
+                        candidates: n.join(", "),
+                    });
+                }
+            }
+        }
+    })
 }

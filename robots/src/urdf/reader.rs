@@ -15,7 +15,7 @@ use quick_xml::events::{BytesStart, Event};
 
 use super::error::UrdfError;
 use super::notes::Notes;
-use super::schema::{ChildRole, check_value, child_role, used_attribute};
+use super::schema::{ChildRole, ValueKind, check_value, child_role, used_attribute};
 use super::xacro::{is_xacro_element, leftover};
 
 /// The URDF elements of a file, re-serialized, and what was left out of them.
@@ -162,32 +162,15 @@ fn element(
             })?
             .into_owned();
         let used = kept.then(|| used_attribute(name, &key)).flatten();
-        if let Some(snippet) = leftover(&value) {
-            if used.is_some() {
-                return Err(UrdfError::UnexpandedXacro {
-                    source_name: source_name.to_string(),
-                    line,
-                    snippet,
-                    place: format!("{}@{key}", path(stack, name)),
-                });
-            }
-            let at = path(stack, name);
-            notes.warn(format!("xacro {at}@{key}"), line, || {
-                format!(
-                    "ignored unexpanded xacro {snippet:?} in {at}@{key} (not read by this loader)"
-                )
-            });
-        }
-        if let Some(kind) = used {
-            check_value(kind, &value).map_err(|expected| UrdfError::BadValue {
-                source_name: source_name.to_string(),
-                line,
-                element: path(stack, name),
-                attribute: key.clone(),
-                expected,
-                found: value.clone(),
-            })?;
-        }
+        attribute(
+            &path(stack, name),
+            &key,
+            &value,
+            used,
+            line,
+            source_name,
+            notes,
+        )?;
         if kept {
             out.push_str(&format!(" {key}=\"{}\"", escape(value.as_str())));
         }
@@ -196,6 +179,44 @@ fn element(
         name: name.to_string(),
         kept,
     })
+}
+
+/// Checks one attribute of the element at path `at`: leftover xacro is refused where the
+/// loader uses the value (`used`) and a warning elsewhere; a used value must have its kind
+/// ([`super::schema::check_value`]).
+fn attribute(
+    at: &str,
+    key: &str,
+    value: &str,
+    used: Option<ValueKind>,
+    line: usize,
+    source_name: &str,
+    notes: &mut Notes,
+) -> Result<(), UrdfError> {
+    if let Some(snippet) = leftover(value) {
+        if used.is_some() {
+            return Err(UrdfError::UnexpandedXacro {
+                source_name: source_name.to_string(),
+                line,
+                snippet,
+                place: format!("{at}@{key}"),
+            });
+        }
+        notes.warn(format!("xacro {at}@{key}"), line, || {
+            format!("ignored unexpanded xacro {snippet:?} in {at}@{key} (not read by this loader)")
+        });
+    }
+    if let Some(kind) = used {
+        check_value(kind, value).map_err(|expected| UrdfError::BadValue {
+            source_name: source_name.to_string(),
+            line,
+            element: at.to_string(),
+            attribute: key.to_string(),
+            expected,
+            found: value.to_string(),
+        })?;
+    }
+    Ok(())
 }
 
 /// Text between tags: whitespace is layout; anything else is not URDF (no URDF element has

@@ -43,43 +43,16 @@ pub fn derive_wheel_set(
     options: &UrdfOptions,
     source_name: &str,
 ) -> Result<WheelSet, UrdfError> {
-    let robot = tree.robot();
     let joints = derive_drive_joints(tree, base, options.drive_joints.as_ref(), source_name)?;
     let mut radius_from = Derived::Urdf;
     let mut wheels = Vec::new();
     for (side, list) in [(Side::Left, &joints.left), (Side::Right, &joints.right)] {
         for &j in list {
-            let joint = &robot.joints[j];
-            let child = tree.link(&joint.child.link).expect("tree checked");
-            let [x, y, z] = joint_frame(tree, base, j).translation;
-            let link = &robot.links[child];
-            let primitive = link
-                .collision
-                .iter()
-                .map(|c| &c.geometry)
-                .chain(link.visual.iter().map(|v| &v.geometry))
-                .find_map(wheel_radius);
-            let radius = match (primitive, options.wheel_radius) {
-                (_, Some(r)) => r,
-                (Some(r), None) => r,
-                (None, None) => {
-                    radius_from = Derived::Fallback;
-                    axle_height(tree, base, z).map_err(|why| UrdfError::NoWheelRadius {
-                        source_name: source_name.to_string(),
-                        link: link.name.clone(),
-                        why,
-                    })?
-                }
-            };
-            wheels.push(WheelSpec {
-                joint: joint.name.clone(),
-                link: link.name.clone(),
-                side,
-                x,
-                y,
-                z,
-                radius,
-            });
+            let (wheel, from) = wheel_spec(tree, base, j, side, options, source_name)?;
+            if from == Derived::Fallback {
+                radius_from = Derived::Fallback;
+            }
+            wheels.push(wheel);
         }
     }
     if options.wheel_radius.is_some() {
@@ -125,6 +98,51 @@ pub fn derive_wheel_set(
         radius_from,
         separation_from: given(options.wheel_separation.is_some()),
     })
+}
+
+/// The wheel on joint `j`: its centre in the base frame and its radius (given, from a
+/// primitive, or the axle-height fallback, said by the second value).
+fn wheel_spec(
+    tree: &LinkTree<'_>,
+    base: usize,
+    j: usize,
+    side: Side,
+    options: &UrdfOptions,
+    source_name: &str,
+) -> Result<(WheelSpec, Derived), UrdfError> {
+    let robot = tree.robot();
+    let joint = &robot.joints[j];
+    let child = tree.link(&joint.child.link).expect("tree checked");
+    let [x, y, z] = joint_frame(tree, base, j).translation;
+    let link = &robot.links[child];
+    let primitive = link
+        .collision
+        .iter()
+        .map(|c| &c.geometry)
+        .chain(link.visual.iter().map(|v| &v.geometry))
+        .find_map(wheel_radius);
+    let (radius, from) = match (primitive, options.wheel_radius) {
+        (_, Some(r)) => (r, Derived::Option),
+        (Some(r), None) => (r, Derived::Urdf),
+        (None, None) => {
+            let h = axle_height(tree, base, z).map_err(|why| UrdfError::NoWheelRadius {
+                source_name: source_name.to_string(),
+                link: link.name.clone(),
+                why,
+            })?;
+            (h, Derived::Fallback)
+        }
+    };
+    let wheel = WheelSpec {
+        joint: joint.name.clone(),
+        link: link.name.clone(),
+        side,
+        x,
+        y,
+        z,
+        radius,
+    };
+    Ok((wheel, from))
 }
 
 /// The height `axle_z` (base frame) above the ground plane, or why it cannot be had.

@@ -86,40 +86,8 @@ pub fn derive_drive_joints(
         .collect();
     let listed = describe(tree, base, &candidates);
     let y = |j: usize| joint_frame(tree, base, j).translation[1];
-    if let Some([left, right]) = named {
-        let mut found = [0; 2];
-        for (slot, name) in found.iter_mut().zip([left, right]) {
-            let bad = |problem: String| UrdfError::BadDriveJoint {
-                source_name: source_name.to_string(),
-                joint: name.clone(),
-                problem,
-                candidates: listed.clone(),
-            };
-            let j = robot
-                .joints
-                .iter()
-                .position(|j| &j.name == name)
-                .ok_or_else(|| bad("no joint has this name".to_string()))?;
-            axle_check(tree, base, j).map_err(bad)?;
-            *slot = j;
-        }
-        let (yl, yr) = (y(found[0]), y(found[1]));
-        if yl <= yr {
-            return Err(UrdfError::BadDriveJoint {
-                source_name: source_name.to_string(),
-                joint: left.clone(),
-                problem: format!(
-                    "named as the left wheel but it is at y = {yl} m, not left of {right:?} at \
-                     y = {yr} m"
-                ),
-                candidates: listed,
-            });
-        }
-        return Ok(DriveJoints {
-            kind: DriveKind::Differential,
-            left: vec![found[0]],
-            right: vec![found[1]],
-        });
+    if let Some(pair) = named {
+        return named_pair(tree, base, pair, &listed, source_name);
     }
     let side = |keep: fn(f64) -> bool| -> Vec<usize> {
         let mut s: Vec<usize> = candidates.iter().copied().filter(|&j| keep(y(j))).collect();
@@ -169,6 +137,52 @@ pub fn derive_drive_joints(
             })
         }
     }
+}
+
+/// The two `named` joints as a differential drive, each checked as an axle and the left one
+/// left of the right one; errors list the `listed` candidates.
+fn named_pair(
+    tree: &LinkTree<'_>,
+    base: usize,
+    [left, right]: &[String; 2],
+    listed: &str,
+    source_name: &str,
+) -> Result<DriveJoints, UrdfError> {
+    let robot = tree.robot();
+    let y = |j: usize| joint_frame(tree, base, j).translation[1];
+    let mut found = [0; 2];
+    for (slot, name) in found.iter_mut().zip([left, right]) {
+        let bad = |problem: String| UrdfError::BadDriveJoint {
+            source_name: source_name.to_string(),
+            joint: name.clone(),
+            problem,
+            candidates: listed.to_string(),
+        };
+        let j = robot
+            .joints
+            .iter()
+            .position(|j| &j.name == name)
+            .ok_or_else(|| bad("no joint has this name".to_string()))?;
+        axle_check(tree, base, j).map_err(bad)?;
+        *slot = j;
+    }
+    let (yl, yr) = (y(found[0]), y(found[1]));
+    if yl <= yr {
+        return Err(UrdfError::BadDriveJoint {
+            source_name: source_name.to_string(),
+            joint: left.clone(),
+            problem: format!(
+                "named as the left wheel but it is at y = {yl} m, not left of {right:?} at \
+                 y = {yr} m"
+            ),
+            candidates: listed.to_string(),
+        });
+    }
+    Ok(DriveJoints {
+        kind: DriveKind::Differential,
+        left: vec![found[0]],
+        right: vec![found[1]],
+    })
 }
 
 /// `name at (x, y)` for each joint, comma-separated, or `none`.

@@ -14,9 +14,10 @@ use super::lidar::LidarSpec;
 use super::localizer_entry::LocalizerEntry;
 use super::localizer_spec::{BufferedSpec, Located};
 use super::parse_error::{bare_message, parse_error};
+use super::robot::RobotSpec;
 use super::types::{
     CrowdSpec, DoorState, EventSpec, FrictionZoneSpec, LocalizerMapSpec, MapSource, PhysicsSpec,
-    PoseSpec, RegionSpec, RobotSpec, RouteSpec, TaskSpec,
+    PoseSpec, RegionSpec, RouteSpec, TaskSpec,
 };
 use crate::scoring::LocalizedCriterion;
 
