@@ -91,6 +91,10 @@ fn inspect_refuses_xacro_and_missing_files_with_exit_code_2() {
     }
 }
 
+/// ROSbot 2's laser joint says `rpy="0 0 3.14"`: 179.91 deg, not pi.
+#[allow(clippy::approx_constant)]
+const ROSBOT_2_LASER_YAW: f64 = 3.14;
+
 /// `robot inspect --json` of a fixture with extra flags; `None` where the fixtures are absent.
 fn inspect_json(name: &str, flags: &[&str]) -> Option<serde_json::Value> {
     let file = fixture(name)?;
@@ -101,10 +105,21 @@ fn inspect_json(name: &str, flags: &[&str]) -> Option<serde_json::Value> {
     Some(serde_json::from_slice(&out.stdout).expect("JSON on stdout"))
 }
 
+/// A fixture's README numbers: file, flags, drive, separation, radius, laser link, laser
+/// (x, y, z, yaw); NaN where the README gives none.
+type Case = (
+    &'static str,
+    &'static [&'static str],
+    &'static str,
+    f64,
+    f64,
+    &'static str,
+    [f64; 4],
+);
+
 #[test]
 fn inspect_accepts_every_usable_fixture_with_the_readme_numbers() {
-    // file, flags, drive, separation, radius, laser link, laser (x, y, z, yaw).
-    let cases: [(&str, &[&str], &str, f64, f64, &str, [f64; 4]); 9] = [
+    let cases: [Case; 9] = [
         (
             "turtlebot3_burger.urdf",
             &[],
@@ -148,7 +163,7 @@ fn inspect_accepts_every_usable_fixture_with_the_readme_numbers() {
             0.220,
             0.04,
             "laser",
-            [0.02, 0.0, 0.058, 3.14],
+            [0.02, 0.0, 0.058, ROSBOT_2_LASER_YAW],
         ),
         (
             "rosbot_2r.urdf",

@@ -19,6 +19,10 @@ fn fixture(name: &str) -> Option<PathBuf> {
     Some(dir.join(name))
 }
 
+/// ROSbot 2's laser joint says `rpy="0 0 3.14"`: 179.91 deg, not pi.
+#[allow(clippy::approx_constant)]
+const ROSBOT_2_LASER_YAW: f64 = 3.14;
+
 /// One fixture's expected numbers, from the fixtures README.
 struct Expected {
     file: &'static str,
@@ -75,7 +79,7 @@ const EXPECTED: [Expected; 11] = [
         separation: 0.220,
         radius: 0.04,
         laser: "laser",
-        pose: [0.02, 0.0, 0.058, 3.14],
+        pose: [0.02, 0.0, 0.058, ROSBOT_2_LASER_YAW],
     },
     Expected {
         file: "rosbot_2r.urdf",

@@ -71,9 +71,8 @@ pub fn read_urdf_xml(text: &str, source_name: &str) -> Result<UrdfXml, UrdfError
                 stack.push(open);
             }
             Event::Empty(e) => {
-                if element(&e, &stack, line, source_name, &mut notes, &mut out)?.kept {
-                    out.push_str("/>");
-                }
+                let open = element(&e, &stack, line, source_name, &mut notes, &mut out)?;
+                out.push_str(if open.kept { "/>" } else { "" });
             }
             Event::End(_) => {
                 if let Some(open) = stack.pop().filter(|o| o.kept) {
