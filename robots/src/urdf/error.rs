@@ -179,6 +179,8 @@ pub enum UrdfError {
         source_name: String,
         /// The candidates with their poses in the base frame (x, y, z, yaw).
         candidates: String,
+        /// The candidates' link names, in the order listed.
+        links: Vec<String>,
     },
     /// A link that must be rigidly attached to the base hangs on a moving joint.
     #[error(

@@ -175,6 +175,7 @@ fn find_laser_link(
                     return Err(UrdfError::AmbiguousLaserLink {
                         source_name: source_name.to_string(),
                         candidates: n.join(", "),
+                        links: many.iter().map(|&i| mount(tree, base, i).link).collect(),
                     });
                 }
             }

@@ -42,12 +42,8 @@ fn robot_block(urdf: &Path) -> Result<(String, Option<String>), String> {
     let defaults = robots::UrdfOptions::default();
     match robots::RobotModel::from_urdf_file(urdf, &defaults) {
         Ok(_) => Ok((format!("{{urdf: {}}}", quoted(&path)), None)),
-        Err(robots::UrdfError::AmbiguousLaserLink { candidates, .. }) => {
-            let first = candidates
-                .split(", ")
-                .next()
-                .map(str::to_string)
-                .ok_or("no laser candidate")?;
+        Err(robots::UrdfError::AmbiguousLaserLink { links, .. }) => {
+            let first = links.first().cloned().ok_or("no laser candidate")?;
             let named = robots::UrdfOptions {
                 laser_link: Some(first.clone()),
                 ..defaults
