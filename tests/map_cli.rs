@@ -87,7 +87,7 @@ fn a_missing_absolute_image_is_refused_with_where_it_may_be() {
     assert_eq!(code, Some(2), "{stderr}");
     assert!(
         stderr.contains(&format!(
-            "found /home/robot/maps/m.pgm does not exist; the image may sit beside the YAML as m.pgm ({} exists); pass --map-image-dir {} or fix the path",
+            "found /home/robot/maps/m.pgm does not exist; the image may sit beside the YAML as m.pgm ({} exists); pass --map-image-dir {} to `locbench map` or `scan`, or fix the path in the YAML",
             dir.join("m.pgm").display(),
             dir.display()
         )),

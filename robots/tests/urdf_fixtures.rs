@@ -1,22 +1,12 @@
 //! The real-world URDFs in /work/shared/fixtures/urdf load with the numbers of its README, and
 //! the broken ones are refused with messages that say what is wrong.
 
+mod common;
+
 use std::f64::consts::PI;
-use std::path::PathBuf;
 
+use common::fixture;
 use robots::{FootprintShape, FootprintSource, RobotModel, UrdfError, UrdfOptions};
-
-fn fixture(name: &str) -> Option<PathBuf> {
-    let dir = PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../shared/fixtures/urdf"
-    ));
-    if !dir.is_dir() {
-        eprintln!("SKIP: fixture directory {} is absent", dir.display());
-        return None;
-    }
-    Some(dir.join(name))
-}
 
 fn load(name: &str) -> Option<RobotModel> {
     let path = fixture(name)?;

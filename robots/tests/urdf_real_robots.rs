@@ -2,22 +2,12 @@
 //! says they are needed) with the README's numbers: drive kind, separation, radius, laser link
 //! and pose. Skips, saying so, where the fixtures are absent.
 
+mod common;
+
 use std::f64::consts::PI;
-use std::path::PathBuf;
 
+use common::fixture;
 use robots::{Derived, DriveKind, RobotModel, UrdfError, UrdfOptions};
-
-fn fixture(name: &str) -> Option<PathBuf> {
-    let dir = PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../shared/fixtures/urdf"
-    ));
-    if !dir.is_dir() {
-        eprintln!("SKIP: fixture directory {} is absent", dir.display());
-        return None;
-    }
-    Some(dir.join(name))
-}
 
 /// ROSbot 2's laser joint says `rpy="0 0 3.14"`: 179.91 deg, not pi.
 #[allow(clippy::approx_constant)]

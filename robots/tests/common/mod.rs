@@ -4,6 +4,20 @@
 use robots::{DriveConfig, Driver, FollowerConfig, Robot, RobotModel};
 use world::{Pose2, World};
 
+/// A fixture URDF of `../shared/fixtures/urdf`, or `None` (saying why) where the folder is
+/// absent, as on a user's fresh clone.
+pub fn fixture(name: &str) -> Option<std::path::PathBuf> {
+    let dir = std::path::PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../shared/fixtures/urdf"
+    ));
+    if !dir.is_dir() {
+        eprintln!("SKIP: fixture directory {} is absent", dir.display());
+        return None;
+    }
+    Some(dir.join(name))
+}
+
 /// Rusty spawned at `start` with a 20 Hz driver for `path` (default follower settings).
 pub fn rusty_following(world: &mut World, start: Pose2, path: Vec<(f64, f64)>) -> (Robot, Driver) {
     let robot = Robot::spawn(world, &RobotModel::rusty(), start, &DriveConfig::default()).unwrap();

@@ -52,7 +52,7 @@ pub fn resolve_image(
             format!("{} does not exist either", beside.display())
         };
         found.push_str(&format!(
-            "; the image may sit beside the YAML as {} ({there}); pass --map-image-dir {} or fix the path",
+            "; the image may sit beside the YAML as {} ({there}); pass --map-image-dir {} to `locbench map` or `scan`, or fix the path in the YAML",
             name.display(),
             if yaml_dir.as_os_str().is_empty() {
                 ".".to_string()
@@ -105,7 +105,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         let want = format!(
-            "image: expected an existing image file (relative to the YAML's directory), found /home/someone/maps/m.pgm does not exist; the image may sit beside the YAML as m.pgm ({} exists); pass --map-image-dir {} or fix the path",
+            "image: expected an existing image file (relative to the YAML's directory), found /home/someone/maps/m.pgm does not exist; the image may sit beside the YAML as m.pgm ({} exists); pass --map-image-dir {} to `locbench map` or `scan`, or fix the path in the YAML",
             d.join("m.pgm").display(),
             d.display()
         );
