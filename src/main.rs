@@ -47,32 +47,7 @@ fn real_main() -> Result<Outcome> {
             nav2::print_notes(&notes);
             run::run_scenarios(all, &args)
         }
-        Command::Matrix { fixtures, args } => {
-            let m = scenarios::real_material::real_material(&fixtures, args.trials.unwrap_or(4));
-            if m.maps.is_empty() || m.robots.is_empty() {
-                anyhow::bail!(
-                    "{}: no map_server map under maps/ or no URDF under urdf/ loads",
-                    fixtures.display()
-                );
-            }
-            for (name, r) in &m.maps {
-                eprintln!(
-                    "map {name}: median {:.0}% of beams return within {} m{}",
-                    100.0 * r.median_share,
-                    r.range_m,
-                    if r.has_structure() {
-                        ""
-                    } else {
-                        " (too open to demand tracking)"
-                    }
-                );
-            }
-            eprintln!("robots: {}", m.robots.join(", "));
-            for s in &m.skipped {
-                eprintln!("not run: {}: {}", s.file.display(), s.reason);
-            }
-            run::run_scenarios(m.scenarios, &args)
-        }
+        Command::Matrix { fixtures, args } => run::run_matrix(&fixtures, &args),
         Command::Compare(a) => commands::compare_command(&a),
         Command::Report { results, out, png } => commands::report_command(&results, out, png),
         Command::Merge {

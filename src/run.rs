@@ -235,3 +235,32 @@ fn outcome_of(summary: &Summary, a: &RunArgs) -> Outcome {
         Outcome::SimulationFailures(summary.simulation_failures().len())
     }
 }
+
+/// `locbench matrix DIR`: the real-material matrix of a fixtures folder. Prints each map's
+/// structure, the robots, and what is not run with the reason, then runs the rest.
+pub(crate) fn run_matrix(fixtures: &std::path::Path, a: &RunArgs) -> Result<Outcome> {
+    let m = scenarios::real_material::real_material(fixtures, a.trials.unwrap_or(4));
+    if m.maps.is_empty() || m.robots.is_empty() {
+        bail!(
+            "{}: no map_server map under maps/ or no URDF under urdf/ loads",
+            fixtures.display()
+        );
+    }
+    for (name, r) in &m.maps {
+        let note = if r.has_structure() {
+            ""
+        } else {
+            " (too open to demand tracking)"
+        };
+        eprintln!(
+            "map {name}: median {:.0}% of beams return within {} m{note}",
+            100.0 * r.median_share,
+            r.range_m
+        );
+    }
+    eprintln!("robots: {}", m.robots.join(", "));
+    for s in &m.skipped {
+        eprintln!("not run: {}: {}", s.file.display(), s.reason);
+    }
+    run_scenarios(m.scenarios, a)
+}
