@@ -35,8 +35,9 @@ pub struct RealMaterial {
     pub skipped: Vec<Skipped>,
 }
 
-/// The robot block the matrix gives a URDF: `None` when the URDF does not load with the
-/// loader's defaults or with one laser named (the first candidate, for a robot with several).
+/// The robot block the matrix gives a URDF, and the laser it named for a robot with several
+/// (the first candidate); the loader's refusal when it loads neither with the loader's
+/// defaults nor with that laser named.
 fn robot_block(urdf: &Path) -> Result<(String, Option<String>), String> {
     let path = urdf.display().to_string();
     let defaults = robots::UrdfOptions::default();
@@ -73,7 +74,8 @@ fn load_map(f: &Path) -> Result<BeamReturns, String> {
             m.yaml.mode
         ));
     }
-    let spec = world::ros_map::load_spec(f).map_err(|e| e.to_string())?;
+    // The world the scenarios will build from this file (as `load_spec` makes it).
+    let spec = m.to_map_spec(&label(f), world::ros_map::UnknownCells::Solid);
     beam_returns(&spec, 12.0, 200, 72).map_err(|e| e.to_string())
 }
 
